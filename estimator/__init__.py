@@ -1,0 +1,8 @@
+"""The extended HSS+HMM estimator: Kalman CSS, features, metastate HMMs, the DSS with graft and prune.
+
+Pure numpy on filterpy and hmmlearn; no I/O of drives, never imports rerun, rosbags or the CLI.
+"""
+
+import logging
+
+logging.getLogger(__name__).addHandler(logging.NullHandler())

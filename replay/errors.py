@@ -1,0 +1,25 @@
+"""Errors of the replay package (the edge: drives, CAN, the CLI).
+
+The CLI turns every :class:`ReplayError` (and the estimator's and geo's root errors) into a
+one-line message and exit code 2; anything else is an internal error with its traceback (exit 1).
+"""
+
+
+class ReplayError(Exception):
+    """Root of every error raised by :mod:`replay`; ``str(err)`` is the one-line user message."""
+
+
+class DriveError(ReplayError):
+    """A drive that is missing, not a bag, or lacks the streams needed."""
+
+
+class CanConfigError(ReplayError):
+    """A DBC file or signal map that is unreadable or inconsistent."""
+
+
+class LabelsError(ReplayError):
+    """A ground-truth labels CSV that is malformed."""
+
+
+class UsageError(ReplayError):
+    """Bad command-line usage (conflicting options, output equal to input, ...)."""

@@ -1,0 +1,70 @@
+"""Records the drive reader yields, one per message, in time order.
+
+Every timestamp is an ``int`` of nanoseconds since the Unix epoch: the message's header stamp when
+non-zero, else the container's log time (the contract's clock). Image bytes are passed through
+untouched (never decoded or copied into numpy) so a camera stream costs almost nothing to read.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True, slots=True)
+class GpsFix:
+    """A ``sensor_msgs/msg/NavSatFix``."""
+
+    t_ns: int
+    topic: str
+    lat: float
+    lon: float
+    alt: float
+    #: NavSatStatus.status: < 0 means no fix.
+    status: int
+    #: Row-major 3x3 ENU covariance in m^2, or None when position_covariance_type is 0 (unknown).
+    covariance: tuple[float, ...] | None
+
+
+@dataclass(frozen=True, slots=True)
+class CanBatch:
+    """Consecutive raw ``can_msgs/msg/Frame`` messages of one topic, as arrays (decoded in bulk).
+
+    ``data`` is (N, 8) uint8, zero-padded past ``dlc``. Ordering across batches and other records
+    is by ``t_ns[0]``; within a batch the times are non-decreasing.
+    """
+
+    topic: str
+    t_ns: np.ndarray  # (N,) int64
+    can_id: np.ndarray  # (N,) uint32
+    is_extended: np.ndarray  # (N,) bool
+    dlc: np.ndarray  # (N,) uint8
+    data: np.ndarray  # (N, 8) uint8
+
+
+@dataclass(frozen=True, slots=True)
+class CameraImage:
+    """A ``sensor_msgs/msg/CompressedImage`` (``format`` e.g. "jpeg") or raw ``sensor_msgs/msg/Image``."""
+
+    t_ns: int
+    topic: str
+    camera: str  # name derived from the topic, e.g. /camera/front/image/compressed -> "front"
+    data: bytes
+    format: str  # CompressedImage.format, or the Image encoding (rgb8, bgr8, mono8, ...)
+    width: int = 0  # 0 for compressed images
+    height: int = 0
+    step: int = 0
+
+
+@dataclass(frozen=True, slots=True)
+class TextMessage:
+    """A ``std_msgs/msg/String`` on an ECS or TCS topic."""
+
+    t_ns: int
+    topic: str
+    role: str  # "ecs" or "tcs"
+    text: str
+
+
+DriveRecord = GpsFix | CanBatch | CameraImage | TextMessage
