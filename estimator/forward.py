@@ -1,0 +1,207 @@
+"""The online, causal forward recursion for every metastate at once.
+
+hmmlearn's forward pass is batch-only; eq. 1 of the paper needs ``log P(o_1..o_t | lambda_i)`` at
+every frame, which we get from one forward step per frame:
+
+    alpha_t(j) = log sum_i exp(alpha_{t-1}(i) + log A_ij) + log b_j(o_t)
+
+computed for all K metastates in one chain of numpy calls (no Python loop over metastates):
+
+* emissions: every Gaussian component of every state of every metastate is one column of a single
+  (2F, K*N*M) matrix, ``log N(z; mu, diag v) = z^2 . (-1/(2v)) + z . (mu/v) + const``, so all
+  component log-densities are one matrix product on ``[z^2, z]``; a log-sum-exp over the M
+  mixtures gives ``log b`` (K*N,);
+* transitions: the forward variable is kept normalised per metastate, ``p = exp(alpha - log c_t)``
+  (a probability vector; ``log c_t`` is the per-step normaliser), so the log-sum-exp over i is
+  exactly ``log(p @ A)``. All metastates' A are one block-diagonal (K*N, K*N) matrix: one product.
+  Emission differences never leave log space (we add ``log b`` before normalising), so a frame that
+  no state explains well cannot underflow the way the "scaling" implementation can;
+* metastates with fewer states are padded to the common N with states that are never entered
+  (zero start and transition probability, i.e. ``-inf`` in log space).
+
+The per-step normaliser ``d_t = log P(o_t | o_1..o_{t-1}, lambda)`` sums to the prefix
+log-likelihood, equal to ``hmmlearn``'s ``score`` of the prefix (tests check 1e-6).
+
+Scored-sequence limits (paper section III, "diminishing likelihoods"):
+
+* ``window_frames=None``: scored since the last reset (the paper: the DSS restarts at each reset);
+* ``window_frames=W``: exactly the last W frames. We keep a ring of W forward variables ("slots");
+  slot ``t mod W`` is restarted from ``startprob`` at frame t, so at every frame some slot started
+  exactly W-1 frames ago and its accumulated log-likelihood is ``log P(o_{t-W+1}..o_t | lambda)`` —
+  identical to hmmlearn's ``score`` of the last W observations (not an approximation). Cost: W times
+  the transition work, still one matrix product (W, K*N) @ (K*N, K*N).
+
+``increment`` is the oldest slot's normaliser at this frame: ``log P(o_t | o_{t-W+1}..o_{t-1})``,
+the windowed one-frame evidence the DSS's ``carry`` mode feeds to its top-level HMM.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+
+from estimator.errors import EstimatorError
+from estimator.models import MetastateModels
+
+#: Stands in for log(0) in emission constants (a finite value keeps max-subtraction free of NaN).
+_LOG_ZERO = -1e300
+
+
+class ForwardBank:
+    """Causal log-space forward recursion for K metastates, windowed or since the last reset.
+
+    Parameters
+    ----------
+    models : MetastateModels
+    maneuvers : sequence of str, optional
+        Which metastates to run (default: all of ``models``); the order of ``loglik``.
+    window_frames : int or None
+        Score the last W frames (W >= 1), or since the last reset when None.
+    """
+
+    def __init__(
+        self,
+        models: MetastateModels,
+        maneuvers: Sequence[str] | None = None,
+        window_frames: int | None = None,
+    ) -> None:
+        self.maneuvers: tuple[str, ...] = tuple(maneuvers) if maneuvers is not None else models.maneuvers
+        missing = [m for m in self.maneuvers if m not in models.params]
+        if missing or not self.maneuvers:
+            raise EstimatorError(f"no model for metastate(s) {missing or 'any'}; models hold {models.maneuvers}")
+        if window_frames is not None and window_frames < 1:
+            raise EstimatorError(f"window_frames must be >= 1 or None, got {window_frames}")
+        self.window_frames = window_frames
+        self._position = {m: k for k, m in enumerate(self.maneuvers)}
+        self._mean = models.feature_mean.astype(np.float64)
+        self._inv_std = 1.0 / models.feature_std.astype(np.float64)
+        self._build(models)
+        n_slots = window_frames or 1
+        kn = self._k * self._n
+        self._p = np.empty((n_slots, kn))  # normalised forward variable per slot and metastate
+        self._cum = np.zeros((n_slots, self._k))  # log-likelihood accumulated since each slot's start
+        self._fresh = np.ones(self._k, dtype=bool)  # metastates whose next frame is a first frame
+        self._t = 0
+        # Work buffers reused every step (the step allocates almost nothing).
+        self._u = np.empty(2 * self._f)
+        self._comp = np.empty(self._w.shape[1])
+        self._logb = np.empty(kn)
+        self._pred = np.empty((n_slots, kn))
+        self._alpha = np.empty((n_slots, kn))
+        self._loglik = np.zeros(self._k)
+        self._increment = np.zeros(self._k)
+        self._frames = np.zeros(self._k, dtype=np.int64)
+
+    # -- precomputation -----------------------------------------------------------------------
+    def _build(self, models: MetastateModels) -> None:
+        params = [models.params[m] for m in self.maneuvers]
+        k, f = len(params), models.n_features
+        n = max(p.n_states for p in params)
+        m = max(p.n_mix for p in params)
+        self._k, self._n, self._m, self._f = k, n, m, f
+        w = np.zeros((2 * f, k, n, m))  # rows 0..F-1 multiply z^2, rows F..2F-1 multiply z
+        const = np.full((k, n, m), _LOG_ZERO)
+        startprob = np.zeros((k, n))
+        trans = np.zeros((k * n, k * n))
+        for i, p in enumerate(params):
+            ni, mi = p.n_states, p.n_mix
+            prec = 1.0 / p.covars  # (ni, mi, F)
+            w[:f, i, :ni, :mi] = np.moveaxis(-0.5 * prec, -1, 0)  # z^2 * (-1 / 2v)
+            w[f:, i, :ni, :mi] = np.moveaxis(p.means * prec, -1, 0)  # z * (mu / v)
+            with np.errstate(divide="ignore"):
+                log_w = np.where(p.weights > 0, np.log(p.weights), _LOG_ZERO)
+            # const = log w - 1/2 sum(log 2 pi v) - 1/2 sum(mu^2 / v)
+            const[i, :ni, :mi] = (log_w - 0.5 * np.sum(np.log(2 * np.pi * p.covars), axis=-1)
+                                  - 0.5 * np.sum(p.means**2 * prec, axis=-1))
+            startprob[i, :ni] = p.startprob
+            trans[i * n:i * n + ni, i * n:i * n + ni] = p.transmat
+        self._w = w.reshape(2 * f, k * n * m)
+        self._const = const.reshape(k * n * m)
+        self._startprob = startprob.reshape(k * n)
+        self._trans = trans
+
+    # -- state --------------------------------------------------------------------------------
+    @property
+    def loglik(self) -> np.ndarray:
+        """Per-metastate log-likelihood of the scored sequence, shape (K,), bank order (read-only)."""
+        view = self._loglik.view()
+        view.flags.writeable = False
+        return view
+
+    @property
+    def increment(self) -> np.ndarray:
+        """Per-metastate ``log P(o_t | scored past)`` at the last step, shape (K,) (read-only)."""
+        view = self._increment.view()
+        view.flags.writeable = False
+        return view
+
+    @property
+    def frames_scored(self) -> np.ndarray:
+        """Length of each metastate's scored sequence, shape (K,)."""
+        frames = np.minimum(self._frames, self.window_frames) if self.window_frames else self._frames
+        return np.asarray(frames)
+
+    def index(self, maneuver: str) -> int:
+        return self._position[maneuver]
+
+    def reset(self, maneuvers: Iterable[str] | None = None) -> None:
+        """Throw away the history of *maneuvers* (default all): their next frame is a first frame."""
+        ks = list(range(self._k)) if maneuvers is None else [self._position[m] for m in maneuvers]
+        self._fresh[ks] = True
+        self._loglik[ks] = 0.0
+        self._increment[ks] = 0.0
+        self._frames[ks] = 0
+
+    # -- the step -----------------------------------------------------------------------------
+    def step(self, features: np.ndarray) -> np.ndarray:
+        """Advance every metastate by one raw feature vector (F,); return ``loglik`` (K,)."""
+        f, k, n, m = self._f, self._k, self._n, self._m
+        u = self._u
+        np.subtract(features, self._mean, out=u[f:])
+        u[f:] *= self._inv_std  # z = (x - mean) / std
+        np.multiply(u[f:], u[f:], out=u[:f])  # z^2
+        comp = self._comp
+        np.matmul(u, self._w, out=comp)
+        comp += self._const  # log w_m N(z; mu_m, v_m) for every component, (K*N*M,)
+        comp3 = comp.reshape(k * n, m)
+        cmax = comp3.max(axis=1)
+        comp3 -= cmax[:, None]
+        np.exp(comp3, out=comp3)
+        logb = self._logb
+        np.log(comp3.sum(axis=1), out=logb)
+        logb += cmax  # log b_j(o_t) = logsumexp_m(...), (K*N,)
+
+        pred = self._pred
+        np.matmul(self._p, self._trans, out=pred)  # sum_i p(i) A_ij per slot, = exp(logsumexp)
+        n_slots = pred.shape[0]
+        restart_slot = self._t % n_slots if self.window_frames else -1
+        if restart_slot >= 0:
+            pred[restart_slot] = self._startprob
+            self._cum[restart_slot] = 0.0
+        if self._fresh.any():
+            cols = np.repeat(self._fresh, n)
+            pred[:, cols] = self._startprob[cols]
+            self._cum[:, self._fresh] = 0.0
+            self._fresh[:] = False
+        alpha = self._alpha
+        alpha.fill(-np.inf)
+        np.log(pred, out=alpha, where=pred > 0)  # never-entered states stay -inf without a warning
+        alpha += logb  # alpha_t = log(p_{t-1} A) + log b(o_t), per slot
+        alpha3 = alpha.reshape(n_slots, k, n)
+        amax = alpha3.max(axis=2)
+        alpha3 -= amax[:, :, None]
+        p3 = self._p.reshape(n_slots, k, n)
+        np.exp(alpha3, out=p3)
+        total = p3.sum(axis=2)
+        p3 /= total[:, :, None]  # p_t = exp(alpha_t - log c_t)
+        step_log_norm = np.log(total)
+        step_log_norm += amax  # log c_t = log P(o_t | slot's past)
+        self._cum += step_log_norm
+
+        oldest = (self._t + 1) % n_slots
+        self._loglik[:] = self._cum[oldest]
+        self._increment[:] = step_log_norm[oldest]
+        self._frames += 1
+        self._t += 1
+        return self._loglik

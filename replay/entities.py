@@ -1,0 +1,96 @@
+"""Entity paths and timeline names of the recording, defined once (the contract's table).
+
+Everything that logs to or reads from a recording (the sink, the blueprint, tests, the README's
+table) uses these names instead of repeating strings.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Final
+
+#: Timelines: the drive's clock (timestamp, ns since the Unix epoch) and the estimator's frame index.
+TIMELINE_TIME: Final = "time"
+TIMELINE_FRAME: Final = "frame"
+
+MAP_ROADS: Final = "/map/roads"
+MAP_INTERSECTIONS: Final = "/map/intersections"
+
+VEHICLE_GPS: Final = "/vehicle/gps"
+#: The filtered position at each frame, coloured by the estimate.
+VEHICLE_TRACK: Final = "/vehicle/track"
+#: Static polylines of the whole filtered track, one strip per run of one estimate (in its colour).
+VEHICLE_TRAIL: Final = "/vehicle/track/trail"
+
+CSS_ROOT: Final = "/css"
+#: The features fed to the HMMs live below the CSS (no canonical signal is called "features").
+CSS_FEATURES_ROOT: Final = "/css/features"
+
+DSS_LOGLIK_ROOT: Final = "/dss/loglik"
+DSS_ESTIMATE: Final = "/dss/estimate"
+DSS_PREDICTED: Final = "/dss/predicted"
+DSS_MEMBERS: Final = "/dss/members"
+DSS_EVENTS: Final = "/dss/events"
+
+RCS_STATE: Final = "/rcs/state"
+#: TextLog: the basis of each RC decision (intersection, distance, way) when the RC state changes.
+RCS_BASIS: Final = "/rcs/basis"
+#: Scalars: distance to the intersection the RC decision is based on, at every frame that has one.
+RCS_INTERSECTION_DISTANCE: Final = "/rcs/basis/intersection_distance_m"
+ECS_STATE: Final = "/ecs/state"
+TCS_STATE: Final = "/tcs/state"
+
+CAMERA_ROOT: Final = "/camera"
+
+TRUTH_MANEUVER: Final = "/truth/maneuver"
+EVAL_MISMATCH: Final = "/eval/mismatch"
+EVAL_SUMMARY: Final = "/eval/summary"
+
+_UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]")
+
+
+def _part(name: str) -> str:
+    """One path component: characters outside ``[A-Za-z0-9_.-]`` become ``_`` (no escaping surprises)."""
+    cleaned = _UNSAFE.sub("_", name.strip())
+    return cleaned or "_"
+
+
+def css_path(signal: str) -> str:
+    """``/css/<signal>``: a filtered continuous-state signal."""
+    return f"{CSS_ROOT}/{_part(signal)}"
+
+
+def feature_path(feature: str) -> str:
+    """``/css/features/<feature>``: one HMM input feature."""
+    return f"{CSS_FEATURES_ROOT}/{_part(feature)}"
+
+
+def loglik_path(maneuver: str) -> str:
+    """``/dss/loglik/<Maneuver>``: a metastate's log-likelihood while it is in the DSS."""
+    return f"{DSS_LOGLIK_ROOT}/{_part(maneuver)}"
+
+
+def camera_path(camera: str) -> str:
+    """``/camera/<name>``: one camera's images."""
+    return f"{CAMERA_ROOT}/{_part(camera)}"
+
+
+def contract_paths(maneuvers: tuple[str, ...], have_truth: bool) -> tuple[str, ...]:
+    """The fixed entity paths every recording of a drive with GPS and CAN holds (tests check them)."""
+    paths = [
+        MAP_ROADS,
+        MAP_INTERSECTIONS,
+        VEHICLE_GPS,
+        VEHICLE_TRACK,
+        DSS_ESTIMATE,
+        DSS_PREDICTED,
+        DSS_MEMBERS,
+        DSS_EVENTS,
+        RCS_STATE,
+        ECS_STATE,
+        TCS_STATE,
+        *(loglik_path(m) for m in maneuvers),
+    ]
+    if have_truth:
+        paths += [TRUTH_MANEUVER, EVAL_MISMATCH, EVAL_SUMMARY]
+    return tuple(paths)

@@ -1,0 +1,616 @@
+"""Reading drives: a bare MCAP file, a rosbag2 directory (sqlite3 or MCAP storage) or a ROS 1 bag.
+
+:func:`open_drive` finds the topics of each role by message type (contract: gps, can, camera,
+ecs, tcs), and :meth:`Drive.records` yields :mod:`replay.records` values in time order. CAN frames
+are the bulk of a drive (100 Hz per frame ID), so their CDR bytes are parsed in numpy batches
+(:func:`parse_can_cdr`), never one by one through rosbags' generic deserializer; GPS, images and
+strings are few and go through rosbags.
+
+Reading goes through rosbags' storage readers; rosbags' :class:`AnyReader` needs a rosbag2
+directory with ``metadata.yaml``, so a bare ``.mcap`` is opened with rosbags' own MCAP storage
+reader (:class:`rosbags.rosbag2.storage_mcap.McapReader`, which reads the file's summary and
+schemas). A truncated MCAP (no footer) is refused by that reader, so it is read by
+:func:`_scan_truncated_mcap`, a small forward scan of the records that stops at the cut.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import logging
+import mmap
+import struct
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from types import TracebackType
+from typing import Any, Protocol
+
+import numpy as np
+
+from replay.errors import DriveError
+from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, TextMessage
+
+logger = logging.getLogger(__name__)
+
+# --- message types -------------------------------------------------------------------------------
+
+GPS_TYPE = "sensor_msgs/msg/NavSatFix"
+CAN_TYPE = "can_msgs/msg/Frame"
+COMPRESSED_IMAGE_TYPE = "sensor_msgs/msg/CompressedImage"
+IMAGE_TYPE = "sensor_msgs/msg/Image"
+STRING_TYPE = "std_msgs/msg/String"
+
+#: can_msgs/msg/Frame is not in rosbags' shipped stores; its definition (same in ROS 1 and ROS 2).
+CAN_FRAME_MSG = """\
+std_msgs/Header header
+uint32 id
+bool is_rtr
+bool is_extended
+bool is_error
+uint8 dlc
+uint8[8] data
+"""
+
+ROLES = ("gps", "can", "camera", "ecs", "tcs")
+
+
+def typestore_for(ros_version: int) -> Any:
+    """A rosbags typestore for ROS 1 or ROS 2 with can_msgs/msg/Frame registered."""
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    store = get_typestore(Stores.ROS1_NOETIC if ros_version == 1 else Stores.ROS2_HUMBLE)
+    store.register(get_types_from_msg(CAN_FRAME_MSG, CAN_TYPE))
+    return store
+
+
+def camera_name(topic: str) -> str:
+    """The camera's name from its topic: /camera/front/image/compressed -> "front".
+
+    The segment after a segment called ``camera``/``cameras``/``cam`` when there is one, else the topic's
+    segments without the usual image suffixes, joined with "_" (/front_cam/image_raw -> "front_cam").
+    """
+    parts = [p for p in topic.split("/") if p]
+    for i, part in enumerate(parts[:-1]):
+        if part in ("camera", "cameras", "cam"):
+            return parts[i + 1]
+    suffixes = {"image", "image_raw", "image_color", "image_rect", "compressed", "raw"}
+    kept = [p for p in parts if p not in suffixes]
+    return "_".join(kept) if kept else "camera"
+
+
+# --- CAN wire format -----------------------------------------------------------------------------
+
+#: CDR (little-endian) of a can_msgs/msg/Frame with an empty frame_id: encapsulation header,
+#: stamp sec/nanosec, frame_id length 1 + NUL + 3 pad bytes, id, is_rtr, is_extended, is_error, dlc,
+#: data[8]. Offsets in CDR are aligned relative to the byte after the 4-byte encapsulation header.
+CAN_CDR_EMPTY_ID = np.dtype(
+    [
+        ("encap", "<u4"),
+        ("sec", "<i4"),
+        ("nanosec", "<u4"),
+        ("frame_id_len", "<u4"),
+        ("frame_id", "u1", (4,)),
+        ("id", "<u4"),
+        ("is_rtr", "u1"),
+        ("is_extended", "u1"),
+        ("is_error", "u1"),
+        ("dlc", "u1"),
+        ("data", "u1", (8,)),
+    ]
+)
+_CDR_LE_HEADER = b"\x00\x01\x00\x00"
+
+
+def serialize_can_cdr(
+    t_ns: np.ndarray, can_id: np.ndarray, data: np.ndarray, is_extended: np.ndarray, dlc: np.ndarray
+) -> np.ndarray:
+    """CDR bytes of N frames (empty frame_id) as an (N,) structured array; ``.tobytes()`` per row."""
+    n = len(t_ns)
+    out = np.zeros(n, dtype=CAN_CDR_EMPTY_ID)
+    out["encap"] = np.frombuffer(_CDR_LE_HEADER, "<u4")[0]
+    sec, nanosec = np.divmod(np.asarray(t_ns, dtype=np.int64), 1_000_000_000)
+    out["sec"] = sec
+    out["nanosec"] = nanosec
+    out["frame_id_len"] = 1
+    out["id"] = can_id
+    out["is_extended"] = is_extended
+    out["dlc"] = dlc
+    out["data"] = data
+    return out
+
+
+#: ROS 1 serialization of can_msgs/Frame: Header(seq u32, stamp secs/nsecs u32, frame_id string)
+#: then id, is_rtr, is_extended, is_error, dlc, data[8]; no alignment.
+_ROS1_CAN = struct.Struct("<IIII")
+_ROS1_CAN_TAIL = struct.Struct("<IBBBB8s")
+
+
+def serialize_can_ros1(t_ns: int, can_id: int, data: bytes, is_extended: bool, dlc: int) -> bytes:
+    sec, nanosec = divmod(t_ns, 1_000_000_000)
+    return _ROS1_CAN.pack(0, sec, nanosec, 0) + _ROS1_CAN_TAIL.pack(
+        can_id, 0, int(is_extended), 0, dlc, data.ljust(8, b"\0")
+    )
+
+
+def parse_can_frames(raws: list[bytes], log_times: list[int], ros_version: int) -> dict[str, np.ndarray]:
+    """Parse N serialized can_msgs/msg/Frame messages at once.
+
+    Returns arrays ``t_ns`` (header stamp, else log time), ``can_id``, ``is_extended``, ``dlc``,
+    ``data`` (N, 8) and ``ok`` (False where the bytes did not have the expected layout; the caller
+    deserializes those one by one). The common case (CDR, empty frame_id, all 36 bytes) is a single
+    ``np.frombuffer`` with a structured dtype; otherwise the fields are gathered with fancy
+    indexing at per-message offsets computed from each frame_id length.
+    """
+    n = len(raws)
+    blob = b"".join(raws)
+    lengths = np.fromiter(map(len, raws), dtype=np.int64, count=n)
+    if ros_version == 2 and len(blob) == n * CAN_CDR_EMPTY_ID.itemsize:
+        rows = np.frombuffer(blob, dtype=CAN_CDR_EMPTY_ID)
+        ok = (rows["encap"] == np.frombuffer(_CDR_LE_HEADER, "<u4")[0]) & (rows["frame_id_len"] == 1)
+        if ok.all():
+            return _frames_result(rows["sec"], rows["nanosec"], rows["id"], rows["is_extended"],
+                                  rows["dlc"], rows["data"], log_times, ok)
+    buf = np.frombuffer(blob, dtype=np.uint8)
+    starts = np.zeros(n, dtype=np.int64)
+    np.cumsum(lengths[:-1], out=starts[1:])
+    ok = lengths >= 16
+    safe = np.where(ok, starts, 0)
+
+    def gather(offsets: np.ndarray, width: int) -> np.ndarray:
+        if not len(buf):
+            return np.zeros((n, width), np.uint8)
+        return buf[np.minimum(offsets[:, None] + np.arange(width), len(buf) - 1)]
+
+    head = gather(safe, 16)
+    words = np.ascontiguousarray(head).view("<u4")  # (N, 4): encap|seq, sec, nanosec, frame_id length
+    strlen = words[:, 3].astype(np.int64)
+    if ros_version == 2:
+        ok &= (head[:, 0] == 0) & (head[:, 1] == 1)  # CDR little-endian only; others fall back
+        body = safe + 4 + ((12 + strlen + 3) & ~3)
+    else:
+        body = safe + 16 + strlen
+    ok &= body + 16 <= starts + lengths
+    fields = gather(np.where(ok, body, 0), 16)
+    can_id = np.ascontiguousarray(fields[:, :4]).view("<u4")[:, 0]
+    return _frames_result(words[:, 1].view("<i4"), words[:, 2], can_id, fields[:, 5], fields[:, 7],
+                          fields[:, 8:16], log_times, ok)
+
+
+def _frames_result(
+    sec: np.ndarray, nanosec: np.ndarray, can_id: np.ndarray, is_extended: np.ndarray, dlc: np.ndarray,
+    data: np.ndarray, log_times: list[int], ok: np.ndarray,
+) -> dict[str, np.ndarray]:
+    stamp = sec.astype(np.int64) * 1_000_000_000 + nanosec.astype(np.int64)
+    log = np.asarray(log_times, dtype=np.int64)
+    return {
+        "t_ns": np.where(stamp != 0, stamp, log),
+        "can_id": can_id.astype(np.uint32),
+        "is_extended": is_extended.astype(bool),
+        "dlc": dlc.astype(np.uint8),
+        "data": np.ascontiguousarray(data, dtype=np.uint8),
+        "ok": ok,
+    }
+
+
+# --- opening a drive -----------------------------------------------------------------------------
+
+_MCAP_MAGIC = b"\x89MCAP0\r\n"
+_ROS1_MAGIC = b"#ROSBAG V2.0\n"
+#: Records are held this long (by log time) so that header stamps a little behind log time still
+#: come out in order; bounded in count as well so a drive with wild stamps cannot exhaust memory.
+REORDER_WINDOW_NS = 500_000_000
+REORDER_MAX_RECORDS = 20_000
+#: CAN frames of one topic are gathered into batches of at most this many frames / this long.
+CAN_BATCH_FRAMES = 4096
+CAN_BATCH_SPAN_NS = 200_000_000
+
+
+class _Connection(Protocol):
+    @property
+    def topic(self) -> str: ...
+    @property
+    def msgtype(self) -> str: ...
+
+
+@dataclass(frozen=True, slots=True)
+class _ScanConnection:
+    """A channel found by the truncated-MCAP scan (same attributes rosbags' Connection has)."""
+
+    id: int
+    topic: str
+    msgtype: str
+
+
+_READ_ERRORS: tuple[type[BaseException], ...] = (
+    OSError, ValueError, KeyError, IndexError, struct.error, EOFError,
+)
+
+
+def _rosbags_errors() -> tuple[type[BaseException], ...]:
+    import sqlite3
+
+    from rosbags.rosbag1 import ReaderError as Ros1ReaderError
+    from rosbags.rosbag2 import ReaderError as Ros2ReaderError
+
+    return (*_READ_ERRORS, Ros1ReaderError, Ros2ReaderError, sqlite3.Error)
+
+
+def open_drive(path: str | Path, topics: Mapping[str, str] | None = None) -> Drive:
+    """Open a drive (bare ``.mcap``, rosbag2 directory or ROS 1 ``.bag``) for reading.
+
+    ``topics`` overrides the choice of topic per role (``{"gps": "/ublox/fix"}``). Raises
+    :class:`DriveError` naming the file when it is missing, not a bag, unreadable, or when an
+    override names an unknown role or a topic the drive lacks.
+    """
+    drive = Drive(Path(path))
+    try:
+        drive._select_topics(topics or {})
+    except BaseException:
+        drive.close()
+        raise
+    return drive
+
+
+class Drive:
+    """An open drive: its streams per role, time range, and its records in time order."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.warnings: list[str] = []
+        self.streams: dict[str, list[str]] = {role: [] for role in ROLES}
+        self.start_ns = 0
+        self.end_ns = 0
+        self._reader: Any = None
+        self._ros_version = 2
+        self._store: Any = None
+        self._scan_connections: list[_ScanConnection] | None = None
+        self._selected: dict[str, str] = {}  # topic -> role
+        self.late_records = 0
+        self._open()
+
+    # --- opening ---
+
+    def _open(self) -> None:
+        path = self.path
+        if not path.exists():
+            raise DriveError(f"{path}: no such file or directory")
+        errors = _rosbags_errors()
+        if path.is_dir():
+            if not (path / "metadata.yaml").is_file():
+                raise DriveError(f"{path}: a directory without metadata.yaml is not a rosbag2 bag")
+            self._open_rosbag2(errors)
+            return
+        try:
+            with path.open("rb") as f:
+                magic = f.read(13)
+        except OSError as err:
+            raise DriveError(f"{path}: cannot read: {err.strerror}") from err
+        if magic.startswith(_MCAP_MAGIC):
+            self._open_mcap(errors)
+        elif magic.startswith(_ROS1_MAGIC):
+            self._open_ros1(errors)
+        else:
+            raise DriveError(f"{path}: not a drive (neither an MCAP file nor a ROS 1 bag)")
+
+    def _open_rosbag2(self, errors: tuple[type[BaseException], ...]) -> None:
+        from rosbags.rosbag2 import Reader
+
+        try:
+            reader = Reader(self.path)
+            reader.open()
+        except errors as err:
+            raise DriveError(f"{self.path}: unreadable rosbag2 bag: {err}") from err
+        self._reader = reader
+        self._store = typestore_for(2)
+        self.start_ns, self.end_ns = reader.start_time, max(reader.end_time - 1, reader.start_time)
+
+    def _open_mcap(self, errors: tuple[type[BaseException], ...]) -> None:
+        from rosbags.rosbag2.storage_mcap import McapReader
+
+        self._store = typestore_for(2)
+        reader = McapReader(self.path)
+        try:
+            reader.open()
+        except errors as err:
+            # No valid footer: a recording cut short. Scan forward and keep what is complete.
+            logger.debug("%s: rosbags refused the MCAP (%s); scanning forward", self.path, err)
+            self._open_truncated_mcap()
+            return
+        self._reader = reader
+        meta = reader.metadata
+        self.start_ns, self.end_ns = meta.start_time, max(meta.end_time - 1, meta.start_time)
+
+    def _open_truncated_mcap(self) -> None:
+        connections, start, end, count, complete = _scan_truncated_mcap_summary(self.path)
+        if not complete:
+            self.warnings.append(
+                f"{self.path}: truncated MCAP (no footer); read {count} complete messages before the cut"
+            )
+        self._scan_connections = connections
+        self.start_ns, self.end_ns = start, end
+
+    def _open_ros1(self, errors: tuple[type[BaseException], ...]) -> None:
+        from rosbags.rosbag1 import Reader
+
+        try:
+            reader = Reader(self.path)
+            reader.open()
+        except errors as err:
+            raise DriveError(f"{self.path}: unreadable ROS 1 bag: {err}") from err
+        self._reader = reader
+        self._ros_version = 1
+        self._store = typestore_for(1)
+        self.start_ns, self.end_ns = reader.start_time, max(reader.end_time - 1, reader.start_time)
+
+    @property
+    def _connections(self) -> list[Any]:
+        if self._scan_connections is not None:
+            return list(self._scan_connections)
+        return list(self._reader.connections)
+
+    def _select_topics(self, overrides: Mapping[str, str]) -> None:
+        by_type = {GPS_TYPE: "gps", CAN_TYPE: "can", COMPRESSED_IMAGE_TYPE: "camera", IMAGE_TYPE: "camera"}
+        topic_types: dict[str, str] = {}
+        for conn in self._connections:
+            topic_types[conn.topic] = conn.msgtype
+        for topic, msgtype in sorted(topic_types.items()):
+            role = by_type.get(msgtype)
+            if role is None and msgtype == STRING_TYPE:
+                name = topic.lower()
+                role = "ecs" if "ecs" in name else "tcs" if "tcs" in name else None
+            if role is not None:
+                self.streams[role].append(topic)
+        for role, topic in overrides.items():
+            if role not in ROLES:
+                raise DriveError(f"{self.path}: unknown topic role {role!r} (roles: {', '.join(ROLES)})")
+            if topic not in topic_types:
+                raise DriveError(f"{self.path}: no topic {topic} for role {role}")
+            self.streams[role] = [topic]
+        for role in ("gps", "can", "ecs", "tcs"):
+            if len(self.streams[role]) > 1:
+                chosen, *ignored = self.streams[role]
+                self.warnings.append(
+                    f"{self.path}: several {role} topics; using {chosen}, ignoring {', '.join(ignored)}"
+                    f" (choose with --topic {role}=/name)"
+                )
+                self.streams[role] = [chosen]
+        self._selected = {topic: role for role, names in self.streams.items() for topic in names}
+        self._types = {topic: topic_types[topic] for topic in self._selected}
+
+    # --- reading ---
+
+    def _raw_messages(self) -> Iterator[tuple[str, int, bytes]]:
+        """(topic, log time, raw bytes) of the selected topics, in log-time order."""
+        if self._scan_connections is not None:
+            wanted = {c.id: c.topic for c in self._scan_connections if c.topic in self._selected}
+            for channel_id, log_time, raw in _scan_truncated_mcap(self.path):
+                topic = wanted.get(channel_id)
+                if topic is not None:
+                    yield topic, log_time, raw
+            return
+        connections = [c for c in self._reader.connections if c.topic in self._selected]
+        if not connections:
+            return
+        try:
+            for conn, log_time, raw in self._reader.messages(connections):
+                yield conn.topic, log_time, raw
+        except _rosbags_errors() as err:
+            self.warnings.append(f"{self.path}: stopped reading at a corrupt part: {err}")
+            logger.warning(self.warnings[-1])
+
+    def records(self) -> Iterator[DriveRecord]:
+        """Every record of the selected topics in time order (header stamp, else log time).
+
+        A bounded reorder buffer (heap keyed ``(t_ns, seq)``) absorbs header stamps that lag their
+        log time by up to ``REORDER_WINDOW_NS``; a record later than that is yielded as soon as it
+        is read and counted in ``late_records``. CAN frames come as :class:`CanBatch` keyed by their
+        first frame's time.
+        """
+        heap: list[tuple[int, int, DriveRecord]] = []
+        seq = itertools.count()
+        can_pending: dict[str, tuple[list[bytes], list[int]]] = {}
+        last_out = -(2**63)
+
+        def push(record: DriveRecord) -> None:
+            key = int(record.t_ns[0]) if isinstance(record, CanBatch) else record.t_ns
+            heapq.heappush(heap, (key, next(seq), record))
+
+        def flush_can(topic: str) -> None:
+            raws, logs = can_pending.pop(topic)
+            push(self._can_batch(topic, raws, logs))
+
+        for topic, log_time, raw in self._raw_messages():
+            role = self._selected[topic]
+            if role == "can":
+                raws, logs = can_pending.setdefault(topic, ([], []))
+                raws.append(raw)
+                logs.append(log_time)
+                if len(raws) >= CAN_BATCH_FRAMES or log_time - logs[0] >= CAN_BATCH_SPAN_NS:
+                    flush_can(topic)
+            else:
+                record = self._decode(topic, role, log_time, raw)
+                if record is not None:
+                    push(record)
+            oldest_pending = min((logs[0] for _, logs in can_pending.values()), default=log_time)
+            watermark = min(log_time - REORDER_WINDOW_NS, oldest_pending - REORDER_WINDOW_NS)
+            while heap and (heap[0][0] < watermark or len(heap) > REORDER_MAX_RECORDS):
+                key, _, record = heapq.heappop(heap)
+                if key < last_out:
+                    self.late_records += 1
+                last_out = max(last_out, key)
+                yield record
+        for topic in list(can_pending):
+            flush_can(topic)
+        while heap:
+            key, _, record = heapq.heappop(heap)
+            if key < last_out:
+                self.late_records += 1
+            last_out = max(last_out, key)
+            yield record
+        if self.late_records:
+            self.warnings.append(
+                f"{self.path}: {self.late_records} records came more than "
+                f"{REORDER_WINDOW_NS / 1e9:g} s out of time order"
+            )
+
+    def _can_batch(self, topic: str, raws: list[bytes], log_times: list[int]) -> CanBatch:
+        frames = parse_can_frames(raws, log_times, self._ros_version)
+        bad = np.flatnonzero(~frames["ok"])
+        for i in bad.tolist():  # unusual layouts (big-endian CDR, ...): the generic deserializer
+            msg = self._deserialize(raws[i], CAN_TYPE)
+            stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+            frames["t_ns"][i] = stamp or log_times[i]
+            frames["can_id"][i] = msg.id
+            frames["is_extended"][i] = msg.is_extended
+            frames["dlc"][i] = msg.dlc
+            frames["data"][i] = np.asarray(msg.data, np.uint8)[:8]
+        order = np.argsort(frames["t_ns"], kind="stable")
+        if (order[1:] < order[:-1]).any():
+            frames = {k: v[order] for k, v in frames.items()}
+        return CanBatch(topic, frames["t_ns"], frames["can_id"], frames["is_extended"], frames["dlc"],
+                        frames["data"])
+
+    def _deserialize(self, raw: bytes, msgtype: str) -> Any:
+        if self._ros_version == 1:
+            return self._store.deserialize_ros1(raw, msgtype)
+        return self._store.deserialize_cdr(raw, msgtype)
+
+    def _decode(self, topic: str, role: str, log_time: int, raw: bytes) -> DriveRecord | None:
+        msgtype = self._types[topic]
+        try:
+            msg = self._deserialize(raw, msgtype)
+        except _READ_ERRORS as err:
+            self.warnings.append(f"{self.path}: skipped an undecodable {msgtype} on {topic}: {err}")
+            return None
+        if role == "ecs" or role == "tcs":
+            return TextMessage(log_time, topic, role, msg.data)
+        stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        t_ns = stamp or log_time
+        if role == "gps":
+            cov = None
+            if msg.position_covariance_type != 0:
+                cov = tuple(float(v) for v in msg.position_covariance)
+            return GpsFix(t_ns, topic, float(msg.latitude), float(msg.longitude), float(msg.altitude),
+                          int(msg.status.status), cov)
+        name = camera_name(topic)
+        data = bytes(msg.data)
+        if msgtype == COMPRESSED_IMAGE_TYPE:
+            return CameraImage(t_ns, topic, name, data, msg.format)
+        return CameraImage(t_ns, topic, name, data, msg.encoding, int(msg.width), int(msg.height),
+                           int(msg.step))
+
+    # --- lifecycle ---
+
+    def close(self) -> None:
+        reader, self._reader = self._reader, None
+        if reader is not None:
+            reader.close()
+
+    def __enter__(self) -> Drive:
+        return self
+
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        self.close()
+
+
+# --- truncated MCAP ------------------------------------------------------------------------------
+
+_OP_SCHEMA, _OP_CHANNEL, _OP_MESSAGE, _OP_CHUNK, _OP_FOOTER, _OP_DATA_END = 0x03, 0x04, 0x05, 0x06, 0x02, 0x0F
+
+
+def _iter_mcap_records(path: Path) -> Iterator[tuple[int, memoryview]]:
+    """(opcode, body) of every complete top-level record, and inside chunks, until the file ends.
+
+    Stops silently at a record cut short; the caller knows from the footer's absence that the file
+    was truncated.
+    """
+    with path.open("rb") as f:  # mapped, not read: a truncated drive may still be hours long
+        data = memoryview(mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ))
+    pos = len(_MCAP_MAGIC)
+    end = len(data)
+    while pos + 9 <= end:
+        op = data[pos]
+        (length,) = struct.unpack_from("<Q", data, pos + 1)
+        body_start = pos + 9
+        if body_start + length > end:
+            return
+        body = data[body_start : body_start + length]
+        pos = body_start + length
+        if op == _OP_CHUNK:
+            chunk = _chunk_records(body)
+            if chunk is None:
+                return
+            yield from chunk
+        else:
+            yield op, body
+        if op in (_OP_FOOTER, _OP_DATA_END):
+            return
+
+
+def _chunk_records(body: memoryview) -> list[tuple[int, memoryview]] | None:
+    uncompressed_size = struct.unpack_from("<Q", body, 16)[0]
+    (name_len,) = struct.unpack_from("<I", body, 28)
+    compression = bytes(body[32 : 32 + name_len]).decode()
+    (size,) = struct.unpack_from("<Q", body, 32 + name_len)
+    payload = body[40 + name_len : 40 + name_len + size]
+    if compression == "lz4":
+        from lz4.frame import decompress as lz4_decompress
+
+        raw = memoryview(lz4_decompress(bytes(payload)))
+    elif compression == "zstd":
+        from backports import zstd
+
+        raw = memoryview(zstd.decompress(bytes(payload)))
+    elif compression == "":
+        raw = payload
+    else:
+        return None
+    if len(raw) != uncompressed_size:
+        return None
+    records: list[tuple[int, memoryview]] = []
+    pos = 0
+    while pos + 9 <= len(raw):
+        op = raw[pos]
+        (length,) = struct.unpack_from("<Q", raw, pos + 1)
+        records.append((op, raw[pos + 9 : pos + 9 + length]))
+        pos += 9 + length
+    return records
+
+
+def _read_str(body: memoryview, pos: int) -> tuple[str, int]:
+    (n,) = struct.unpack_from("<I", body, pos)
+    return bytes(body[pos + 4 : pos + 4 + n]).decode(), pos + 4 + n
+
+
+def _scan_truncated_mcap_summary(path: Path) -> tuple[list[_ScanConnection], int, int, int, bool]:
+    """Channels, first/last log time, message count and whether a footer was found."""
+    schemas: dict[int, str] = {}
+    connections: list[_ScanConnection] = []
+    start, end, count, complete = 2**63 - 1, 0, 0, False
+    for op, body in _iter_mcap_records(path):
+        if op == _OP_SCHEMA:
+            (schema_id,) = struct.unpack_from("<H", body, 0)
+            schemas[schema_id] = _read_str(body, 2)[0]
+        elif op == _OP_CHANNEL:
+            channel_id, schema_id = struct.unpack_from("<HH", body, 0)
+            topic, _ = _read_str(body, 4)
+            connections.append(_ScanConnection(channel_id, topic, schemas.get(schema_id, "")))
+        elif op == _OP_MESSAGE:
+            (log_time,) = struct.unpack_from("<Q", body, 6)
+            start, end, count = min(start, log_time), max(end, log_time), count + 1
+        elif op in (_OP_FOOTER, _OP_DATA_END):
+            complete = True
+    if not count:
+        start = 0
+    return connections, start, end, count, complete
+
+
+def _scan_truncated_mcap(path: Path) -> Iterator[tuple[int, int, bytes]]:
+    """(channel id, log time, raw bytes) of every complete message, in file order."""
+    for op, body in _iter_mcap_records(path):
+        if op == _OP_MESSAGE:
+            channel_id, _, log_time = struct.unpack_from("<HIQ", body, 0)
+            yield channel_id, log_time, bytes(body[22:])
