@@ -34,6 +34,11 @@ Initialisation (``CssState.initialised`` is False until then; unknown fields are
   re-acquired from GPS as above (speed, accel and yaw rate carry over) and x/y jump into the drive's
   frame; ``stats.resets`` counts such re-acquisitions.
 
+Heading wrap-around: the state's heading is wrapped to (-pi, pi] after every prediction and update,
+and every use of it goes through sin/cos, which are continuous across +-pi. No fused measurement is
+an angle (GPS gives position, CAN gives rates), so no residual needs wrapping; the one angular
+difference the filter forms, the chord heading at initialisation, is wrapped too.
+
 After ``max_consecutive_rejections`` gated fixes in a row the filter concludes that it, not GPS, has
 diverged and re-acquires the pose from the fixes (also counted in ``stats.resets``).
 """
@@ -58,6 +63,8 @@ IX, IY, IHEAD, ISPEED, IACCEL, IYAW = range(6)
 STATE_NAMES: tuple[str, ...] = ("x", "y", "heading", "speed", "accel", "yaw_rate")
 _DIM_X = 6
 _TWO_PI = 2.0 * math.pi
+_ROW_SPEED = np.eye(_DIM_X)[ISPEED]  # H row of a CAN speed measurement
+_ROW_YAW = np.eye(_DIM_X)[IYAW]  # H row of a CAN yaw-rate measurement
 
 
 def wrap_angle(angle: float) -> float:
@@ -123,13 +130,15 @@ class _Acquisition:
     yaw_since_anchor: float = 0.0  # CAN yaw rate integrated since the anchor (rad)
 
 
-class _CtraEkf(ExtendedKalmanFilter):  # type: ignore[misc]
+class _CtraEkf(ExtendedKalmanFilter):
     """filterpy's EKF with the nonlinear CTRA transition as its state prediction."""
 
+    x: np.ndarray
+    P: np.ndarray
     dt: float = 0.1
 
     def predict_x(self, u: object = 0) -> None:
-        self.x = ctra_transition(self.x, self.dt)
+        self.x = ctra_transition(self.x, self.dt)  # x = f(x, dt)
 
 
 def ctra_transition(state: np.ndarray, dt: float) -> np.ndarray:
@@ -241,6 +250,11 @@ class CssFilter:
         self._count_gap(obs)
         if not self._initialised:
             return self._acquire(obs, dt, speed, yaw_rate)
+        if dt < 0.0:  # a frame older than the last one: its measurements would be fused out of order
+            logger.warning(
+                "CSS frame %d at t=%d ns is older than the previous one; not fused", obs.index, obs.t_ns
+            )
+            return self._state(obs.t_ns, False, False)
         if dt > 0.0:
             self._predict(dt)
             if self._acquisition is not None:  # re-acquiring: the filter's own yaw rate gives the turn
@@ -328,28 +342,34 @@ class CssFilter:
             ekf.F = ctra_jacobian(ekf.x, h)  # F = df/dx at x
             ekf.Q = ctra_process_noise(float(ekf.x[IHEAD, 0]), h, self.config)
             ekf.predict()  # x = f(x); P = F P F' + Q
+            if ekf.x[ISPEED, 0] < 0.0:  # the contract's speed is >= 0: a car braking to rest stops there
+                ekf.x[ISPEED, 0] = 0.0
+                ekf.x[IACCEL, 0] = max(float(ekf.x[IACCEL, 0]), 0.0)
 
     def _update(self, obs: Observation, speed: float, yaw_rate: float) -> tuple[bool, bool]:
         """Gate the fix, then fuse the accepted measurements in one stacked EKF update."""
         ekf = self._ekf
-        rows: list[np.ndarray] = []  # rows of H
+        rows: list[np.ndarray] = []  # rows of H; GPS first (its 2x2 R block), then CAN (diagonal R)
         z: list[float] = []
         hx: list[float] = []
-        r_blocks: list[np.ndarray] = []
+        r_gps: np.ndarray | None = None
+        r_can: list[float] = []
         gps_used = gps_rejected = False
         fix = obs.gps
         if fix is not None and not self._relative:
             H_g, hx_g, R_g = self._gps_model(fix, obs.t_ns)
-            y_g = np.array([fix.x, fix.y]) - hx_g  # y = z - h(x)
+            y0, y1 = fix.x - hx_g[0], fix.y - hx_g[1]  # y = z - h(x)
             S_g = H_g @ ekf.P @ H_g.T + R_g  # S = H P H' + R
-            d2 = float(y_g @ np.linalg.solve(S_g, y_g))  # d^2 = y' S^-1 y
+            a, b, d = float(S_g[0, 0]), float(S_g[0, 1]), float(S_g[1, 1])
+            d2 = (d * y0 * y0 - 2.0 * b * y0 * y1 + a * y1 * y1) / (a * d - b * b)  # d^2 = y' S^-1 y
             if d2 <= self.config.gps_gate:
                 rows.extend(H_g)
                 z.extend((fix.x, fix.y))
                 hx.extend(hx_g)
-                r_blocks.append(R_g)
+                r_gps = R_g
                 gps_used = True
                 self._rejections_in_row = 0
+                self._acquisition = None  # a fix agrees with the filter again: no re-acquisition
                 self._stats.fixes_used += 1
             else:
                 gps_rejected = True
@@ -358,21 +378,23 @@ class CssFilter:
                 logger.debug("GPS fix at t=%d ns gated: d^2=%.1f", fix.t_ns, d2)
         elif fix is not None and self._acquisition is None:  # first fix after dead reckoning: anchor
             self._acquisition = _Acquisition(fix.x, fix.y, fix.t_ns)
-        for value, index, sigma, counter in (
-            (speed, ISPEED, self.config.can_speed_sigma, "can_speed_used"),
-            (yaw_rate, IYAW, math.radians(self.config.can_yaw_rate_sigma_deg), "can_yaw_rate_used"),
-        ):
-            if math.isfinite(value):
-                row = np.zeros(_DIM_X)
-                row[index] = 1.0  # h(x) = x[index]
-                rows.append(row)
-                z.append(value)
-                hx.append(float(ekf.x[index, 0]))
-                r_blocks.append(np.array([[sigma * sigma]]))
-                setattr(self._stats, counter, getattr(self._stats, counter) + 1)
+        if math.isfinite(speed):
+            rows.append(_ROW_SPEED)  # h(x) = speed
+            z.append(speed)
+            hx.append(float(ekf.x[ISPEED, 0]))
+            r_can.append(self.config.can_speed_sigma**2)
+            self._stats.can_speed_used += 1
+        if math.isfinite(yaw_rate):
+            rows.append(_ROW_YAW)  # h(x) = yaw_rate
+            z.append(yaw_rate)
+            hx.append(float(ekf.x[IYAW, 0]))
+            r_can.append(math.radians(self.config.can_yaw_rate_sigma_deg) ** 2)
+            self._stats.can_yaw_rate_used += 1
         if rows:
             H = np.vstack(rows)
-            R = _block_diag(r_blocks)
+            R = np.diag([0.0, 0.0, *r_can] if r_gps is not None else r_can)
+            if r_gps is not None:
+                R[:2, :2] = r_gps  # R = diag(R_gps, r_speed, r_yaw)
             hx_arr = np.array(hx).reshape(-1, 1)
             # K = P H' S^-1; x = x + K (z - h(x)); P = (I - K H) P (I - K H)' + K R K'
             ekf.update(np.array(z).reshape(-1, 1), lambda _x: H, lambda _x: hx_arr, R=R)
@@ -483,18 +505,6 @@ class CssFilter:
             gps_used=True,
             initialised=False,
         )
-
-
-def _block_diag(blocks: list[np.ndarray]) -> np.ndarray:
-    """R = diag(R_1, ..., R_k) of the stacked measurements."""
-    n = sum(b.shape[0] for b in blocks)
-    out = np.zeros((n, n))
-    i = 0
-    for b in blocks:
-        k = b.shape[0]
-        out[i : i + k, i : i + k] = b
-        i += k
-    return out
 
 
 __all__ = ["STATE_NAMES", "CssConfig", "CssFilter", "CssStats", "ctra_transition", "wrap_angle"]

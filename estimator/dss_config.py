@@ -75,7 +75,9 @@ class Override:
     source: str
 
     def matches(self, rc: str, ecs: str, tcs: str) -> bool:
-        return all(want is None or want == got for want, got in ((self.rc, rc), (self.ecs, ecs), (self.tcs, tcs)))
+        return all(
+            want is None or want == got for want, got in ((self.rc, rc), (self.ecs, ecs), (self.tcs, tcs))
+        )
 
     @property
     def specificity(self) -> int:
@@ -117,7 +119,9 @@ class DssConfiguration:
             return self.rc[rc]
         except KeyError:
             files = ", ".join(str(p) for p in self.paths)
-            raise ConfigError(f"{files}: no configuration for RC state {rc!r} (known: {', '.join(self.rc)})") from None
+            raise ConfigError(
+                f"{files}: no configuration for RC state {rc!r} (known: {', '.join(self.rc)})"
+            ) from None
 
     def _override(self, rc: str, ecs: str, tcs: str) -> Override | None:
         matching = [o for o in self.overrides if o.matches(rc, ecs, tcs)]
@@ -213,22 +217,37 @@ class _Locator:
         self.path = path
         self.lines = text.splitlines()
 
-    def line(self, table: str | None, needle: str | None = None, occurrence: int = 0) -> int:
-        start = 0
-        if table is not None:
-            header = re.compile(r"^\s*\[\[?\s*" + re.escape(table).replace(r"\.", r"\s*\.\s*") + r"\s*\]\]?")
-            hits = [i for i, text in enumerate(self.lines) if header.match(text)]
-            if hits:
-                start = hits[min(occurrence, len(hits) - 1)]
+    def table_line(self, table: str, occurrence: int = 0) -> int | None:
+        """0-based index of the *occurrence*-th ``[table]`` / ``[[table]]`` header, or None."""
+        header = re.compile(r"^\s*\[\[?\s*" + re.escape(table).replace(r"\.", r"\s*\.\s*") + r"\s*\]\]?")
+        hits = [i for i, text in enumerate(self.lines) if header.match(text)]
+        return hits[min(occurrence, len(hits) - 1)] if hits else None
+
+    def line(
+        self, table: str | None, needle: str | None = None, occurrence: int = 0, as_key: bool = False
+    ) -> int:
+        """1-based line of *needle* (a word, or a ``key =`` when *as_key*) at or after *table*'s header."""
+        start = (self.table_line(table, occurrence) if table is not None else None) or 0
         if needle is not None:
-            word = re.compile(r"(?<![\w\"])" + re.escape(needle) + r"(?![\w\"])|\"" + re.escape(needle) + "\"")
+            quoted = re.escape(needle)
+            if as_key:
+                word = re.compile(r"^\s*\"?" + quoted + r"\"?\s*=")
+            else:
+                word = re.compile(r"(?<![\w\"])" + quoted + r"(?![\w\"])|\"" + quoted + '"')
             for i in range(start, len(self.lines)):
                 if word.search(self.lines[i].split("#", 1)[0]):
                     return i + 1
         return start + 1
 
-    def error(self, message: str, table: str | None, needle: str | None = None, occurrence: int = 0) -> ConfigError:
-        return ConfigError(f"{self.path}:{self.line(table, needle, occurrence)}: {message}")
+    def error(
+        self,
+        message: str,
+        table: str | None,
+        needle: str | None = None,
+        occurrence: int = 0,
+        as_key: bool = False,
+    ) -> ConfigError:
+        return ConfigError(f"{self.path}:{self.line(table, needle, occurrence, as_key)}: {message}")
 
 
 def _parse_file(path: Path) -> _ParsedFile:
@@ -245,11 +264,15 @@ def _parse_file(path: Path) -> _ParsedFile:
     loc = _Locator(path, text)
     version = data.get("version", FORMAT_VERSION)
     if version != FORMAT_VERSION:
-        raise loc.error(f"unsupported version {version!r} (this tool reads {FORMAT_VERSION})", None, "version")
+        raise loc.error(
+            f"unsupported version {version!r} (this tool reads {FORMAT_VERSION})", None, "version"
+        )
     unknown = set(data) - {"version", "ecs_states", "tcs_states", "rc", "override"}
     if unknown:
         key = sorted(unknown)[0]
-        raise loc.error(f"unknown key {key!r} (expected version, ecs_states, tcs_states, rc, override)", None, key)
+        raise loc.error(
+            f"unknown key {key!r} (expected version, ecs_states, tcs_states, rc, override)", None, key
+        )
     ecs_states = _union((DEFAULT_ECS,), _string_list(data.get("ecs_states", []), loc, None, "ecs_states"))
     tcs_states = _union((DEFAULT_TCS,), _string_list(data.get("tcs_states", []), loc, None, "tcs_states"))
     rc_tables = data.get("rc", {})
@@ -269,12 +292,18 @@ def _parse_rc(name: str, table: Any, loc: _Locator) -> RcConfiguration:
         raise loc.error(f"[{where}] must be a table", None, name)
     unknown = set(table) - {"members", "fsm"}
     if unknown:
-        raise loc.error(f"[{where}]: unknown key {sorted(unknown)[0]!r} (expected members, fsm)", where, sorted(unknown)[0])
+        raise loc.error(
+            f"[{where}]: unknown key {sorted(unknown)[0]!r} (expected members, fsm)",
+            where,
+            sorted(unknown)[0],
+        )
     if "members" not in table:
         raise loc.error(f"[{where}] has no 'members' list", where)
     members = _members(table["members"], loc, where, "members")
     if STRAIGHT not in members:
-        raise loc.error(f"[{where}] members lack {STRAIGHT!r}, which every configuration must hold", where, "members")
+        raise loc.error(
+            f"[{where}] members lack {STRAIGHT!r}, which every configuration must hold", where, "members"
+        )
     fsm = _parse_fsm(table.get("fsm", "learned"), members, loc, where)
     return RcConfiguration(members, fsm, f"{loc.path}:{loc.line(where)}")
 
@@ -301,37 +330,59 @@ def _parse_override(index: int, table: Any, loc: _Locator) -> Override:
     if members is not None and STRAIGHT not in members:
         raise loc.error(f"[[override]] members lack {STRAIGHT!r}", "override", "members", index)
     fsm = _parse_fsm(table["fsm"], None, loc, "override", index) if "fsm" in table else None
-    return Override(selectors["rc"], selectors["ecs"], selectors["tcs"], members, add, remove, fsm,
-                    f"{loc.path}:{loc.line('override', occurrence=index)}")
+    return Override(
+        selectors["rc"],
+        selectors["ecs"],
+        selectors["tcs"],
+        members,
+        add,
+        remove,
+        fsm,
+        f"{loc.path}:{loc.line('override', occurrence=index)}",
+    )
 
 
-def _parse_fsm(value: Any, members: tuple[str, ...] | None, loc: _Locator, where: str, occurrence: int = 0) -> Fsm:
+def _parse_fsm(
+    value: Any, members: tuple[str, ...] | None, loc: _Locator, where: str, occurrence: int = 0
+) -> Fsm:
     if value == "learned":
         return "learned"
     if not isinstance(value, dict):
-        raise loc.error(f"[{where}] fsm must be \"learned\" or a table of rows", where, "fsm", occurrence)
+        raise loc.error(f'[{where}] fsm must be "learned" or a table of rows', where, "fsm", occurrence)
+    # Rows live in a [<where>.fsm] sub-table when there is one, else inline after "fsm =".
+    sub = f"{where}.fsm"
+    in_sub = where != "override" and loc.table_line(sub) is not None
+    row_table = sub if in_sub else where
+
+    def row_error(message: str, origin: str | None) -> ConfigError:
+        if origin is None or not in_sub:
+            return loc.error(f"[{where}] {message}", where, "fsm", occurrence)
+        return loc.error(f"[{where}] {message}", row_table, origin, as_key=True)
+
     table: dict[str, dict[str, float]] = {}
     for origin, row in value.items():
-        _check_maneuver(origin, loc, where, occurrence)
+        if origin not in MANEUVERS:
+            raise row_error(f"fsm: unknown maneuver {origin!r}", origin)
         if not isinstance(row, dict):
-            raise loc.error(f"[{where}] fsm row {origin!r} must be an inline table {{ To = p }}", where, origin, occurrence)
+            raise row_error(f"fsm row {origin!r} must be an inline table {{ To = p }}", origin)
         for to, p in row.items():
-            _check_maneuver(to, loc, where, occurrence)
+            if to not in MANEUVERS:
+                raise row_error(f"fsm {origin} -> {to}: unknown maneuver {to!r}", origin)
             if isinstance(p, bool) or not isinstance(p, int | float) or not 0.0 <= p <= 1.0:
-                raise loc.error(f"[{where}] fsm {origin} -> {to}: probability {p!r} not in [0, 1]", where, origin, occurrence)
+                raise row_error(f"fsm {origin} -> {to}: probability {p!r} not in [0, 1]", origin)
             if members is not None and to not in members:
-                raise loc.error(f"[{where}] fsm {origin} -> {to}: {to!r} is not a member", where, origin, occurrence)
+                raise row_error(f"fsm {origin} -> {to}: {to!r} is not a member", origin)
         total = sum(row.values())
         if abs(total - 1.0) > _PROBABILITY_TOLERANCE:
-            raise loc.error(f"[{where}] fsm row {origin!r} sums to {total:.6g}, not 1", where, origin, occurrence)
+            raise row_error(f"fsm row {origin!r} sums to {total:.6g}, not 1", origin)
         table[origin] = {to: float(p) for to, p in row.items()}
     if members is not None:
         missing = [m for m in members if m not in table]
         if missing:
-            raise loc.error(f"[{where}] fsm has no row for member {missing[0]!r}", where, "fsm", occurrence)
+            raise row_error(f"fsm has no row for member {missing[0]!r}", None)
         stray = [m for m in table if m not in members]
         if stray:
-            raise loc.error(f"[{where}] fsm row {stray[0]!r} is not a member", where, stray[0], occurrence)
+            raise row_error(f"fsm row {stray[0]!r} is not a member", stray[0])
     return table
 
 
@@ -344,7 +395,9 @@ def _members(value: Any, loc: _Locator, where: str, key: str, occurrence: int = 
     return _ordered(names)
 
 
-def _string_list(value: Any, loc: _Locator, where: str | None, key: str, occurrence: int = 0) -> tuple[str, ...]:
+def _string_list(
+    value: Any, loc: _Locator, where: str | None, key: str, occurrence: int = 0
+) -> tuple[str, ...]:
     if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
         raise loc.error(f"{key} must be a list of strings", where, key, occurrence)
     return tuple(value)
@@ -352,8 +405,12 @@ def _string_list(value: Any, loc: _Locator, where: str | None, key: str, occurre
 
 def _check_maneuver(name: str, loc: _Locator, where: str, occurrence: int) -> None:
     if name not in MANEUVERS:
-        raise loc.error(f"[{where}] unknown maneuver {name!r} (expected one of {', '.join(MANEUVERS)})",
-                        where, name, occurrence)
+        raise loc.error(
+            f"[{where}] unknown maneuver {name!r} (expected one of {', '.join(MANEUVERS)})",
+            where,
+            name,
+            occurrence,
+        )
 
 
 def _ordered(names: set[str] | Sequence[str]) -> tuple[str, ...]:
@@ -372,7 +429,9 @@ def _build(parsed: _ParsedFile, paths: list[Path]) -> DssConfiguration:
         raise ConfigError(f"{files}: no configuration for RC state {missing[0]!r} ([rc.{missing[0]}] table)")
     for o in parsed.overrides:
         if o.rc is not None and o.rc not in parsed.rc:
-            raise ConfigError(f"{o.source}: [[override]] names RC state {o.rc!r}, which has no [rc.{o.rc}] table")
+            raise ConfigError(
+                f"{o.source}: [[override]] names RC state {o.rc!r}, which has no [rc.{o.rc}] table"
+            )
         if o.ecs is not None and o.ecs not in parsed.ecs_states:
             raise ConfigError(f"{o.source}: [[override]] names ECS state {o.ecs!r}, not in ecs_states")
         if o.tcs is not None and o.tcs not in parsed.tcs_states:

@@ -34,7 +34,8 @@ Missing values (a signal never received, the CSS not yet initialised): the fill 
 value of the component, 0 for everything (no acceleration, straight, pedal and lamps off, no
 heading change); speed falls back to CAN speed, then 0. The vector is always finite.
 
-Context features use ring buffers indexed by frame: ``step`` is meant to be called once per frame
+Context features use ring buffers indexed by frame (cleared when the CSS position jumps by more
+than 10 m in one frame, i.e. the filter re-acquired its pose): ``step`` is meant to be called once per frame
 at ``rate_hz`` (the aligner's fixed rate); the look-back is ``round(window_s * rate_hz)`` frames, and
 at the start of a drive the oldest frame available is used.
 """
@@ -67,6 +68,9 @@ _COMPONENTS: tuple[tuple[str, str], ...] = (
     ("yaw_rate_log", "1"),
     ("steering_log", "1"),
 )
+
+#: A frame-to-frame jump of the CSS position larger than this (m) is a re-acquisition, not motion.
+_POSE_JUMP_M = 10.0
 
 #: Scales of the signed log compression (the value at which it starts to bend).
 YAW_RATE_LOG_SCALE_DEG_S = 2.0
@@ -200,6 +204,11 @@ class FeatureExtractor:
         """Heading change (deg) and lateral offset (m) over their windows, 0 while unknown."""
         known = css.initialised and math.isfinite(css.heading)
         nan = math.nan
+        if known and self._history.count:
+            _, x_prev, y_prev = self._history.back(0)
+            # the CSS re-acquired its pose (dead reckoning -> GPS): the old frame no longer applies
+            if math.hypot(css.x - x_prev, css.y - y_prev) > _POSE_JUMP_M:
+                self._history = _History(len(self._history.data))
         self._history.push(css.heading if known else nan, css.x if known else nan, css.y if known else nan)
         if not known:
             return 0.0, 0.0

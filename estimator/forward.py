@@ -82,6 +82,7 @@ class ForwardBank:
         self._p = np.empty((n_slots, kn))  # normalised forward variable per slot and metastate
         self._cum = np.zeros((n_slots, self._k))  # log-likelihood accumulated since each slot's start
         self._fresh = np.ones(self._k, dtype=bool)  # metastates whose next frame is a first frame
+        self._any_fresh = True
         self._t = 0
         # Work buffers reused every step (the step allocates almost nothing).
         self._u = np.empty(2 * self._f)
@@ -149,6 +150,7 @@ class ForwardBank:
         """Throw away the history of *maneuvers* (default all): their next frame is a first frame."""
         ks = list(range(self._k)) if maneuvers is None else [self._position[m] for m in maneuvers]
         self._fresh[ks] = True
+        self._any_fresh = True
         self._loglik[ks] = 0.0
         self._increment[ks] = 0.0
         self._frames[ks] = 0
@@ -164,13 +166,8 @@ class ForwardBank:
         comp = self._comp
         np.matmul(u, self._w, out=comp)
         comp += self._const  # log w_m N(z; mu_m, v_m) for every component, (K*N*M,)
-        comp3 = comp.reshape(k * n, m)
-        cmax = comp3.max(axis=1)
-        comp3 -= cmax[:, None]
-        np.exp(comp3, out=comp3)
         logb = self._logb
-        np.log(comp3.sum(axis=1), out=logb)
-        logb += cmax  # log b_j(o_t) = logsumexp_m(...), (K*N,)
+        np.logaddexp.reduce(comp.reshape(k * n, m), axis=1, out=logb)  # log b_j(o_t), (K*N,)
 
         pred = self._pred
         np.matmul(self._p, self._trans, out=pred)  # sum_i p(i) A_ij per slot, = exp(logsumexp)
@@ -179,11 +176,12 @@ class ForwardBank:
         if restart_slot >= 0:
             pred[restart_slot] = self._startprob
             self._cum[restart_slot] = 0.0
-        if self._fresh.any():
+        if self._any_fresh:
             cols = np.repeat(self._fresh, n)
             pred[:, cols] = self._startprob[cols]
             self._cum[:, self._fresh] = 0.0
             self._fresh[:] = False
+            self._any_fresh = False
         alpha = self._alpha
         alpha.fill(-np.inf)
         np.log(pred, out=alpha, where=pred > 0)  # never-entered states stay -inf without a warning
@@ -194,7 +192,7 @@ class ForwardBank:
         p3 = self._p.reshape(n_slots, k, n)
         np.exp(alpha3, out=p3)
         total = p3.sum(axis=2)
-        p3 /= total[:, :, None]  # p_t = exp(alpha_t - log c_t)
+        p3 /= total[:, :, None]  # p_t = exp(alpha_t - log c_t), normalised per metastate
         step_log_norm = np.log(total)
         step_log_norm += amax  # log c_t = log P(o_t | slot's past)
         self._cum += step_log_norm

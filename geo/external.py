@@ -62,7 +62,9 @@ class ExternalState:
         """Record a timed value (from a topic); out-of-order times are placed where they belong."""
         value = text.strip()
         if self.fixed is not None:
-            self._warn(f"{self.name}: {value!r} at t={t_ns} ignored, state fixed to {self.fixed!r} for the drive")
+            self._warn(
+                f"{self.name}: {value!r} at t={t_ns} ignored, state fixed to {self.fixed!r} for the drive"
+            )
             return
         if not self._acceptable(value):
             self._warn(f"{self.name}: unknown state {value!r} at t={t_ns} ignored")
@@ -97,12 +99,21 @@ class ExternalStates:
     tcs: ExternalState = field(default_factory=lambda: ExternalState("tcs", DEFAULT_TCS))
 
     @classmethod
-    def create(cls, ecs: str | None = None, tcs: str | None = None,
-               ecs_allowed: Iterable[str] | None = None, tcs_allowed: Iterable[str] | None = None) -> ExternalStates:
+    def create(
+        cls,
+        ecs: str | None = None,
+        tcs: str | None = None,
+        ecs_allowed: Iterable[str] | None = None,
+        tcs_allowed: Iterable[str] | None = None,
+    ) -> ExternalStates:
         """Defaults Dry / FreeFlow, optionally fixed for the drive (*ecs*, *tcs*) and restricted."""
         return cls(
-            ExternalState("ecs", DEFAULT_ECS, ecs, frozenset(ecs_allowed) if ecs_allowed is not None else None),
-            ExternalState("tcs", DEFAULT_TCS, tcs, frozenset(tcs_allowed) if tcs_allowed is not None else None),
+            ExternalState(
+                "ecs", DEFAULT_ECS, ecs, frozenset(ecs_allowed) if ecs_allowed is not None else None
+            ),
+            ExternalState(
+                "tcs", DEFAULT_TCS, tcs, frozenset(tcs_allowed) if tcs_allowed is not None else None
+            ),
         )
 
     def observe(self, record: TimedText) -> None:

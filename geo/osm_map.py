@@ -45,9 +45,21 @@ logger = logging.getLogger(__name__)
 
 DRIVABLE_HIGHWAYS: frozenset[str] = frozenset(
     {
-        "motorway", "motorway_link", "trunk", "trunk_link", "primary", "primary_link",
-        "secondary", "secondary_link", "tertiary", "tertiary_link", "unclassified",
-        "residential", "living_street", "service", "road",
+        "motorway",
+        "motorway_link",
+        "trunk",
+        "trunk_link",
+        "primary",
+        "primary_link",
+        "secondary",
+        "secondary_link",
+        "tertiary",
+        "tertiary_link",
+        "unclassified",
+        "residential",
+        "living_street",
+        "service",
+        "road",
     }
 )
 #: Controlled-access types used to tell interchanges and ramp merges from urban intersections.
@@ -60,7 +72,7 @@ JUNCTION_CLUSTER_M = 20.0
 _EARTH_RADIUS_M = 6_371_008.8
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # eq=False: arrays have no single truth value; identity is enough
 class Way:
     """One drivable way (or one contiguous part of a way cut by the extract's edge)."""
 
@@ -113,7 +125,7 @@ class Bounds:
         )
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class RoadMap:
     """Drivable ways and intersections of one OSM file."""
 
@@ -135,7 +147,9 @@ class RoadMap:
         intersections = _find_intersections(ways)
         all_lat = np.concatenate([w.lat for w in ways])
         all_lon = np.concatenate([w.lon for w in ways])
-        bounds = Bounds(float(all_lat.min()), float(all_lon.min()), float(all_lat.max()), float(all_lon.max()))
+        bounds = Bounds(
+            float(all_lat.min()), float(all_lon.min()), float(all_lat.max()), float(all_lon.max())
+        )
         logger.info("%s: %d ways, %d intersections", path, len(ways), len(intersections))
         return cls(path=path, ways=ways, intersections=intersections, bounds=bounds)
 
@@ -158,10 +172,10 @@ def _read_osm(path: Path) -> tuple[dict[int, tuple[float, float]], list[_RawWay]
     ways: list[_RawWay] = []
     try:
         for obj in osmium.FileProcessor(str(path), osmium.osm.NODE | osmium.osm.WAY):
-            if obj.is_node():
+            if isinstance(obj, osmium.osm.Node):
                 if obj.location.valid():
                     nodes[obj.id] = (obj.location.lat, obj.location.lon)
-            elif obj.tags.get("highway") in DRIVABLE_HIGHWAYS:
+            elif isinstance(obj, osmium.osm.Way) and obj.tags.get("highway") in DRIVABLE_HIGHWAYS:
                 ways.append(_RawWay(obj.id, dict(obj.tags), [n.ref for n in obj.nodes]))
     except (RuntimeError, OSError, ValueError) as err:
         raise MapError(f"{path}: cannot read OpenStreetMap data: {err}") from err
@@ -195,7 +209,7 @@ def _build_ways(raw: _RawWay, nodes: dict[int, tuple[float, float]]) -> list[Way
             runs[-1].append(ref)
         elif runs[-1]:
             runs.append([])
-    parts = []
+    parts: list[Way] = []
     for run in (r for r in runs if len(r) >= 2):
         coords = np.array([nodes[r] for r in run], dtype=float)
         parts.append(
@@ -236,10 +250,9 @@ def _find_intersections(ways: tuple[Way, ...]) -> tuple[Intersection, ...]:
         if types == {"service"}:
             continue  # parking aisles and driveways meeting each other
         public = {(w.name or w.ref or str(w.id)) for w in node_ways if w.highway != "service"}
+        kind = "urban"
         if types <= MOTORWAY_TYPES:
             kind = "merge" if types == MOTORWAY_TYPES else "interchange"
-        else:
-            kind = "urban"
         lat, lon = location[node]
         found.append(
             Intersection(

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from geo.osm_map import RoadMap
+from geo.osm_map import Intersection, RoadMap
 from geo.projection import LocalProjection
 
 logger = logging.getLogger(__name__)
@@ -42,6 +42,7 @@ HIGHWAY = "Highway"
 UNKNOWN = "Unknown"
 
 _NO_INDEX = -1
+_FAR_AWAY_M = 1e9
 _CHUNK = 65_536  # positions per vectorised block: bounds memory at ~ chunk * candidates * 8 B
 
 
@@ -148,7 +149,11 @@ class RoadwayClassifier:
         self._seg_b = np.concatenate(ends)
         self._seg_way = np.concatenate(owner)
         d = self._seg_b - self._seg_a
-        self._seg_heading = np.arctan2(d[:, 1], d[:, 0])
+        length = np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)
+        # Flat per-segment columns: gathering 1-D arrays is what makes classify_many fast.
+        self._seg_ax, self._seg_ay = self._seg_a[:, 0].copy(), self._seg_a[:, 1].copy()
+        self._seg_ux, self._seg_uy = d[:, 0] / length, d[:, 1] / length  # unit direction = (cos, sin) heading
+        self._seg_len = length
         self._seg_oneway = np.array([w.oneway for w in ways])[self._seg_way]
         self._seg_tree = cKDTree((self._seg_a + self._seg_b) / 2)
 
@@ -159,28 +164,37 @@ class RoadwayClassifier:
         for inter in self.road_map.intersections:
             junction_ways.setdefault(inter.junction_id, set()).update(inter.way_ids)
         urban = [
-            i for i in self.road_map.intersections
+            i
+            for i in self.road_map.intersections
             if not set(i.way_types) <= controlled and (cfg.include_minor_intersections or not i.minor)
         ]
         ramps = [
-            i for i in self.road_map.intersections
+            i
+            for i in self.road_map.intersections
             if set(i.way_types) <= controlled
-            and set(i.way_types) & set(cfg.highway_types) and set(i.way_types) & set(cfg.link_types)
+            and set(i.way_types) & set(cfg.highway_types)
+            and set(i.way_types) & set(cfg.link_types)
         ]
         self._urban = urban
         self._ramps = ramps
         self._urban_tree, self._urban_keys = self._node_table(urban, junction_ways, by_junction=True)
         self._ramp_tree, self._ramp_keys = self._node_table(ramps, junction_ways, by_junction=False)
-        logger.debug("RCS index: %d segments, %d junction nodes, %d ramp nodes",
-                     len(self._seg_way), len(urban), len(ramps))
+        logger.debug(
+            "RCS index: %d segments, %d junction nodes, %d ramp nodes",
+            len(self._seg_way),
+            len(urban),
+            len(ramps),
+        )
 
-    def _node_table(self, nodes, junction_ways, by_junction):  # type: ignore[no-untyped-def]
+    def _node_table(
+        self, nodes: list[Intersection], junction_ways: dict[int, set[int]], by_junction: bool
+    ) -> tuple[cKDTree | None, np.ndarray]:
         """KD-tree of node positions, and sorted (node index, way id) keys for incidence tests."""
         if not nodes:
             return None, np.empty(0, dtype=np.int64)
         x, y = self.projection.to_local([n.lat for n in nodes], [n.lon for n in nodes])
         code_of = dict(zip(self._way_id.tolist(), self._way_code.tolist(), strict=True))
-        keys = []
+        keys: list[int] = []
         for index, node in enumerate(nodes):
             ids = junction_ways[node.junction_id] if by_junction else set(node.way_ids)
             keys.extend(index * self._n_codes + code_of[w] for w in ids if w in code_of)
@@ -193,13 +207,16 @@ class RoadwayClassifier:
         k = min(cfg.candidates, len(self._seg_way))
         _, cand = self._seg_tree.query(xy, k=k)
         cand = cand.reshape(len(xy), k)
-        a, b = self._seg_a[cand], self._seg_b[cand]  # (N, k, 2)
-        ab = b - a
-        t = np.einsum("nkd,nkd->nk", xy[:, None, :] - a, ab) / np.maximum(np.einsum("nkd,nkd->nk", ab, ab), 1e-9)
-        foot = a + np.clip(t, 0.0, 1.0)[..., None] * ab
-        dist = np.hypot(*(xy[:, None, :] - foot).transpose(2, 0, 1))
-        dh = heading[:, None] - self._seg_heading[cand]
-        penalty = np.where(self._seg_oneway[cand], (1.0 - np.cos(dh)) / 2.0, np.abs(np.sin(dh)))
+        px = xy[:, 0:1] - self._seg_ax[cand]  # (N, k) vehicle relative to segment start
+        py = xy[:, 1:2] - self._seg_ay[cand]
+        ux, uy = self._seg_ux[cand], self._seg_uy[cand]
+        along = np.clip(px * ux + py * uy, 0.0, self._seg_len[cand])
+        dist = np.sqrt((px - along * ux) ** 2 + (py - along * uy) ** 2)
+        # cos/sin of (vehicle heading - segment heading) without trigonometry on N*k values.
+        ch, sh = np.cos(heading)[:, None], np.sin(heading)[:, None]
+        cos_dh = ch * ux + sh * uy
+        sin_dh = sh * ux - ch * uy
+        penalty = np.where(self._seg_oneway[cand], (1.0 - cos_dh) / 2.0, np.abs(sin_dh))
         cost = dist + cfg.heading_weight_m * np.nan_to_num(penalty, nan=0.0)
         way = self._seg_way[cand]
         if sticky_way != _NO_INDEX:
@@ -210,7 +227,15 @@ class RoadwayClassifier:
         best_way = np.where(best_dist <= cfg.max_match_distance_m, best_way, _NO_INDEX)
         return best_way, best_dist
 
-    def _nearest_node(self, tree, keys, xy, way, reach, incident_only):  # type: ignore[no-untyped-def]
+    def _nearest_node(
+        self,
+        tree: cKDTree | None,
+        keys: np.ndarray,
+        xy: np.ndarray,
+        way: np.ndarray,
+        reach: float,
+        incident_only: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Nearest node within `reach` that counts for the matched way; (-1, inf) when none."""
         n = len(xy)
         if tree is None:
@@ -230,16 +255,25 @@ class RoadwayClassifier:
         best_dist = dist[rows, best]
         return np.where(np.isfinite(best_dist), idx[rows, best], _NO_INDEX), best_dist
 
-    def _batch(self, xy: np.ndarray, heading: np.ndarray, inter_reach: float, ramp_reach: float,
-               sticky_way: int = _NO_INDEX) -> _Batch:
+    def _batch(
+        self,
+        xy: np.ndarray,
+        heading: np.ndarray,
+        inter_reach: float,
+        ramp_reach: float,
+        sticky_way: int = _NO_INDEX,
+    ) -> _Batch:
+        # A missing position (NaN) matches nothing: moved far away it becomes Unknown.
+        xy = np.where(np.isfinite(xy).all(axis=1, keepdims=True), xy, _FAR_AWAY_M)
         way, match_distance = self._match(xy, heading, sticky_way)
         matched = way >= 0
         safe = np.maximum(way, 0)
         fenced = np.where(matched, self._way_fenced[safe], True)
         inter, inter_d = self._nearest_node(self._urban_tree, self._urban_keys, xy, way, inter_reach, fenced)
         on_highway = matched & self._way_highway[safe]
-        ramp, ramp_d = self._nearest_node(self._ramp_tree, self._ramp_keys, xy, way, ramp_reach,
-                                          np.ones(len(xy), dtype=bool))
+        ramp, ramp_d = self._nearest_node(
+            self._ramp_tree, self._ramp_keys, xy, way, ramp_reach, np.ones(len(xy), dtype=bool)
+        )
         ramp = np.where(on_highway, ramp, _NO_INDEX)
         return _Batch(way, match_distance, inter, inter_d, ramp, np.where(on_highway, ramp_d, math.inf))
 
@@ -267,11 +301,20 @@ class RoadwayClassifier:
         parts: list[tuple[np.ndarray, ...]] = []
         urban_ids = np.array([i.id for i in self._urban] + [-1], dtype=np.int64)
         for start in range(0, len(xy_all), _CHUNK):
-            xy = xy_all[start:start + _CHUNK]
-            batch = self._batch(xy, heading_all[start:start + _CHUNK], cfg.intersection_radius_m, cfg.ramp_zone_m)
+            xy = xy_all[start : start + _CHUNK]
+            batch = self._batch(
+                xy, heading_all[start : start + _CHUNK], cfg.intersection_radius_m, cfg.ramp_zone_m
+            )
             way_id = np.where(batch.way >= 0, self._way_id[np.maximum(batch.way, 0)], -1)
-            parts.append((self._states(batch), way_id, batch.match_distance,
-                          urban_ids[batch.inter], batch.inter_distance))
+            parts.append(
+                (
+                    self._states(batch),
+                    way_id,
+                    batch.match_distance,
+                    urban_ids[batch.inter],
+                    batch.inter_distance,
+                )
+            )
         names = ("state", "way_id", "match_distance_m", "intersection_id", "intersection_distance_m")
         if not parts:
             return {name: np.empty(0) for name in names}
@@ -282,8 +325,13 @@ class RoadwayClassifier:
         cfg = self.config
         band_inter = cfg.hysteresis_band_m if self._state == INTERSECTION else 0.0
         band_ramp = cfg.hysteresis_band_m if self._state == cfg.ramp_state else 0.0
-        batch = self._batch(np.array([[x, y]], dtype=float), np.array([heading_rad], dtype=float),
-                            cfg.intersection_radius_m + band_inter, cfg.ramp_zone_m + band_ramp, self._way)
+        batch = self._batch(
+            np.array([[x, y]], dtype=float),
+            np.array([heading_rad], dtype=float),
+            cfg.intersection_radius_m + band_inter,
+            cfg.ramp_zone_m + band_ramp,
+            self._way,
+        )
         candidate = str(self._states(batch)[0])
         self._way = int(batch.way[0])
         previous = self._state
@@ -294,7 +342,9 @@ class RoadwayClassifier:
             self._pending = (candidate, t_ns)
         if self._pending is not None and t_ns - self._pending[1] >= cfg.min_dwell_s * 1e9:
             self._state, self._pending = self._pending[0], None
-        return self._decision(batch, self._state, changed=previous is not None and self._state != previous)
+        state = self._state
+        assert state is not None  # set on the first update
+        return self._decision(batch, state, changed=previous is not None and state != previous)
 
     def _decision(self, batch: _Batch, state: str, changed: bool) -> RcDecision:
         way_index, inter, ramp = int(batch.way[0]), int(batch.inter[0]), int(batch.ramp_node[0])
@@ -312,6 +362,10 @@ class RoadwayClassifier:
             junction_id=node.junction_id if node else None,
             ramp_node_id=self._ramps[ramp].id if ramp >= 0 else None,
         )
+
+    def indexed_segments(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The matched-against segments: start (M, 2), end (M, 2) in local metres, OSM way id (M,)."""
+        return self._seg_a.copy(), self._seg_b.copy(), self._way_id[self._seg_way]
 
     def reset(self) -> None:
         """Forget the hysteresis state (a new drive, or a long GPS gap)."""

@@ -47,9 +47,7 @@ def default_blueprint(maneuvers: Sequence[str], cameras: Sequence[str], have_tru
     lanes += [ep.DSS_PREDICTED, ep.RCS_STATE, ep.DSS_MEMBERS, ep.ECS_STATE, ep.TCS_STATE]
     states = rrb.StateTimelineView(origin="/", contents=lanes, name="States: estimate, truth, RC, DSS")
 
-    camera_views = [
-        rrb.Spatial2DView(origin=ep.camera_path(name), name=f"Camera {name}") for name in cameras
-    ]
+    camera_views = [rrb.Spatial2DView(origin=ep.camera_path(name), name=f"Camera {name}") for name in cameras]
     left_bottom: rrb.Container | rrb.View
     if len(camera_views) == 1:
         left_bottom = camera_views[0]

@@ -55,14 +55,19 @@ def _part(name: str) -> str:
     return cleaned or "_"
 
 
+def _parts(name: str) -> str:
+    """A name whose ``/`` separate levels (``can/speed`` -> ``can/speed``), each level cleaned."""
+    return "/".join(_part(level) for level in name.split("/") if level.strip()) or "_"
+
+
 def css_path(signal: str) -> str:
-    """``/css/<signal>``: a filtered continuous-state signal."""
-    return f"{CSS_ROOT}/{_part(signal)}"
+    """``/css/<signal>``: a filtered continuous-state signal (``/`` in the name makes sub-levels)."""
+    return f"{CSS_ROOT}/{_parts(signal)}"
 
 
 def feature_path(feature: str) -> str:
-    """``/css/features/<feature>``: one HMM input feature."""
-    return f"{CSS_FEATURES_ROOT}/{_part(feature)}"
+    """``/css/features/<feature>``: one HMM input feature (``/`` in the name makes sub-levels)."""
+    return f"{CSS_FEATURES_ROOT}/{_parts(feature)}"
 
 
 def loglik_path(maneuver: str) -> str:

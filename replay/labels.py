@@ -8,6 +8,7 @@ truth has one value at each instant, so an overlap is a labelling mistake worth 
 from __future__ import annotations
 
 import csv
+import itertools
 import logging
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -132,7 +133,7 @@ def _check_interval(path: Path | None, interval: LabelInterval) -> None:
 
 def _sorted_checked(path: Path | None, intervals: list[LabelInterval]) -> tuple[LabelInterval, ...]:
     ordered = sorted(intervals, key=lambda iv: (iv.start_ns, iv.end_ns))
-    for before, after in zip(ordered, ordered[1:], strict=False):
+    for before, after in itertools.pairwise(ordered):
         if after.start_ns < before.end_ns:
             raise LabelsError(
                 f"{_where(path, after)}: interval {after.start_ns}..{after.end_ns} ({after.maneuver}) "

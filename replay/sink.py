@@ -20,7 +20,7 @@ import logging
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any, Literal, Protocol
 
 import numpy as np
 import rerun as rr
@@ -52,8 +52,9 @@ INTERSECTION_COLORS: dict[str, Rgb] = {
 GPS_COLOR: Rgb = (255, 255, 255)
 UNKNOWN_COLOR: Rgb = (200, 200, 200)
 
+ColorModel = Literal["RGB", "BGR", "RGBA", "BGRA", "L"]
 #: Raw ``sensor_msgs/Image`` encodings -> (rerun color model, channel datatype, channels).
-RAW_ENCODINGS: dict[str, tuple[str, str, int]] = {
+RAW_ENCODINGS: dict[str, tuple[ColorModel, str, int]] = {
     "rgb8": ("RGB", "u8", 3),
     "bgr8": ("BGR", "u8", 3),
     "rgba8": ("RGBA", "u8", 4),
@@ -109,7 +110,8 @@ class FrameLog:
     """Everything the recording shows for one estimator frame (built by the pipeline, one per frame).
 
     ``loglik`` holds the log-likelihoods of the DSS *members* only; a maneuver absent from it (or
-    from ``members``) is not plotted at this frame, so grafts and prunes show in the plot.
+    from ``members``) is not plotted at this frame, so grafts and prunes show in the plot (the frame
+    after a prune gets an empty row, which the viewer draws as a break in the line).
     ``gps_fixes`` are the raw ``(lat, lon)`` fixes that fell in this frame (often one, maybe none);
     ``track_lat``/``track_lon`` the Kalman-filtered position (None before the filter has a fix).
     """
@@ -133,49 +135,91 @@ class FrameLog:
 
 
 class WayLike(Protocol):
-    """What :meth:`RerunSink.log_map` reads of a ``geo.osm_map`` way."""
+    """What :meth:`RerunSink.log_map` reads of a ``geo.osm_map.Way`` (read-only)."""
 
-    id: Any
-    highway: str
-    lat: Any
-    lon: Any
+    @property
+    def id(self) -> Any: ...
+
+    @property
+    def highway(self) -> str: ...
+
+    @property
+    def lat(self) -> Any: ...
+
+    @property
+    def lon(self) -> Any: ...
 
 
 class IntersectionLike(Protocol):
-    """What :meth:`RerunSink.log_map` reads of a ``geo.osm_map`` intersection."""
+    """What :meth:`RerunSink.log_map` reads of a ``geo.osm_map.Intersection``."""
 
-    id: Any
-    lat: float
-    lon: float
-    kind: str
+    @property
+    def id(self) -> Any: ...
+
+    @property
+    def lat(self) -> float: ...
+
+    @property
+    def lon(self) -> float: ...
+
+    @property
+    def kind(self) -> str: ...
 
 
 class DssEventLike(Protocol):
     """What :meth:`RerunSink.log_dss_event` reads of an ``estimator.dss.DssEvent``."""
 
-    t_ns: int
-    frame: int
-    kind: str
-    maneuver: str | None
-    external_before: Mapping[str, str]
-    external_after: Mapping[str, str]
-    size_before: int
-    size_after: int
-    detail: str
+    @property
+    def t_ns(self) -> int: ...
+
+    @property
+    def frame(self) -> int: ...
+
+    @property
+    def kind(self) -> str: ...
+
+    @property
+    def maneuver(self) -> str | None: ...
+
+    @property
+    def external_before(self) -> Mapping[str, str]: ...
+
+    @property
+    def external_after(self) -> Mapping[str, str]: ...
+
+    @property
+    def size_before(self) -> int: ...
+
+    @property
+    def size_after(self) -> int: ...
+
+    @property
+    def detail(self) -> str: ...
 
 
 class MismatchLike(Protocol):
     """What :meth:`RerunSink.log_mismatch_segments` reads of a ``replay.evaluation.MismatchSegment``."""
 
-    start_ns: int
-    end_ns: int
-    start_frame: int
-    end_frame: int
-    truth: str
-    estimate: str
-    rc: str
-    members: tuple[str, ...]
-    truth_in_dss: bool
+    @property
+    def start_ns(self) -> int: ...
+
+    @property
+    def end_ns(self) -> int: ...
+
+    @property
+    def start_frame(self) -> int: ...
+
+    @property
+    def end_frame(self) -> int: ...
+
+    @property
+    def truth(self) -> str: ...
+
+    @property
+    def estimate(self) -> str: ...
+
+    @property
+    def truth_in_dss(self) -> bool: ...
 
     def describe(self) -> str: ...
 
@@ -258,6 +302,8 @@ class RerunSink:
         self._frames_logged = 0
         self._frames_since_flush = 0
         self._warned_encodings: set[str] = set()
+        #: Set by :meth:`log_map`, so a caller that learns the map late logs it once.
+        self.map_logged = False
         stream.set_log_time_enabled(False)
         stream.set_log_tick_enabled(False)
         self._log_styles()
@@ -266,6 +312,11 @@ class RerunSink:
     def frames_logged(self) -> int:
         """How many frames :meth:`log_frame` has received."""
         return self._frames_logged
+
+    @property
+    def buffered_rows(self) -> int:
+        """Rows waiting for the next flush (bounded by ``flush_every_frames`` per entity)."""
+        return sum(len(rows.frames) for rows in self._columns.values())
 
     # ---- static content -------------------------------------------------------------------------
 
@@ -298,11 +349,13 @@ class RerunSink:
                 continue
             strips.append(lat_lon)
             colors.append(ROAD_COLORS.get(way.highway, OTHER_ROAD_COLOR))
-            radii.append(rr.Radius.ui_points(2.5 if way.highway.startswith("motorway") else 1.5))
+            radii.append(-2.5 if way.highway.startswith("motorway") else -1.5)  # negative: UI points
         if strips:
             self._stream.log(
                 ep.MAP_ROADS,
-                rr.GeoLineStrings(lat_lon=strips, colors=_rgb_array(colors), radii=radii),
+                rr.GeoLineStrings(
+                    lat_lon=strips, colors=_rgb_array(colors), radii=np.asarray(radii, dtype=np.float32)
+                ),
                 static=True,
             )
         points = list(intersections)
@@ -316,6 +369,7 @@ class RerunSink:
                 ),
                 static=True,
             )
+        self.map_logged = True
         logger.debug("map logged: %d roads, %d intersections", len(strips), len(points))
 
     # ---- per-frame content ----------------------------------------------------------------------
@@ -368,13 +422,14 @@ class RerunSink:
         for maneuver in self._maneuvers:
             value = frame.loglik.get(maneuver) if maneuver in members else None
             if value is not None:
-                # -inf (impossible) cannot be drawn; NaN breaks the line instead.
+                # -inf (an impossible sequence) cannot be drawn: an empty row leaves a gap instead.
                 self._rows(ep.loglik_path(maneuver)).add(
-                    frame.frame, frame.t_ns, value if math.isfinite(value) else math.nan
+                    frame.frame, frame.t_ns, value if math.isfinite(value) else None
                 )
             elif self._was_member[maneuver]:
-                # One NaN at the prune frame so the viewer does not join the line across the gap.
-                self._rows(ep.loglik_path(maneuver)).add(frame.frame, frame.t_ns, math.nan)
+                # One empty row at the prune frame: the viewer's time series treats an empty scalar
+                # batch as a clear and splits the line there, instead of joining it across the gap.
+                self._rows(ep.loglik_path(maneuver)).add(frame.frame, frame.t_ns, None)
             self._was_member[maneuver] = value is not None
 
     def _log_rc_basis(self, frame: FrameLog) -> None:
@@ -458,7 +513,9 @@ class RerunSink:
         self._stream.send_columns(
             ep.EVAL_MISMATCH,
             indexes=text.indexes(),
-            columns=rr.TextLog.columns(text=[p[0] for p in text.payloads], level=[p[1] for p in text.payloads]),
+            columns=rr.TextLog.columns(
+                text=[p[0] for p in text.payloads], level=[p[1] for p in text.payloads]
+            ),
         )
         self._stream.send_columns(
             ep.EVAL_MISMATCH, indexes=lane.indexes(), columns=rr.StateChange.columns(state=lane.payloads)
@@ -502,7 +559,11 @@ class RerunSink:
         elif payloads and isinstance(payloads[0], str):
             columns = rr.StateChange.columns(state=payloads)
         else:
-            columns = rr.Scalars.columns(scalars=np.asarray(payloads, dtype=np.float64))
+            # Scalar series; a None payload is an empty row (a gap in the plot).
+            values = np.asarray([v for v in payloads if v is not None], dtype=np.float64)
+            columns = rr.Scalars.columns(scalars=values)
+            if len(values) != len(payloads):
+                columns = columns.partition([0 if v is None else 1 for v in payloads])
         self._stream.send_columns(path, indexes=rows.indexes(), columns=columns)
 
     def _log_trail(self, rows: _Columns) -> None:
@@ -547,13 +608,18 @@ class NullSink:
 
     def __init__(self, *, maneuvers: Sequence[str] = MANEUVERS, flush_every_frames: int = 600) -> None:
         self._frames_logged = 0
+        self.map_logged = False
 
     @property
     def frames_logged(self) -> int:
         return self._frames_logged
 
+    @property
+    def buffered_rows(self) -> int:
+        return 0
+
     def log_map(self, ways: Iterable[WayLike], intersections: Iterable[IntersectionLike]) -> None:
-        pass
+        self.map_logged = True
 
     def log_frame(self, frame: FrameLog) -> None:
         self._frames_logged += 1

@@ -149,8 +149,16 @@ def parse_can_frames(raws: list[bytes], log_times: list[int], ros_version: int) 
         rows = np.frombuffer(blob, dtype=CAN_CDR_EMPTY_ID)
         ok = (rows["encap"] == np.frombuffer(_CDR_LE_HEADER, "<u4")[0]) & (rows["frame_id_len"] == 1)
         if ok.all():
-            return _frames_result(rows["sec"], rows["nanosec"], rows["id"], rows["is_extended"],
-                                  rows["dlc"], rows["data"], log_times, ok)
+            return _frames_result(
+                rows["sec"],
+                rows["nanosec"],
+                rows["id"],
+                rows["is_extended"],
+                rows["dlc"],
+                rows["data"],
+                log_times,
+                ok,
+            )
     buf = np.frombuffer(blob, dtype=np.uint8)
     starts = np.zeros(n, dtype=np.int64)
     np.cumsum(lengths[:-1], out=starts[1:])
@@ -173,13 +181,27 @@ def parse_can_frames(raws: list[bytes], log_times: list[int], ros_version: int) 
     ok &= body + 16 <= starts + lengths
     fields = gather(np.where(ok, body, 0), 16)
     can_id = np.ascontiguousarray(fields[:, :4]).view("<u4")[:, 0]
-    return _frames_result(words[:, 1].view("<i4"), words[:, 2], can_id, fields[:, 5], fields[:, 7],
-                          fields[:, 8:16], log_times, ok)
+    return _frames_result(
+        words[:, 1].view("<i4"),
+        words[:, 2],
+        can_id,
+        fields[:, 5],
+        fields[:, 7],
+        fields[:, 8:16],
+        log_times,
+        ok,
+    )
 
 
 def _frames_result(
-    sec: np.ndarray, nanosec: np.ndarray, can_id: np.ndarray, is_extended: np.ndarray, dlc: np.ndarray,
-    data: np.ndarray, log_times: list[int], ok: np.ndarray,
+    sec: np.ndarray,
+    nanosec: np.ndarray,
+    can_id: np.ndarray,
+    is_extended: np.ndarray,
+    dlc: np.ndarray,
+    data: np.ndarray,
+    log_times: list[int],
+    ok: np.ndarray,
 ) -> dict[str, np.ndarray]:
     stamp = sec.astype(np.int64) * 1_000_000_000 + nanosec.astype(np.int64)
     log = np.asarray(log_times, dtype=np.int64)
@@ -223,7 +245,12 @@ class _ScanConnection:
 
 
 _READ_ERRORS: tuple[type[BaseException], ...] = (
-    OSError, ValueError, KeyError, IndexError, struct.error, EOFError,
+    OSError,
+    ValueError,
+    KeyError,
+    IndexError,
+    struct.error,
+    EOFError,
 )
 
 
@@ -468,8 +495,9 @@ class Drive:
         order = np.argsort(frames["t_ns"], kind="stable")
         if (order[1:] < order[:-1]).any():
             frames = {k: v[order] for k, v in frames.items()}
-        return CanBatch(topic, frames["t_ns"], frames["can_id"], frames["is_extended"], frames["dlc"],
-                        frames["data"])
+        return CanBatch(
+            topic, frames["t_ns"], frames["can_id"], frames["is_extended"], frames["dlc"], frames["data"]
+        )
 
     def _deserialize(self, raw: bytes, msgtype: str) -> Any:
         if self._ros_version == 1:
@@ -491,14 +519,22 @@ class Drive:
             cov = None
             if msg.position_covariance_type != 0:
                 cov = tuple(float(v) for v in msg.position_covariance)
-            return GpsFix(t_ns, topic, float(msg.latitude), float(msg.longitude), float(msg.altitude),
-                          int(msg.status.status), cov)
+            return GpsFix(
+                t_ns,
+                topic,
+                float(msg.latitude),
+                float(msg.longitude),
+                float(msg.altitude),
+                int(msg.status.status),
+                cov,
+            )
         name = camera_name(topic)
         data = bytes(msg.data)
         if msgtype == COMPRESSED_IMAGE_TYPE:
             return CameraImage(t_ns, topic, name, data, msg.format)
-        return CameraImage(t_ns, topic, name, data, msg.encoding, int(msg.width), int(msg.height),
-                           int(msg.step))
+        return CameraImage(
+            t_ns, topic, name, data, msg.encoding, int(msg.width), int(msg.height), int(msg.step)
+        )
 
     # --- lifecycle ---
 

@@ -30,15 +30,14 @@ Left/RightLaneChange; steps no label covers are ``Straight``. After that, label 
 
 from __future__ import annotations
 
-import csv
 from collections.abc import Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import sumolib
 
 from estimator.vocabulary import STRAIGHT, check_maneuver
+from replay.labels import LabelInterval
 from sim.kinematics import Kinematics
 from sim.run import STEP_S, EgoTrace, LaneChangeEvent
 from sim.traffic import LEFT_DIRECTIONS, MOTORWAY, MOTORWAY_LINK, RIGHT_DIRECTIONS
@@ -66,15 +65,6 @@ class StepInterval:
     end: int
     maneuver: str
     source: str = ""  # what in SUMO's record produced it (junction id, lane change time, ...)
-
-
-@dataclass(frozen=True)
-class Label:
-    """A row of the labels CSV, on the drive's clock."""
-
-    start_ns: int
-    end_ns: int
-    maneuver: str
 
 
 def is_intersection(node: sumolib.net.node.Node) -> bool:
@@ -105,17 +95,11 @@ def _extend_while(cond: np.ndarray, start: int, step: int, limit: int) -> int:
 
 def turn_intervals(net: sumolib.net.Net, trace: EgoTrace, kin: Kinematics) -> list[StepInterval]:
     """Turns from the direction of each junction connection the ego took (see module docstring)."""
-    internal = np.array([lane.startswith(":") for lane in trace.lane])
     lead = round(TURN_LEAD_S / STEP_S)
     limit = round(TURN_MAX_EXTENSION_S / STEP_S)
+    last = len(trace.t_s) - 1
     out = []
-    for a, b in _runs(internal):
-        if a == 0 or b == len(internal) - 1:
-            continue  # passage cut by the drive's start or end: direction unknown
-        passage = junction_connection(net, trace.lane[a - 1], trace.lane[b + 1])
-        if passage is None:
-            continue
-        direction, node_id = passage
+    for a, b, direction, node_id in junction_passages(net, trace):
         if not is_intersection(net.getNode(node_id)):
             continue
         if direction in LEFT_DIRECTIONS:
@@ -125,9 +109,27 @@ def turn_intervals(net: sumolib.net.Net, trace: EgoTrace, kin: Kinematics) -> li
         else:
             continue
         start = min(max(a - lead, 0), _extend_while(turning, a, -1, limit))
-        end = max(min(b + lead, len(internal) - 1), _extend_while(turning, b, 1, limit))
+        end = max(min(b + lead, last), _extend_while(turning, b, 1, limit))
         out.append(StepInterval(start, end, maneuver, f"junction {node_id} dir {direction}"))
     return out
+
+
+def junction_passages(net: sumolib.net.Net, trace: EgoTrace) -> list[tuple[int, int, str, str]]:
+    """(first step, last step, direction, junction id) of every complete junction passage."""
+    internal = np.array([lane.startswith(":") for lane in trace.lane])
+    out = []
+    for a, b in _runs(internal):
+        if a == 0 or b == len(internal) - 1:
+            continue  # passage cut by the drive's start or end: direction unknown
+        passage = junction_connection(net, trace.lane[a - 1], trace.lane[b + 1])
+        if passage is not None:
+            out.append((a, b, *passage))
+    return out
+
+
+def intersections_passed(net: sumolib.net.Net, trace: EgoTrace) -> int:
+    """How many intersections (see :func:`is_intersection`) the ego drove through."""
+    return sum(is_intersection(net.getNode(node)) for _a, _b, _d, node in junction_passages(net, trace))
 
 
 def junction_connection(net: sumolib.net.Net, from_lane: str, to_lane: str) -> tuple[str, str] | None:
@@ -248,18 +250,11 @@ def drive_labels(
     return raw, resolve(raw, len(trace.t_s))
 
 
-def to_labels(intervals: Sequence[StepInterval], t_ns: np.ndarray) -> list[Label]:
+def to_labels(intervals: Sequence[StepInterval], t_ns: np.ndarray) -> list[LabelInterval]:
     """Step intervals -> labels on the drive clock: [time of first step, time of last step + 1 step)."""
     step_ns = round(STEP_S * 1e9)
     last = int(t_ns[-1])
-    return [Label(int(t_ns[iv.start]), min(int(t_ns[iv.end]) + step_ns, last), iv.maneuver) for iv in intervals]
-
-
-def write_labels_csv(labels: Sequence[Label], path: Path) -> Path:
-    """Write the contract's ``start_ns,end_ns,maneuver`` CSV."""
-    with path.open("w", newline="") as fh:
-        writer = csv.writer(fh)
-        writer.writerow(["start_ns", "end_ns", "maneuver"])
-        for lab in labels:
-            writer.writerow([lab.start_ns, lab.end_ns, lab.maneuver])
-    return path
+    return [
+        LabelInterval(int(t_ns[iv.start]), min(int(t_ns[iv.end]) + step_ns, last), iv.maneuver)
+        for iv in intervals
+    ]

@@ -77,7 +77,8 @@ def run_tool(cmd: list[str], what: str) -> None:
     proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
     if proc.returncode != 0:
         lines = [ln for ln in (proc.stderr or proc.stdout).splitlines() if ln.strip()]
-        raise SumoError(f"{what} failed (exit {proc.returncode}): {lines[-1] if lines else 'no output'}")
+        errors = [ln for ln in lines if ln.startswith("Error")] or lines[-1:] or ["no output"]
+        raise SumoError(f"{what} failed (exit {proc.returncode}): {errors[0]}")
 
 
 def resolve_map(name_or_path: str) -> Path:

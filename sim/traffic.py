@@ -179,7 +179,9 @@ def write_ego_routes(routes: Sequence[EgoRoute], path: Path) -> Path:
     return path
 
 
-def write_background_routes(network: Network, path: Path, seed: int, end_s: float, period_s: float) -> Path:
+def write_background_routes(
+    network: Network, path: Path, seed: int, end_s: float, period_s: float, types_file: Path
+) -> Path:
     """randomTrips (seeded, trips weighted to the fringe) routed by duarouter into *path*."""
     trips = path.with_suffix(".trips.xml")
     random_trips = sumo_home() / "tools" / "randomTrips.py"
@@ -188,13 +190,14 @@ def write_background_routes(network: Network, path: Path, seed: int, end_s: floa
             sys.executable, str(random_trips), "-n", str(network.net_path), "-o", str(trips),
             "--seed", str(seed), "--begin", "0", "--end", f"{end_s:.0f}", "--period", f"{period_s}",
             "--fringe-factor", "5", "--min-distance", "300", "--prefix", "bg", "--vclass", "passenger",
+            "--speed-exponent", "2", "--trip-attributes", 'type="bgmix"',
         ],
         "randomTrips",
     )  # fmt: skip
     run_tool(
         [
             str(sumo_binary("duarouter")), "-n", str(network.net_path), "--route-files", str(trips),
-            "-o", str(path), "--seed", str(seed), "--ignore-errors", "--no-warnings", "--no-step-log",
+            "--additional-files", str(types_file), "-o", str(path), "--seed", str(seed), "--ignore-errors", "--no-warnings", "--no-step-log",
         ],
         "duarouter",
     )  # fmt: skip

@@ -80,10 +80,13 @@ def random_small_drive(rng: np.random.Generator, seconds: float = 3.0, t0_ns: in
         t = t0_ns + i * 100_000_000 + int(rng.integers(0, 1_000_000))
         cov = None if i % 4 == 3 else tuple(float(v) for v in np.diag(rng.uniform(0.5, 4.0, 3)).ravel())
         status = -1 if i % 7 == 5 else 0
-        drive.gps.append(GpsFix(t, "/gps/fix", 48.1 + 1e-5 * i, 11.5 + 2e-5 * i, 520.0 + rng.normal(),
-                                status, cov))
+        drive.gps.append(
+            GpsFix(t, "/gps/fix", 48.1 + 1e-5 * i, 11.5 + 2e-5 * i, 520.0 + rng.normal(), status, cov)
+        )
         jpeg = b"\xff\xd8" + rng.bytes(int(rng.integers(10, 200))) + b"\xff\xd9"
-        drive.images.append(CameraImage(t + 3_000_000, "/camera/front/image/compressed", "front", jpeg, "jpeg"))
+        drive.images.append(
+            CameraImage(t + 3_000_000, "/camera/front/image/compressed", "front", jpeg, "jpeg")
+        )
     for i in range(int(seconds * 100)):
         for k, can_id in enumerate((344, 401, 402)):
             t = t0_ns + i * 10_000_000 + k * 1_000_000 + 500_000

@@ -1,8 +1,9 @@
 """A small kinematic drive generator for tests: ground truth plus noisy GPS / CAN observations.
 
 The vehicle follows a CTRV-style point model (speed along the heading, yaw rate = heading change)
-integrated at 100 Hz from a list of segments (turns with 1 s yaw-rate ramps in and out); it is sampled at ``rate_hz`` (default 10 Hz) into
-:class:`estimator.observation.Observation` s, as ``replay.align`` would produce them::
+integrated at 100 Hz from a list of segments (turns with 1 s yaw-rate ramps in and out); it is
+sampled at ``rate_hz`` (default 10 Hz) into :class:`estimator.observation.Observation` s, as
+``replay.align`` would produce them::
 
     drive = simulate_drive([straight(5), left_turn(), stop(2), lane_change(+1)], seed=7)
     drive.observations  # list[Observation]; drive.truth.x / .y / .heading ... (arrays per frame)
@@ -13,7 +14,8 @@ deg (bicycle model: wheel angle = atan(L w / v), times the steering ratio), ``la
 (the lamp, flashing at 1.5 Hz from ``blinker_lead_s`` before a turn or lane change to its end).
 GPS: the truth plus white Gaussian noise (``gps_sigma_m`` per axis), projected with a
 :class:`geo.projection.LocalProjection` around ``ORIGIN`` (the first fix's true position), with
-optional dropouts (time intervals without fixes) and outliers (frame index -> offset in metres).
+optional dropouts (time intervals without fixes), outliers (frame index -> offset in metres) and
+latency (``gps_lag_s``: each frame carries a fix taken, and stamped, that long before the frame).
 """
 
 from __future__ import annotations
@@ -146,6 +148,7 @@ def simulate_drive(
     gps_dropouts: Sequence[tuple[float, float]] = (),
     gps_outliers: Mapping[int, tuple[float, float]] | None = None,
     gps_covariance: bool = False,
+    gps_lag_s: float = 0.0,
     blinker_lead_s: float = 2.0,
     t0_ns: int = 1_700_000_000_000_000_000,
 ) -> SimulatedDrive:
@@ -177,12 +180,13 @@ def simulate_drive(
         fix = None
         in_dropout = any(lo <= t_s[k] < hi for lo, hi in gps_dropouts)
         if gps and not in_dropout:
-            fx, fy = xs[i] + rng.normal(0.0, gps_sigma_m), ys[i] + rng.normal(0.0, gps_sigma_m)
+            j = max(0, int(i) - round(gps_lag_s / _SIM_DT))  # the fix describes where the car was then
+            fx, fy = xs[j] + rng.normal(0.0, gps_sigma_m), ys[j] + rng.normal(0.0, gps_sigma_m)
             ox, oy = outliers.get(k, (0.0, 0.0))
             fx, fy = fx + ox, fy + oy
             lat, lon = projection.point_to_geodetic(fx, fy)
             cov = ((gps_sigma_m**2, 0.0), (0.0, gps_sigma_m**2)) if gps_covariance else None
-            fix = GpsMeasurement(t_ns, lat, lon, 10.0, fx, fy, cov)
+            fix = GpsMeasurement(t_ns - round(gps_lag_s * 1e9), lat, lon, 10.0, fx, fy, cov)
             gps_xy[k] = fx, fy
         signals, ages = _can_signals(v[i], a_arr[i], w_arr[i], signalled[i], t_s[k], rng, can)
         observations.append(Observation(k, t_ns, signals, ages, fix))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from dataclasses import replace
@@ -55,6 +56,15 @@ def test_filtered_track_halves_the_raw_gps_error(city: SimulatedDrive) -> None:
     assert f.stats.fixes_used + f.stats.fixes_rejected <= f.stats.fixes_seen == len(states)
 
 
+def test_fix_latency_is_compensated() -> None:
+    """Fixes 90 ms old at 12 m/s lag the car by about 1 m; the filter compares them with where it was."""
+    drive = simulate_drive(city_drive(), seed=SEED, gps_lag_s=0.09)
+    states, _ = run(drive)
+    err = position_error(drive, states)[30:]
+    print(f"RMS position error with 90 ms fix latency: {rms(err):.2f} m")
+    assert rms(err) < 0.7
+
+
 def test_lat_lon_follow_the_filtered_position(city: SimulatedDrive) -> None:
     states, _ = run(city)
     last = states[-1]
@@ -67,7 +77,7 @@ def test_lat_lon_follow_the_filtered_position(city: SimulatedDrive) -> None:
 
 @pytest.mark.parametrize("can", [True, False], ids=["gps+can", "gps-only"])
 def test_five_seconds_without_gps(can: bool) -> None:
-    lo, hi = 40.0, 45.0  # covers the second lane change and the start of the slow-down
+    lo, hi = 40.0, 45.0  # covers the braking into the stop
     drive = simulate_drive(city_drive(), seed=SEED, gps_dropouts=[(lo, hi)], can=can)
     states, f = run(drive)
     t = (drive.truth.t_ns - drive.truth.t_ns[0]) * 1e-9
@@ -79,10 +89,14 @@ def test_five_seconds_without_gps(can: bool) -> None:
     before, worst = var_x[np.searchsorted(t, lo) - 1], var_x[gap].max()
     after = var_x[np.searchsorted(t, hi + 3.0)]
     print(
-        f"var_x before {before:.2f}, peak {worst:.2f}, 3 s after {after:.2f} m^2; max err {err[gap].max():.1f} m"
+        f"var_x before {before:.2f}, peak {worst:.2f}, 3 s after {after:.2f} m^2;",
+        f"max error in the gap {err[gap].max():.1f} m",
     )
     assert worst > 2.0 * before and after < 0.5 * worst
-    assert err[gap].max() < (5.0 if can else 25.0)
+    sigma = np.sqrt(var_x + np.array([s.variances["y"] for s in states]))
+    assert np.all(err[gap] <= 3.0 * sigma[gap] + 0.5), "the filter's variance must cover its error"
+    # with CAN it dead-reckons; GPS-only, this gap hides the braking to a stop (it extrapolates)
+    assert err[gap].max() < (2.0 if can else 40.0)
     assert err[t > hi + 3.0].max() < 6.0
     assert f.stats.dropouts == 1 and f.stats.longest_gps_gap_s == pytest.approx(hi - lo + 0.1, abs=0.11)
 
@@ -125,7 +139,7 @@ def test_heading_wraps_and_stays_continuous() -> None:
     init = np.array([s.initialised for s in states])
     heading = np.array([s.heading for s in states])[init]
     assert np.all((heading > -math.pi) & (heading <= math.pi))
-    steps = np.array([wrap_angle(b - a) for a, b in zip(heading[:-1], heading[1:], strict=True)])
+    steps = np.array([wrap_angle(b - a) for a, b in itertools.pairwise(heading)])
     assert np.abs(steps).max() < 0.1, "no jumps beyond one frame's turn (0.04 rad)"
     assert np.sum(np.abs(np.diff(heading)) > math.pi) >= 2, "the raw value must actually cross +-pi"
     err = np.array([wrap_angle(h - t) for h, t in zip(heading, drive.truth.heading[init], strict=True)])
@@ -186,6 +200,11 @@ def test_repeated_and_backward_frames_do_not_break_the_filter(city: SimulatedDri
     sequence: list[Observation] = [*obs[:100], obs[99], obs[50], *obs[100:200]]
     states = [f.step(o) for o in sequence]
     assert all(math.isfinite(s.x) and s.variances["x"] >= 0.0 for s in states[20:])
+    older = states[101]  # obs[50] after obs[99]: not fused, the state stays where it was
+    assert not older.gps_used and (older.x, older.y) == (states[100].x, states[100].y)
+    plain = CssFilter()
+    reference = [plain.step(o) for o in obs[:200]]
+    assert states[-1].x == pytest.approx(reference[-1].x, abs=0.5)
 
 
 def test_ctra_transition_matches_a_circle() -> None:

@@ -19,8 +19,12 @@ from replay.sources import (
     typestore_for,
 )
 
-FORMATS = [("mcap", "drive.mcap", {}), ("rosbag2", "drive_bag", {}),
-           ("rosbag2", "drive_sqlite", {"storage": "sqlite3"}), ("ros1", "drive.bag", {})]
+FORMATS = [
+    ("mcap", "drive.mcap", {}),
+    ("rosbag2", "drive_bag", {}),
+    ("rosbag2", "drive_sqlite", {"storage": "sqlite3"}),
+    ("ros1", "drive.bag", {}),
+]
 
 
 def read_all(path: Path, **kwargs: object) -> tuple[list[object], list[str]]:
@@ -29,8 +33,9 @@ def read_all(path: Path, **kwargs: object) -> tuple[list[object], list[str]]:
         return records, drive.warnings
 
 
-def split(records: list[object]) -> tuple[list[GpsFix], list[tuple[int, int, bytes]], list[CameraImage],
-                                         list[TextMessage]]:
+def split(
+    records: list[object],
+) -> tuple[list[GpsFix], list[tuple[int, int, bytes]], list[CameraImage], list[TextMessage]]:
     gps = [r for r in records if isinstance(r, GpsFix)]
     images = [r for r in records if isinstance(r, CameraImage)]
     texts = [r for r in records if isinstance(r, TextMessage)]
@@ -61,8 +66,13 @@ def test_round_trip_same_values_and_order(
     assert images == small_drive.images
     assert texts == small_drive.texts
     with open_drive(path) as drive:
-        assert drive.streams == {"gps": ["/gps/fix"], "can": ["/can/rx"],
-                                 "camera": ["/camera/front/image/compressed"], "ecs": ["/ecs"], "tcs": ["/tcs"]}
+        assert drive.streams == {
+            "gps": ["/gps/fix"],
+            "can": ["/can/rx"],
+            "camera": ["/camera/front/image/compressed"],
+            "ecs": ["/ecs"],
+            "tcs": ["/tcs"],
+        }
         assert drive.start_ns == small_drive.gps[0].t_ns
         assert drive.end_ns == max(t for t, _, _ in small_drive.can)
 
@@ -82,8 +92,9 @@ def test_header_stamp_orders_records_not_log_time(tmp_path: Path) -> None:
     path = tmp_path / "stamps.mcap"
     with DriveWriter(path) as writer:
         writer.write_can(2_000_000_000, 344, bytes(8))
-        writer._write_raw("/gps/fix", "sensor_msgs/msg/NavSatFix", 2_100_000_000,
-                          _navsatfix_cdr(1_900_000_000))
+        writer._write_raw(
+            "/gps/fix", "sensor_msgs/msg/NavSatFix", 2_100_000_000, _navsatfix_cdr(1_900_000_000)
+        )
     records, _ = read_all(path)
     assert [type(r) for r in records] == [GpsFix, CanBatch]
     assert records[0].t_ns == 1_900_000_000
@@ -94,9 +105,15 @@ def _navsatfix_cdr(stamp_ns: int) -> bytes:
     t = store.types
     sec, nsec = divmod(stamp_ns, 1_000_000_000)
     msg = t["sensor_msgs/msg/NavSatFix"](
-        header=t["std_msgs/msg/Header"](stamp=t["builtin_interfaces/msg/Time"](sec=sec, nanosec=nsec), frame_id="gps"),
+        header=t["std_msgs/msg/Header"](
+            stamp=t["builtin_interfaces/msg/Time"](sec=sec, nanosec=nsec), frame_id="gps"
+        ),
         status=t["sensor_msgs/msg/NavSatStatus"](status=0, service=1),
-        latitude=1.0, longitude=2.0, altitude=3.0, position_covariance=np.zeros(9), position_covariance_type=0,
+        latitude=1.0,
+        longitude=2.0,
+        altitude=3.0,
+        position_covariance=np.zeros(9),
+        position_covariance_type=0,
     )
     return bytes(store.serialize_cdr(msg, "sensor_msgs/msg/NavSatFix"))
 
@@ -108,10 +125,16 @@ def test_can_cdr_parse_matches_rosbags_deserializer(rng: np.random.Generator) ->
     raws, expected = [], []
     for i in range(40):
         frame_id = "can" * (i % 5)
-        stamp = t["builtin_interfaces/msg/Time"](sec=int(rng.integers(0, 2**31)), nanosec=int(rng.integers(0, 10**9)))
+        stamp = t["builtin_interfaces/msg/Time"](
+            sec=int(rng.integers(0, 2**31)), nanosec=int(rng.integers(0, 10**9))
+        )
         msg = t["can_msgs/msg/Frame"](
-            header=t["std_msgs/msg/Header"](stamp=stamp, frame_id=frame_id), id=int(rng.integers(0, 2**29)),
-            is_rtr=False, is_extended=bool(i % 2), is_error=False, dlc=int(rng.integers(0, 9)),
+            header=t["std_msgs/msg/Header"](stamp=stamp, frame_id=frame_id),
+            id=int(rng.integers(0, 2**29)),
+            is_rtr=False,
+            is_extended=bool(i % 2),
+            is_error=False,
+            dlc=int(rng.integers(0, 9)),
             data=rng.integers(0, 256, 8, dtype=np.uint8),
         )
         raws.append(bytes(store.serialize_cdr(msg, "can_msgs/msg/Frame")))
@@ -127,11 +150,22 @@ def test_can_cdr_parse_matches_rosbags_deserializer(rng: np.random.Generator) ->
 
 
 def test_can_serializer_layout_is_rosbags_cdr() -> None:
-    rows = serialize_can_cdr(np.array([3_000_000_004]), np.array([7]), np.arange(8, dtype=np.uint8)[None],
-                             np.array([True]), np.array([5]))
+    rows = serialize_can_cdr(
+        np.array([3_000_000_004]),
+        np.array([7]),
+        np.arange(8, dtype=np.uint8)[None],
+        np.array([True]),
+        np.array([5]),
+    )
     assert rows.dtype == CAN_CDR_EMPTY_ID
     msg = typestore_for(2).deserialize_cdr(rows.tobytes(), "can_msgs/msg/Frame")
-    assert (msg.header.stamp.sec, msg.header.stamp.nanosec, msg.id, msg.is_extended, msg.dlc) == (3, 4, 7, True, 5)
+    assert (msg.header.stamp.sec, msg.header.stamp.nanosec, msg.id, msg.is_extended, msg.dlc) == (
+        3,
+        4,
+        7,
+        True,
+        5,
+    )
 
 
 def test_truncated_mcap_reads_every_complete_message(tmp_path: Path, small_drive: SmallDrive) -> None:
@@ -143,7 +177,7 @@ def test_truncated_mcap_reads_every_complete_message(tmp_path: Path, small_drive
     assert len(warnings) == 1
     assert "truncated" in warnings[0]
     assert str(cut) in warnings[0]
-    gps, can, images, _ = split(records)
+    gps, can, _images, _ = split(records)
     # rosbags writes 1 MiB chunks, so a small drive is one chunk, lost with the cut; a drive of
     # several chunks keeps every chunk before the cut (tested below with small chunks).
     full_gps, full_can, _, _ = split(read_all(full)[0])
@@ -159,7 +193,9 @@ def test_truncated_mcap_keeps_complete_chunks(
     drive = make_small_drive(seconds=20.0)  # type: ignore[operator]
     original = storage_mcap.McapWriter.write
 
-    def write_small_chunks(self: storage_mcap.McapWriter, connection: object, timestamp: int, data: bytes) -> None:
+    def write_small_chunks(
+        self: storage_mcap.McapWriter, connection: object, timestamp: int, data: bytes
+    ) -> None:
         original(self, connection, timestamp, data)  # type: ignore[arg-type]
         if self.chunk.bio.tell() > 4096:
             self.close_chunk()
@@ -172,8 +208,8 @@ def test_truncated_mcap_keeps_complete_chunks(
     cut.write_bytes(blob[: len(blob) // 2])
     records, warnings = read_all(cut)
     assert any("truncated" in w for w in warnings)
-    gps, can, images, texts = split(records)
-    full_gps, full_can, full_images, full_texts = split(read_all(full)[0])
+    gps, can, images, _texts = split(records)
+    full_gps, full_can, full_images, _full_texts = split(read_all(full)[0])
     assert 0 < len(can) < len(full_can)
     assert gps == full_gps[: len(gps)]
     assert can == full_can[: len(can)]
@@ -183,7 +219,7 @@ def test_truncated_mcap_keeps_complete_chunks(
 
 def test_missing_file_is_drive_error_naming_it(tmp_path: Path) -> None:
     missing = tmp_path / "nope.mcap"
-    with pytest.raises(DriveError, match="nope.mcap"):
+    with pytest.raises(DriveError, match=r"nope\.mcap"):
         open_drive(missing)
 
 

@@ -1,0 +1,314 @@
+"""The DSS: the set of metastates in play, grafting and pruning, and the estimate at each frame.
+
+Two modes (docs/ESTIMATOR.md):
+
+* ``"reset"`` — the paper (section V-A). Any change of the DSS composition resets the forward
+  recursions (history thrown away; the scored sequence restarts at the reset, optionally re-scoring
+  the last ``rescore_frames`` observations). A pruned current estimate goes to Straight; after a
+  graft the ongoing observations are re-tested against all members at the next frame. The estimate
+  is eq. 1: the member with the largest forward log-likelihood of the scored sequence.
+* ``"carry"`` — beyond the paper: the DSS is the top level of a hierarchical HMM over its members.
+  A log posterior over members is updated every frame with the learned FSM's per-frame transition
+  matrix (restricted to the members) and each member's windowed one-frame evidence
+  ``log P(o_t | last W-1 frames, lambda_m)``. A prune renormalises over the survivors, a graft starts
+  the new member from its FSM entry probability; surviving forward recursions are not reset.
+
+Configuration changes are series of single operations (prunes first, then grafts, each in
+vocabulary order: the order of the paper's Example 1); every operation is recorded as a
+:class:`DssEvent`.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections import deque
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+
+from estimator.errors import EstimatorError
+from estimator.forward import ForwardBank
+from estimator.fsm import MetastateFsm
+from estimator.models import MetastateModels
+from estimator.vocabulary import MANEUVERS, STRAIGHT
+
+_log = logging.getLogger(__name__)
+
+Mode = Literal["reset", "carry"]
+#: Smallest starting probability of a grafted metastate in carry mode (keeps its log finite).
+_MIN_ENTRY = 1e-12
+#: Floor of the top-level prior in carry mode: log(0) would make a member unreachable for ever.
+_TINY = 1e-300
+
+
+@dataclass(frozen=True)
+class DssEvent:
+    """One graft, prune or reset. ``external_*`` hold the rc/ecs/tcs states around the change."""
+
+    t_ns: int
+    frame: int
+    kind: Literal["graft", "prune", "reset"]
+    maneuver: str
+    external_before: Mapping[str, str]
+    external_after: Mapping[str, str]
+    size_before: int
+    size_after: int
+    detail: str = ""
+
+
+@dataclass(frozen=True)
+class DssStep:
+    """The DSS's output at one frame (dicts keyed by member, in vocabulary order)."""
+
+    members: tuple[str, ...]
+    loglik: dict[str, float]
+    estimate: str
+    predicted_next: str | None
+    posterior: dict[str, float] = field(default_factory=dict)
+
+
+def _log_normalise(log_p: np.ndarray) -> np.ndarray:
+    peak = np.max(log_p)
+    return log_p - (peak + np.log(np.sum(np.exp(log_p - peak))))
+
+
+class Dss:
+    """The discrete-state system over trained metastates.
+
+    Parameters
+    ----------
+    models : MetastateModels
+    fsm : MetastateFsm, optional
+        Learned metastate FSM (default: ``models.fsm``, else a uniform one).
+    mode : "reset" or "carry"
+    window_frames : int or None
+        Scored-sequence limit of the forward recursions (None: since the last reset).
+    initial_members : iterable of str, optional
+        Starting DSS (default: every trained metastate — the paper's original HSS+HMM).
+    rescore_frames : int
+        ``reset`` mode: how many of the latest observations are re-scored after a reset (0, the
+        default, restarts the scored sequence at the reset as the paper does).
+    """
+
+    def __init__(
+        self,
+        models: MetastateModels,
+        fsm: MetastateFsm | None = None,
+        mode: Mode = "reset",
+        window_frames: int | None = None,
+        initial_members: Iterable[str] | None = None,
+        *,
+        rescore_frames: int = 0,
+    ) -> None:
+        if mode not in ("reset", "carry"):
+            raise EstimatorError(f"DSS mode must be 'reset' or 'carry', got {mode!r}")
+        self.mode: Mode = mode
+        self.models = models
+        self.fsm = fsm or models.fsm or MetastateFsm.uniform(models.maneuvers)
+        missing = [m for m in models.maneuvers if m not in self.fsm.maneuvers]
+        if missing:
+            raise EstimatorError(f"the FSM lacks trained metastate(s) {missing}")
+        self._bank = ForwardBank(models, window_frames=window_frames)
+        self._all = self._bank.maneuvers
+        self._k = {m: i for i, m in enumerate(self._all)}
+        self._frame_trans = self.fsm.frame_transition_matrix(self._all)
+        self._buffer: deque[np.ndarray] = deque(maxlen=max(rescore_frames, 0) or None)
+        self._rescore_frames = max(rescore_frames, 0)
+        self._warned: set[str] = set()
+        start = tuple(initial_members) if initial_members is not None else self._all
+        unknown = [m for m in start if m not in self._k]
+        if unknown:
+            raise EstimatorError(f"initial DSS member(s) {unknown} have no trained model")
+        self._members = self._ordered(set(start) | {STRAIGHT})
+        self._estimate = STRAIGHT
+        self._member_log_post = self._uniform_log_post()  # carry mode: log P(member | o_1..t)
+        self._on_members_changed()
+
+    # -- read-only state ----------------------------------------------------------------------
+    @property
+    def members(self) -> tuple[str, ...]:
+        return self._members
+
+    @property
+    def estimate(self) -> str:
+        return self._estimate
+
+    @property
+    def window_frames(self) -> int | None:
+        return self._bank.window_frames
+
+    def log_posterior(self) -> dict[str, float]:
+        """Log probability of each member being the current metastate (sums to 1 in probability)."""
+        if self.mode == "carry":
+            return dict(zip(self._members, self._member_log_post.tolist(), strict=True))
+        scores = self._bank.loglik[self._idx()]
+        return dict(zip(self._members, _log_normalise(scores).tolist(), strict=True))
+
+    def loglik(self) -> dict[str, float]:
+        """Each member's forward log-likelihood of its scored sequence."""
+        return dict(zip(self._members, self._bank.loglik[self._idx()].tolist(), strict=True))
+
+    # -- single operations --------------------------------------------------------------------
+    def graft(self, maneuver: str, *, t_ns: int = 0, frame: int = 0,
+              external_before: Mapping[str, str] | None = None,
+              external_after: Mapping[str, str] | None = None) -> list[DssEvent]:
+        """Add one metastate (|S'| = |S| + 1, S' ⊃ S); in ``reset`` mode also reset."""
+        event = self._graft(maneuver, t_ns, frame, external_before or {}, external_after or {})
+        return [event, *self._maybe_reset(t_ns, frame, external_before or {}, external_after or {}, [event])]
+
+    def prune(self, maneuver: str, *, t_ns: int = 0, frame: int = 0,
+              external_before: Mapping[str, str] | None = None,
+              external_after: Mapping[str, str] | None = None) -> list[DssEvent]:
+        """Remove one metastate (|S''| = |S| - 1, S'' ⊂ S); in ``reset`` mode also reset."""
+        event = self._prune(maneuver, t_ns, frame, external_before or {}, external_after or {})
+        return [event, *self._maybe_reset(t_ns, frame, external_before or {}, external_after or {}, [event])]
+
+    def configure(self, target_members: Iterable[str], t_ns: int, frame: int,
+                  external_before: Mapping[str, str], external_after: Mapping[str, str]) -> list[DssEvent]:
+        """Go to *target_members* by single operations: prunes, then grafts, in vocabulary order.
+
+        Targets without a trained model are skipped (warned once each); Straight is always kept.
+        In ``reset`` mode one reset follows the operations (resetting twice in a row without an
+        observation in between is the same as resetting once, so this equals the series of single
+        operations of :meth:`graft`/:meth:`prune`).
+        """
+        target = set()
+        for m in target_members:
+            if m in self._k:
+                target.add(m)
+            elif m not in self._warned:
+                self._warned.add(m)
+                _log.warning("DSS configuration names %s, which has no trained model; skipped", m)
+        target.add(STRAIGHT)
+        ops: list[DssEvent] = []
+        for m in self._ordered(set(self._members) - target):
+            ops.append(self._prune(m, t_ns, frame, external_before, external_after))
+        for m in self._ordered(target - set(self._members)):
+            ops.append(self._graft(m, t_ns, frame, external_before, external_after))
+        return ops + self._maybe_reset(t_ns, frame, external_before, external_after, ops)
+
+    def reset(self) -> None:
+        """Throw away all history (e.g. at the start of a drive or after a gap in the data)."""
+        self._bank.reset()
+        self._buffer.clear()
+        self._member_log_post = self._uniform_log_post()
+
+    # -- the frame ----------------------------------------------------------------------------
+    def step(self, features: np.ndarray) -> DssStep:
+        """Score one raw feature vector (F,) and return the estimate."""
+        x = np.asarray(features, dtype=np.float64)
+        if self._rescore_frames:
+            self._buffer.append(x.copy())
+        loglik = self._bank.step(x)
+        member_ll = loglik[self._member_idx]
+        if self.mode == "reset":
+            scores = member_ll  # eq. 1: the member with the largest forward log-likelihood
+        else:
+            prob = np.exp(self._member_log_post)
+            # log P(m_t | o_1..t) = log sum_m' P(m' | o_1..t-1) T[m', m] + log P(o_t | window, m)
+            scores = np.log(np.maximum(prob @ self._member_trans, _TINY))
+            scores += self._bank.increment[self._member_idx]
+        shifted = scores - scores.max()
+        posterior = np.exp(shifted)
+        total = posterior.sum()
+        posterior /= total
+        if self.mode == "carry":
+            shifted -= np.log(total)
+            self._member_log_post = shifted  # stays finite where the posterior itself underflows
+        best = int(scores.argmax())
+        members = self._members
+        self._estimate = members[best]
+        return DssStep(
+            members=members,
+            loglik=dict(zip(members, member_ll.tolist(), strict=True)),
+            estimate=self._estimate,
+            predicted_next=self._next_of[self._estimate],
+            posterior=dict(zip(members, posterior.tolist(), strict=True)),
+        )
+
+    # -- internals ----------------------------------------------------------------------------
+    @staticmethod
+    def _ordered(names: Iterable[str]) -> tuple[str, ...]:
+        chosen = set(names)
+        return tuple(m for m in MANEUVERS if m in chosen)
+
+    def _uniform_log_post(self) -> np.ndarray:
+        return np.full(len(self._members), -np.log(len(self._members)))
+
+    def _idx(self) -> np.ndarray:
+        return np.array([self._k[m] for m in self._members], dtype=np.intp)
+
+    def _on_members_changed(self) -> None:
+        self._member_idx = self._idx()
+        # T restricted to the members, rows renormalised over them (the DSS configuration's FSM)
+        self._member_trans = self.fsm.frame_transition_matrix(self._members)
+        self._next_of = {m: self.fsm.predict_next(m, self._members) for m in self._members}
+
+    def _event(self, kind: Literal["graft", "prune", "reset"], maneuver: str, t_ns: int, frame: int,
+               before: Mapping[str, str], after: Mapping[str, str], size_before: int, detail: str) -> DssEvent:
+        return DssEvent(int(t_ns), int(frame), kind, maneuver, dict(before), dict(after),
+                        size_before, len(self._members), detail)
+
+    def _graft(self, maneuver: str, t_ns: int, frame: int,
+               before: Mapping[str, str], after: Mapping[str, str]) -> DssEvent:
+        if maneuver not in self._k:
+            raise EstimatorError(f"cannot graft {maneuver!r}: no trained model (have {self._all})")
+        if maneuver in self._members:
+            raise EstimatorError(f"cannot graft {maneuver!r}: already in the DSS {self._members}")
+        size = len(self._members)
+        detail = ""
+        if self.mode == "carry":
+            log_post = self.log_posterior()
+            posterior = {m: float(np.exp(v)) for m, v in log_post.items()}
+            q = float(np.clip(self.fsm.entry_probability(maneuver, posterior), _MIN_ENTRY, 0.5))
+            log_post = {m: v + float(np.log1p(-q)) for m, v in log_post.items()}  # the others keep 1 - q
+            log_post[maneuver] = float(np.log(q))
+            self._bank.reset([maneuver])  # a grafted metastate starts scoring now
+            detail = f"starts with P={q:.3g} from the FSM"
+        self._members = self._ordered((*self._members, maneuver))
+        if self.mode == "carry":
+            self._member_log_post = _log_normalise(np.array([log_post[m] for m in self._members]))
+        else:
+            self._member_log_post = self._uniform_log_post()
+        self._on_members_changed()
+        return self._event("graft", maneuver, t_ns, frame, before, after, size, detail)
+
+    def _prune(self, maneuver: str, t_ns: int, frame: int,
+               before: Mapping[str, str], after: Mapping[str, str]) -> DssEvent:
+        if maneuver == STRAIGHT:
+            raise EstimatorError(f"cannot prune {STRAIGHT}: it is in every DSS configuration")
+        if maneuver not in self._members:
+            raise EstimatorError(f"cannot prune {maneuver!r}: not in the DSS {self._members}")
+        size = len(self._members)
+        was_estimate = self._estimate == maneuver
+        keep = np.array([m != maneuver for m in self._members])
+        self._members = tuple(m for m in self._members if m != maneuver)
+        # renormalised over the survivors (in reset mode the reset that follows makes it uniform)
+        self._member_log_post = _log_normalise(self._member_log_post[keep])
+        self._on_members_changed()
+        detail = ""
+        if self.mode == "carry":
+            if was_estimate:
+                self._estimate = self._members[int(np.argmax(self._member_log_post))]
+                detail = f"was the estimate; now {self._estimate}"
+        elif was_estimate:
+            self._estimate = STRAIGHT  # the paper: a pruned current metastate goes to the default
+            detail = f"was the estimate; now {STRAIGHT}"
+        return self._event("prune", maneuver, t_ns, frame, before, after, size, detail)
+
+    def _maybe_reset(self, t_ns: int, frame: int, before: Mapping[str, str], after: Mapping[str, str],
+                     ops: list[DssEvent]) -> list[DssEvent]:
+        """``reset`` mode: after any change of the composition, restart every forward recursion."""
+        if self.mode != "reset" or not ops:
+            return []
+        self._bank.reset()
+        replayed = list(self._buffer)
+        for x in replayed:  # re-test the ongoing observations against the new DSS
+            self._bank.step(x)
+        self._member_log_post = self._uniform_log_post()
+        detail = f"history reset; estimate {self._estimate}"
+        if replayed:
+            detail += f"; re-scored the last {len(replayed)} frames"
+        return [self._event("reset", self._estimate, t_ns, frame, before, after, len(self._members), detail)]

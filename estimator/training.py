@@ -1,0 +1,427 @@
+"""Training the metastates: cutting labelled drives into segments, Baum-Welch per maneuver.
+
+Choices (the reasons are in docs/ESTIMATOR.md):
+
+* one hmmlearn ``GMMHMM`` per maneuver, diagonal covariances, left-to-right topology with one skip
+  (Straight is ergodic: a window of straight driving has no beginning or end);
+* the start distribution is fixed, not learned, and leaves room to enter later states, because
+  online scoring (a sliding window) starts in the middle of maneuvers;
+* variances are floored inside every M-step (hmmlearn's GMMHMM applies ``min_covar`` only at
+  initialisation): binary features such as a blinker are constant within a state and would
+  otherwise collapse to a zero variance and an infinite density;
+* initialisation by uniform segmentation (the classic left-to-right "flat start") and k-means
+  within each state, a few restarts with jittered boundaries, the best training likelihood kept;
+* every run's log-likelihood history must increase; a run that stopped only because it reached
+  ``n_iter`` (hmmlearn calls that converged too) is flagged and, by default, warned about.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import numpy as np
+from hmmlearn import _hmmc
+from hmmlearn.base import BaseHMM
+from hmmlearn.hmm import GMMHMM
+from sklearn.cluster import KMeans
+
+from estimator.errors import TrainingError
+from estimator.fsm import MetastateFsm
+from estimator.fsm import learn_fsm as _learn_fsm
+from estimator.models import COVARIANCE_TYPE, MetastateModels, MetastateParams
+from estimator.vocabulary import MANEUVERS, STRAIGHT
+
+_log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class SegmentConfig:
+    """How labelled frames become training segments (see :func:`cut_segments`)."""
+
+    min_len: int = 5  #: runs shorter than this are dropped (label noise)
+    window_frames: int = 50  #: windowed maneuvers are cut into windows of this many frames
+    windowed: tuple[str, ...] = (STRAIGHT, "Stop")  #: long, stationary maneuvers
+    context_frames: int = 10  #: frames before a maneuver's start prepended to its segment
+    max_frames: int = 600  #: any longer run is also cut into windows of ``window_frames``
+
+
+@dataclass(frozen=True)
+class TrainingConfig:
+    """Hyperparameters of the metastate HMMs (defaults and reasons in docs/ESTIMATOR.md)."""
+
+    n_states: int = 4
+    n_states_by_maneuver: Mapping[str, int] = field(default_factory=lambda: {STRAIGHT: 3})
+    n_mix: int = 2
+    ergodic: tuple[str, ...] = (STRAIGHT,)
+    #: startprob of a left-to-right model: this much on state 0, the rest spread evenly.
+    first_state_entry: float = 0.7
+    variance_floor: float = 0.02  #: in normalised units (features have unit variance overall)
+    n_iter: int = 60
+    tol_per_frame: float = 1e-4  #: EM stops when the log-likelihood gain per frame drops below
+    restarts: int = 3
+    min_examples: int = 5
+    on_not_converged: Literal["warn", "error"] = "warn"
+    #: at most this many segments per maneuver (windows of long Straight runs are subsampled)
+    max_segments: int = 400
+    segments: SegmentConfig = field(default_factory=SegmentConfig)
+
+    def states_for(self, maneuver: str) -> int:
+        return int(self.n_states_by_maneuver.get(maneuver, self.n_states))
+
+    def to_json(self) -> dict[str, Any]:
+        out = dataclasses.asdict(self)
+        out["n_states_by_maneuver"] = dict(self.n_states_by_maneuver)
+        return out
+
+
+# -- segments ---------------------------------------------------------------------------------
+def _label_runs(labels: Sequence[str]) -> list[tuple[str, int, int]]:
+    """[(label, start, stop), ...] of maximal runs of one label."""
+    runs: list[tuple[str, int, int]] = []
+    start = 0
+    for i in range(1, len(labels) + 1):
+        if i == len(labels) or labels[i] != labels[start]:
+            runs.append((labels[start], start, i))
+            start = i
+    return runs
+
+
+def cut_segments(
+    features: np.ndarray,
+    labels: Sequence[str],
+    *,
+    config: SegmentConfig = SegmentConfig(),
+) -> dict[str, list[np.ndarray]]:
+    """Cut one drive's (T, F) features into training segments per maneuver.
+
+    Each maximal run of one label is a segment. Runs of ``config.windowed`` maneuvers (Straight,
+    Stop) and any run longer than ``max_frames`` are cut into consecutive windows of
+    ``window_frames`` (a remainder shorter than ``min_len`` is dropped), so one long straight stretch
+    gives many examples the length of the online scoring window instead of one huge sequence.
+    Other maneuvers get up to ``context_frames`` frames before their start prepended: the model then
+    learns the onset (braking before a turn, the blinker before a lane change), which is what an
+    online detector sees first. Runs shorter than ``min_len`` are dropped.
+    """
+    x = np.asarray(features, dtype=float)
+    if x.ndim != 2 or x.shape[0] != len(labels):
+        raise TrainingError(f"features of shape {x.shape} do not match {len(labels)} labels")
+    out: dict[str, list[np.ndarray]] = {}
+    for label, start, stop in _label_runs(labels):
+        if label not in MANEUVERS:
+            raise TrainingError(f"label {label!r} is not a maneuver of the vocabulary")
+        if stop - start < config.min_len:
+            continue
+        if label in config.windowed or stop - start > config.max_frames:
+            w = config.window_frames
+            for lo in range(start, stop, w):
+                if min(lo + w, stop) - lo >= config.min_len:
+                    out.setdefault(label, []).append(x[lo:min(lo + w, stop)].copy())
+        else:
+            lo = max(0, start - config.context_frames)
+            out.setdefault(label, []).append(x[lo:stop].copy())
+    return out
+
+
+def merge_segments(*per_drive: Mapping[str, list[np.ndarray]]) -> dict[str, list[np.ndarray]]:
+    """Concatenate the per-maneuver segment lists of several drives."""
+    merged: dict[str, list[np.ndarray]] = {}
+    for segments in per_drive:
+        for maneuver, segs in segments.items():
+            merged.setdefault(maneuver, []).extend(segs)
+    return merged
+
+
+# -- the HMM ----------------------------------------------------------------------------------
+class _FlooredGMMHMM(GMMHMM):  # type: ignore[misc]
+    """GMMHMM whose M-step keeps every variance >= ``variance_floor`` and whose init is ours.
+
+    Flooring a diagonal variance is the exact constrained maximiser of the M-step (the objective
+    is unimodal in each variance), so EM stays monotone.
+    """
+
+    variance_floor = 1e-3
+
+    def _init(self, X: np.ndarray, lengths: Any = None) -> None:
+        # Parameters are set by _initial_params; skip GMMHMM's k-means init (it runs even when
+        # init_params is empty) and only set n_features and the (flat) priors.
+        BaseHMM._init(self, X, lengths)
+        self._init_covar_priors()
+        self._fix_priors_shape()
+
+    def _do_mstep(self, stats: dict[str, Any]) -> None:
+        super()._do_mstep(stats)
+        np.maximum(self.covars_, self.variance_floor, out=self.covars_)
+
+    def _log_weighted_densities(self, x: np.ndarray) -> np.ndarray:
+        """log w_jm N(x_t; mu_jm, diag v_jm) for all t, j, m at once: shape (T, N, M)."""
+        n, m, f = self.means_.shape
+        prec = (1.0 / self.covars_).reshape(n * m, f)
+        mu = self.means_.reshape(n * m, f)
+        # sum_f (x - mu)^2 / v = x^2 . prec - 2 x . (mu prec) + mu^2 . prec
+        quad = (x * x) @ prec.T - 2.0 * x @ (mu * prec).T + np.sum(mu * mu * prec, axis=1)
+        log_norm = -0.5 * (f * np.log(2 * np.pi) + np.sum(np.log(self.covars_), axis=-1)).reshape(n * m)
+        with np.errstate(divide="ignore"):
+            log_w = np.log(self.weights_).reshape(n * m)
+        return (log_norm + log_w - 0.5 * quad).reshape(len(x), n, m)
+
+    def _do_estep(self, X: np.ndarray, lengths: Any) -> tuple[dict[str, Any], float]:
+        """hmmlearn's E-step, vectorised: emissions and mixture statistics for all frames at once.
+
+        hmmlearn loops over sequences in Python and calls scipy's logsumexp per state (~2 ms per
+        sequence); with hundreds of short segments that dominated training time. The forward and
+        backward passes are still hmmlearn's compiled ones, per sequence.
+        """
+        stats = self._initialize_sufficient_statistics()
+        log_comp = self._log_weighted_densities(X)
+        log_frame = _logsumexp(log_comp, axis=2)  # (T, N)
+        posteriors = np.empty_like(log_frame)
+        total = 0.0
+        bounds = np.concatenate([[0], np.cumsum(lengths)])
+        for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+            frames = log_frame[lo:hi]
+            logprob, fwd = _hmmc.forward_log(self.startprob_, self.transmat_, frames)
+            bwd = _hmmc.backward_log(self.startprob_, self.transmat_, frames)
+            gamma = fwd + bwd
+            posteriors[lo:hi] = np.exp(gamma - _logsumexp(gamma, axis=1)[:, None])
+            stats["nobs"] += 1
+            if "s" in self.params:
+                stats["start"] += posteriors[lo]
+            if "t" in self.params and hi - lo > 1:
+                with np.errstate(under="ignore"):
+                    stats["trans"] += np.exp(_hmmc.compute_log_xi_sum(fwd, self.transmat_, bwd, frames))
+            total += logprob
+        with np.errstate(under="ignore"):
+            post_comp_mix = posteriors[:, :, None] * np.exp(log_comp - log_frame[:, :, None])
+        stats["post_mix_sum"] += post_comp_mix.sum(axis=0)
+        stats["post_sum"] += posteriors.sum(axis=0)
+        if "m" in self.params:
+            stats["m_n"] += np.einsum("ijk,il->jkl", post_comp_mix, X)
+        if "c" in self.params:
+            centered2 = np.square(X[:, None, None, :] - self.means_)
+            stats["c_n"] += np.einsum("ijk,ijkl->jkl", post_comp_mix, centered2)
+        return stats, total
+
+
+def _logsumexp(a: np.ndarray, axis: int) -> np.ndarray:
+    """log(sum(exp(a))) along *axis*; rows of -inf give -inf (numpy only: scipy's is slow here)."""
+    peak = np.max(a, axis=axis, keepdims=True)
+    peak = np.where(np.isfinite(peak), peak, 0.0)
+    with np.errstate(divide="ignore", under="ignore"):
+        return np.squeeze(np.log(np.sum(np.exp(a - peak), axis=axis, keepdims=True)) + peak, axis=axis)
+
+
+def _initial_params(
+    segments: list[np.ndarray], n_states: int, n_mix: int, ergodic: bool,
+    hyper: TrainingConfig, rng: np.random.Generator, jitter: bool,
+) -> MetastateParams:
+    """Flat-start initialisation: uniform segmentation into states, k-means within each state."""
+    x = np.concatenate(segments)
+    if ergodic:
+        km = KMeans(n_clusters=n_states, n_init=1, random_state=int(rng.integers(2**31)))
+        state_of = km.fit_predict(x)
+    else:
+        parts = []
+        for seg in segments:
+            phase = (np.arange(len(seg)) + 0.5) / len(seg)
+            if jitter:  # move every boundary a little: a different starting point for EM
+                phase = np.sort(np.clip(phase + rng.normal(0.0, 0.15 / n_states), 0.0, 1 - 1e-9))
+            parts.append(np.minimum((phase * n_states).astype(int), n_states - 1))
+        state_of = np.concatenate(parts)
+    f = x.shape[1]
+    means = np.empty((n_states, n_mix, f))
+    covars = np.empty((n_states, n_mix, f))
+    weights = np.full((n_states, n_mix), 1.0 / n_mix)
+    for j in range(n_states):
+        xs = x[state_of == j]
+        if len(xs) < 2 * n_mix:
+            xs = x  # an (almost) empty state starts from the pooled data
+        var = np.maximum(xs.var(axis=0), hyper.variance_floor)
+        if n_mix == 1:
+            means[j, 0] = xs.mean(axis=0)
+            covars[j, 0] = var
+            continue
+        km = KMeans(n_clusters=n_mix, n_init=1, random_state=int(rng.integers(2**31))).fit(xs)
+        for c in range(n_mix):
+            member = xs[km.labels_ == c]
+            means[j, c] = km.cluster_centers_[c]
+            covars[j, c] = np.maximum(member.var(axis=0), hyper.variance_floor) if len(member) > 1 else var
+            weights[j, c] = max(len(member), 1)
+        weights[j] /= weights[j].sum()
+    mean_len = float(np.mean([len(s) for s in segments]))
+    startprob, transmat = _topology(n_states, ergodic, mean_len, hyper)
+    return MetastateParams(startprob, transmat, weights, means, covars)
+
+
+def _topology(n: int, ergodic: bool, mean_len: float, hyper: TrainingConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Start distribution and initial transition matrix; zeros are kept by Baum-Welch."""
+    if ergodic or n == 1:
+        trans = np.full((n, n), 0.1 / max(n - 1, 1))
+        np.fill_diagonal(trans, 0.9 if n > 1 else 1.0)
+        return np.full(n, 1.0 / n), trans
+    stay = float(np.clip(1.0 - n / max(mean_len, 1.0), 0.5, 0.98))  # mean_len / n frames per state
+    trans = np.zeros((n, n))
+    for i in range(n - 1):
+        trans[i, i] = stay
+        if i + 2 < n:  # one skip: a short or partly seen maneuver may jump a state
+            trans[i, i + 1], trans[i, i + 2] = 0.9 * (1 - stay), 0.1 * (1 - stay)
+        else:
+            trans[i, i + 1] = 1 - stay
+    trans[n - 1, n - 1] = 1.0
+    start = np.full(n, (1.0 - hyper.first_state_entry) / (n - 1))
+    start[0] = hyper.first_state_entry
+    return start, trans
+
+
+@dataclass(frozen=True)
+class FitReport:
+    """The outcome of one Baum-Welch run: history read from hmmlearn's ``monitor_``."""
+
+    history: tuple[float, ...]
+    iterations: int
+    converged: bool  #: the gain fell below tol (not merely n_iter reached)
+    increasing: bool
+    hit_n_iter: bool
+
+
+def check_convergence(history: Sequence[float], iterations: int, n_iter: int, tol: float) -> FitReport:
+    """Judge a log-likelihood history: did it go up, and did it converge before ``n_iter``?
+
+    hmmlearn's ``ConvergenceMonitor.converged`` is also true when the run simply ran out of
+    iterations; this check is not fooled by that.
+    """
+    h = np.asarray(history, dtype=float)
+    steps = np.diff(h)
+    slack = 1e-9 * np.abs(h[:-1]) + 1e-6  # rounding of sums over many frames
+    increasing = bool(np.all(np.isfinite(h)) and np.all(steps >= -slack))
+    gain_small = len(h) >= 2 and bool(steps[-1] < tol)
+    return FitReport(tuple(float(v) for v in h), iterations, gain_small, increasing,
+                     hit_n_iter=iterations >= n_iter and not gain_small)
+
+
+def _fit_one(
+    maneuver: str, segments: list[np.ndarray], hyper: TrainingConfig, rng: np.random.Generator,
+) -> tuple[MetastateParams, FitReport, list[float]]:
+    """Baum-Welch with restarts for one maneuver; returns the best parameters and its report."""
+    x = np.concatenate(segments)
+    lengths = [len(s) for s in segments]
+    n_states = min(hyper.states_for(maneuver), min(lengths))
+    ergodic = maneuver in hyper.ergodic
+    tol = hyper.tol_per_frame * len(x)
+    best: tuple[float, MetastateParams, FitReport] | None = None
+    finals: list[float] = []
+    for restart in range(max(1, hyper.restarts)):
+        init = _initial_params(segments, n_states, hyper.n_mix, ergodic, hyper, rng, jitter=restart > 0)
+        model = _FlooredGMMHMM(n_components=n_states, n_mix=hyper.n_mix, covariance_type=COVARIANCE_TYPE,
+                               n_iter=hyper.n_iter, tol=tol, init_params="", params="tmcw",
+                               random_state=int(rng.integers(2**31)))
+        model.variance_floor = hyper.variance_floor
+        model.startprob_, model.transmat_ = init.startprob, init.transmat
+        model.weights_, model.means_, model.covars_ = init.weights, init.means, init.covars
+        model.fit(x, lengths)
+        report = check_convergence(list(model.monitor_.history), model.monitor_.iter, hyper.n_iter, tol)
+        final = report.history[-1]
+        finals.append(final)
+        if not report.increasing:
+            _log.warning("%s restart %d: log-likelihood decreased (%s); run discarded", maneuver, restart,
+                         report.history[-3:])
+            continue
+        if best is None or final > best[0]:
+            best = (final, _params_of(model), report)
+    if best is None:
+        raise TrainingError(f"{maneuver}: no Baum-Welch run increased the training log-likelihood")
+    return best[1], best[2], finals
+
+
+def _params_of(model: GMMHMM) -> MetastateParams:
+    trans = np.array(model.transmat_, dtype=float)
+    dead = trans.sum(axis=1) == 0  # a state no training frame reached: make it a harmless self-loop
+    trans[dead] = np.eye(len(trans))[dead]
+    return MetastateParams(np.array(model.startprob_, dtype=float), trans,
+                           np.array(model.weights_, dtype=float), np.array(model.means_, dtype=float),
+                           np.array(model.covars_, dtype=float))
+
+
+def train_metastates(
+    segments_by_maneuver: Mapping[str, Sequence[np.ndarray]],
+    feature_names: Sequence[str],
+    feature_units: Sequence[str],
+    hyper: TrainingConfig = TrainingConfig(),
+    random_state: int = 0,
+    *,
+    drives: Sequence[str] = (),
+    fsm: MetastateFsm | None = None,
+) -> MetastateModels:
+    """Train one GMM-HMM per maneuver on its segments (raw features, normalised here).
+
+    Raises ``TrainingError`` for a maneuver with fewer than ``hyper.min_examples`` segments, for
+    features that are not finite or do not match the names, when no Straight segments exist, and
+    (``on_not_converged="error"``) when the best run only reached ``n_iter``.
+    """
+    f = len(feature_names)
+    if len(feature_units) != f or f == 0:
+        raise TrainingError(f"{f} feature names but {len(feature_units)} units")
+    if STRAIGHT not in segments_by_maneuver:
+        raise TrainingError(f"no {STRAIGHT} segments: it is in every DSS and must be trained")
+    rng = np.random.default_rng(random_state)
+    segments: dict[str, list[np.ndarray]] = {}
+    for maneuver in (m for m in MANEUVERS if m in segments_by_maneuver):
+        segs = [np.asarray(s, dtype=float) for s in segments_by_maneuver[maneuver]]
+        if len(segs) < hyper.min_examples:
+            raise TrainingError(f"{maneuver}: {len(segs)} training segment(s), need at least {hyper.min_examples}")
+        if any(s.ndim != 2 or s.shape[1] != f or len(s) < 1 for s in segs):
+            raise TrainingError(f"{maneuver}: a segment is not a (T, {f}) matrix")
+        if not all(np.all(np.isfinite(s)) for s in segs):
+            raise TrainingError(f"{maneuver}: segments hold non-finite feature values")
+        if len(segs) > hyper.max_segments:  # evenly spread subsample keeps training time bounded
+            keep = np.sort(rng.choice(len(segs), size=hyper.max_segments, replace=False))
+            segs = [segs[i] for i in keep]
+        segments[maneuver] = segs
+    unknown = sorted(set(segments_by_maneuver) - set(MANEUVERS))
+    if unknown:
+        raise TrainingError(f"unknown maneuver(s) {unknown}")
+
+    pooled = np.concatenate([s for segs in segments.values() for s in segs])
+    mean, std = pooled.mean(axis=0), pooled.std(axis=0)
+    constant = [n for n, s in zip(feature_names, std, strict=True) if s < 1e-9]
+    if constant:
+        _log.warning("features %s are constant in the training data; they carry no information", constant)
+    std = np.where(std < 1e-9, 1.0, std)
+
+    params: dict[str, MetastateParams] = {}
+    provenance: dict[str, Any] = {"drives": list(drives), "random_state": random_state, "segments": {},
+                                  "frames": {}, "loglik_history": {}, "converged": {}, "hit_n_iter": {},
+                                  "restart_final_loglik": {}, "seconds": {}}
+    for maneuver, segs in segments.items():
+        started = time.perf_counter()
+        normalised = [(s - mean) / std for s in segs]
+        p, report, finals = _fit_one(maneuver, normalised, hyper, rng)
+        if report.hit_n_iter:
+            message = (f"{maneuver}: Baum-Welch stopped at n_iter={hyper.n_iter} without converging "
+                       f"(last gain {report.history[-1] - report.history[-2]:.3g} >= tol)")
+            if hyper.on_not_converged == "error":
+                raise TrainingError(message)
+            _log.warning(message)
+        params[maneuver] = p
+        provenance["segments"][maneuver] = len(segs)
+        provenance["frames"][maneuver] = int(sum(len(s) for s in segs))
+        provenance["loglik_history"][maneuver] = list(report.history)
+        provenance["converged"][maneuver] = report.converged
+        provenance["hit_n_iter"][maneuver] = report.hit_n_iter
+        provenance["restart_final_loglik"][maneuver] = finals
+        provenance["seconds"][maneuver] = round(time.perf_counter() - started, 3)
+        _log.info("%s: %d segments, %d iterations, log-likelihood %.1f", maneuver, len(segs),
+                  report.iterations, report.history[-1])
+    if fsm is not None and set(fsm.maneuvers) != set(params):
+        raise TrainingError(f"FSM maneuvers {fsm.maneuvers} differ from the trained ones {tuple(params)}")
+    return MetastateModels(params=params, feature_names=tuple(feature_names),
+                           feature_units=tuple(feature_units), feature_mean=mean, feature_std=std,
+                           hyperparameters=hyper.to_json(), provenance=provenance, fsm=fsm)
+
+
+# The FSM is learned from the same labels; re-exported here so training has one import.
+learn_fsm = _learn_fsm

@@ -1,0 +1,260 @@
+"""Decoding raw CAN frames into the canonical signals, vectorised with numpy.
+
+A :class:`CanDecoder` is built from a DBC file (loaded with cantools) and a signal map (TOML, the
+contract's format: for each canonical signal the DBC ``message`` and ``signal`` that carry it and
+``canonical = decoded * scale + offset``). Both are validated at start: a map naming a message or
+signal the DBC lacks is a :class:`CanConfigError` naming the file and the name.
+
+:meth:`CanDecoder.decode` turns a whole :class:`~replay.records.CanBatch` into arrays at once: the
+8 data bytes of every frame of a message are read as one 64-bit integer (little-endian for Intel
+signals, big-endian for Motorola), and each signal is a shift and a mask of it, sign-extended when
+signed, then ``raw * factor + offset`` (the DBC) and ``* scale + offset`` (the map).
+
+Bad data is counted, never silently used (``.stats``):
+
+* frames whose ID the DBC does not define are skipped (``unknown_frames``, per ID in
+  ``unknown_ids``);
+* a value outside the DBC's ``[min|max]`` range of its signal is dropped (``out_of_range``), so
+  the aligner keeps the previous good value and its age grows;
+* a frame shorter (``dlc``) than the bytes a signal needs is dropped for that signal (``short``).
+"""
+
+from __future__ import annotations
+
+import logging
+import tomllib
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from estimator.observation import CANONICAL_SIGNALS
+from replay.errors import CanConfigError
+from replay.records import CanBatch
+
+logger = logging.getLogger(__name__)
+
+DATA_DIR = Path(__file__).parent / "data"
+DEFAULT_DBC = DATA_DIR / "reference_vehicle.dbc"
+DEFAULT_SIGNALS = DATA_DIR / "reference_signals.toml"
+#: A value this close outside the DBC range is within it (the DBC range is in decimal; the scaled
+#: raw value is binary floating point).
+RANGE_TOLERANCE = 1e-9
+
+SignalSeries = tuple[np.ndarray, np.ndarray]  # (t_ns int64, value float64)
+
+
+@dataclass(frozen=True, slots=True)
+class SignalSpec:
+    """Where one canonical signal sits in its frame and how to scale it."""
+
+    canonical: str
+    message: str
+    signal: str
+    shift: int  # right shift of the 64-bit frame word (LSB of the signal)
+    mask: int  # (1 << length) - 1
+    length: int
+    big_endian: bool
+    signed: bool
+    is_float: bool
+    factor: float  # DBC
+    offset: float  # DBC
+    minimum: float | None
+    maximum: float | None
+    scale: float  # signal map: canonical = decoded * scale + offset
+    map_offset: float
+    bytes_needed: int  # the frame must carry at least this many data bytes
+
+
+@dataclass
+class CanStats:
+    """Counters of what decoding skipped or dropped (see the module docstring)."""
+
+    frames: int = 0
+    unknown_frames: int = 0
+    unknown_ids: Counter[int] = field(default_factory=Counter)
+    out_of_range: Counter[str] = field(default_factory=Counter)
+    short: Counter[str] = field(default_factory=Counter)
+    decoded: Counter[str] = field(default_factory=Counter)
+
+
+def _frame_key(can_id: np.ndarray | int, is_extended: np.ndarray | bool) -> np.ndarray:
+    """One uint64 per frame: the ID with bit 32 set for extended frames (11- and 29-bit IDs apart)."""
+    return np.asarray(can_id, np.uint64) | (np.asarray(is_extended, np.uint64) << np.uint64(32))
+
+
+class CanDecoder:
+    """Canonical signals from raw frames, for one vehicle (a DBC file and its signal map)."""
+
+    def __init__(self, specs: list[SignalSpec], known_keys: np.ndarray, message_keys: dict[str, int]) -> None:
+        self._by_message: dict[int, list[SignalSpec]] = {}
+        for spec in specs:
+            self._by_message.setdefault(message_keys[spec.message], []).append(spec)
+        self._known_keys = np.sort(known_keys)
+        self.signals: tuple[str, ...] = tuple(spec.canonical for spec in specs)
+        self.stats = CanStats()
+
+    @classmethod
+    def from_files(
+        cls, dbc_path: str | Path | None = None, signals_path: str | Path | None = None
+    ) -> CanDecoder:
+        """Load and cross-check a DBC and a signal map (None = the reference vehicle in replay/data/)."""
+        import cantools
+
+        dbc = Path(dbc_path) if dbc_path is not None else DEFAULT_DBC
+        signals = Path(signals_path) if signals_path is not None else DEFAULT_SIGNALS
+        try:
+            database = cantools.database.load_file(str(dbc), strict=False)
+        except FileNotFoundError as err:
+            raise CanConfigError(f"{dbc}: no such DBC file") from err
+        except Exception as err:  # cantools raises many parser-specific types
+            raise CanConfigError(f"{dbc}: unreadable DBC file: {err}") from err
+        if not hasattr(database, "messages"):
+            raise CanConfigError(f"{dbc}: not a CAN database")
+        table = _load_signal_map(signals)
+        specs = [_signal_spec(name, entry, database, dbc, signals) for name, entry in table.items()]
+        message_keys = {m.name: int(_frame_key(m.frame_id, m.is_extended_frame)) for m in database.messages}
+        known = np.array(list(message_keys.values()), dtype=np.uint64)
+        logger.info("CAN decoder: %d signals from %s via %s", len(specs), dbc, signals)
+        return cls(specs, known, message_keys)
+
+    def decode(self, batch: CanBatch) -> dict[str, SignalSeries]:
+        """Canonical signal -> (t_ns int64, value float64) for the frames of ``batch`` that carry it."""
+        keys = _frame_key(batch.can_id, batch.is_extended)
+        self.stats.frames += len(keys)
+        known = np.isin(keys, self._known_keys)
+        if not known.all():
+            unknown = batch.can_id[~known]
+            self.stats.unknown_frames += len(unknown)
+            ids, counts = np.unique(unknown, return_counts=True)
+            self.stats.unknown_ids.update(dict(zip(ids.tolist(), counts.tolist(), strict=True)))
+        out: dict[str, SignalSeries] = {}
+        for key, specs in self._by_message.items():
+            rows = np.flatnonzero(keys == key)
+            if not len(rows):
+                continue
+            data = np.ascontiguousarray(batch.data[rows])
+            words_le = data.view("<u8")[:, 0]
+            words_be = data.view(">u8")[:, 0]
+            t_ns = batch.t_ns[rows]
+            dlc = batch.dlc[rows]
+            for spec in specs:
+                series = self._decode_signal(spec, words_be if spec.big_endian else words_le, t_ns, dlc)
+                if series is not None:
+                    out[spec.canonical] = series
+        return out
+
+    def _decode_signal(
+        self, spec: SignalSpec, words: np.ndarray, t_ns: np.ndarray, dlc: np.ndarray
+    ) -> SignalSeries | None:
+        raw = (words >> np.uint64(spec.shift)) & np.uint64(spec.mask)
+        if spec.is_float:
+            bits = raw.astype(np.uint32 if spec.length == 32 else np.uint64)
+            value = bits.view(np.float32 if spec.length == 32 else np.float64).astype(np.float64)
+        elif spec.signed:
+            signed = raw.astype(np.int64)
+            negative = signed >= 1 << (spec.length - 1)  # two's complement sign bit
+            value = np.where(negative, signed - (1 << spec.length), signed).astype(np.float64)
+        else:
+            value = raw.astype(np.float64)
+        value = value * spec.factor + spec.offset
+        keep = dlc >= spec.bytes_needed
+        if not keep.all():
+            self.stats.short[spec.canonical] += int((~keep).sum())
+        in_range = np.ones(len(value), bool)
+        if spec.minimum is not None:
+            in_range &= value >= spec.minimum - RANGE_TOLERANCE * max(1.0, abs(spec.minimum))
+        if spec.maximum is not None:
+            in_range &= value <= spec.maximum + RANGE_TOLERANCE * max(1.0, abs(spec.maximum))
+        bad = keep & ~in_range
+        if bad.any():
+            self.stats.out_of_range[spec.canonical] += int(bad.sum())
+        keep &= in_range
+        if not keep.any():
+            return None
+        self.stats.decoded[spec.canonical] += int(keep.sum())
+        return t_ns[keep].astype(np.int64), value[keep] * spec.scale + spec.map_offset
+
+
+def _load_signal_map(path: Path) -> dict[str, dict[str, object]]:
+    try:
+        with path.open("rb") as f:
+            document = tomllib.load(f)
+    except FileNotFoundError as err:
+        raise CanConfigError(f"{path}: no such signal map") from err
+    except (OSError, tomllib.TOMLDecodeError) as err:
+        raise CanConfigError(f"{path}: unreadable signal map: {err}") from err
+    table = document.get("signals")
+    if not isinstance(table, dict) or not table:
+        raise CanConfigError(f"{path}: signal map has no [signals.<name>] tables")
+    for name, entry in table.items():
+        if name not in CANONICAL_SIGNALS:
+            raise CanConfigError(
+                f"{path}: unknown canonical signal {name!r} (known: {', '.join(CANONICAL_SIGNALS)})"
+            )
+        if (
+            not isinstance(entry, dict)
+            or not isinstance(entry.get("message"), str)
+            or not isinstance(entry.get("signal"), str)
+        ):
+            raise CanConfigError(f"{path}: [signals.{name}] needs string keys 'message' and 'signal'")
+        for key in ("scale", "offset"):
+            if not isinstance(entry.get(key, 0.0), int | float) or isinstance(entry.get(key), bool):
+                raise CanConfigError(
+                    f"{path}: [signals.{name}] {key} must be a number, not {entry.get(key)!r}"
+                )
+    return table
+
+
+def _signal_spec(
+    name: str, entry: dict[str, object], database: object, dbc: Path, signals: Path
+) -> SignalSpec:
+    message_name, signal_name = str(entry["message"]), str(entry["signal"])
+    try:
+        message = database.get_message_by_name(message_name)  # type: ignore[attr-defined]
+    except KeyError as err:
+        raise CanConfigError(
+            f"{signals}: [signals.{name}] names message {message_name!r}, which {dbc} does not define"
+        ) from err
+    try:
+        signal = message.get_signal_by_name(signal_name)
+    except KeyError as err:
+        raise CanConfigError(
+            f"{signals}: [signals.{name}] names signal {signal_name!r}, which message {message_name} "
+            f"in {dbc} does not have"
+        ) from err
+    if signal.multiplexer_ids:
+        raise CanConfigError(
+            f"{signals}: [signals.{name}] {message_name}.{signal_name} is multiplexed (unsupported)"
+        )
+    big_endian = signal.byte_order == "big_endian"
+    if big_endian:
+        # DBC Motorola start bit = the MSB in "sawtooth" numbering (byte * 8 + bit, bit 7 = MSB of
+        # the byte). In the big-endian 64-bit word, byte 0 is the most significant.
+        msb = (7 - signal.start // 8) * 8 + signal.start % 8
+        shift = msb - signal.length + 1
+        last_bit = 63 - shift  # the LSB, counted from the first byte's MSB as bit 0
+    else:
+        shift = signal.start
+        last_bit = signal.start + signal.length - 1
+    if shift < 0 or shift + signal.length > 64:
+        raise CanConfigError(f"{dbc}: signal {message_name}.{signal_name} does not fit in 8 bytes")
+    return SignalSpec(
+        canonical=name,
+        message=message_name,
+        signal=signal_name,
+        shift=shift,
+        mask=(1 << signal.length) - 1,
+        length=signal.length,
+        big_endian=big_endian,
+        signed=bool(signal.is_signed),
+        is_float=bool(signal.is_float),
+        factor=float(signal.scale),
+        offset=float(signal.offset),
+        minimum=None if signal.minimum is None else float(signal.minimum),
+        maximum=None if signal.maximum is None else float(signal.maximum),
+        scale=float(entry.get("scale", 1.0)),  # type: ignore[arg-type]
+        map_offset=float(entry.get("offset", 0.0)),  # type: ignore[arg-type]
+        bytes_needed=last_bit // 8 + 1,
+    )

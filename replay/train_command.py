@@ -1,0 +1,93 @@
+"""`replay train DRIVES... -o models.npz`: Baum-Welch metastate HMMs from labelled drives.
+
+Steps: read each drive's frames through the Kalman filter and the feature extractor (the same code
+the replay uses, so training and estimation see identical features), take each frame's label from
+the ground truth, cut the labelled runs into segments, train one GMM-HMM per maneuver, learn the
+metastate FSM from the label sequences, and write the model file.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import logging
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+
+from estimator.css import CssFilter
+from estimator.features import FeatureExtractor
+from estimator.fsm import learn_fsm
+from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates
+from estimator.vocabulary import MANEUVERS
+from replay.align import Aligner
+from replay.can import CanDecoder
+from replay.errors import DriveError
+from replay.labels import Labels
+from replay.setup import truth_for
+from replay.sources import open_drive
+
+log = logging.getLogger(__name__)
+
+
+@dataclasses.dataclass(frozen=True)
+class LabelledDrive:
+    """One drive's feature matrix and the label of each frame."""
+
+    path: Path
+    features: np.ndarray  # (T, F)
+    labels: tuple[str, ...]
+
+
+def feature_frames(
+    drive_path: Path, decoder: CanDecoder, rate_hz: float, topics: dict[str, str] | None = None
+) -> Iterator[tuple[int, np.ndarray]]:
+    """(t_ns, feature vector) per frame: the replay's CSS and feature steps, without the DSS."""
+    with open_drive(drive_path, topics) as drive:
+        aligner = Aligner(decoder, rate_hz=rate_hz)
+        css_filter = CssFilter()
+        extractor = FeatureExtractor(rate_hz=rate_hz)
+        for bundle in aligner.frames(drive.records()):
+            obs = bundle.observation
+            css = css_filter.step(obs, aligner.projection)
+            yield obs.t_ns, extractor.step(obs, css)
+
+
+def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, rate_hz: float,
+                   topics: dict[str, str] | None = None) -> LabelledDrive:
+    times: list[int] = []
+    rows: list[np.ndarray] = []
+    for t_ns, features in feature_frames(drive_path, decoder, rate_hz, topics):
+        times.append(t_ns)
+        rows.append(features)
+    if not rows:
+        raise DriveError(f"{drive_path}: no observation frames could be formed")
+    return LabelledDrive(drive_path, np.vstack(rows), tuple(truth.truth_at(times)))
+
+
+def train_command(args: argparse.Namespace) -> int:
+    decoder = CanDecoder.from_files(args.dbc, args.signals)
+    hyper = TrainingConfig()
+    overrides = {"n_states": args.states, "n_mix": args.mix, "min_examples": args.min_examples}
+    hyper = dataclasses.replace(hyper, **{k: v for k, v in overrides.items() if v is not None})
+    drives = [
+        labelled_drive(path, truth_for(None, path, required=True), decoder, args.rate, dict(args.topic))  # type: ignore[arg-type]
+        for path in args.drives
+    ]
+    segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments) for d in drives))
+    if not args.quiet:
+        counts = ", ".join(f"{m} {len(segments.get(m, []))}" for m in MANEUVERS)
+        frames = sum(len(d.labels) for d in drives)
+        print(f"{len(drives)} drives, {frames} frames ({frames / args.rate / 60:.1f} min); segments: {counts}")
+    fsm = learn_fsm([d.labels for d in drives], tuple(m for m in MANEUVERS if m in segments))
+    extractor = FeatureExtractor(rate_hz=args.rate)
+    models = train_metastates(
+        segments, extractor.names, extractor.units, hyper, random_state=args.seed,
+        drives=[str(d.path) for d in drives], fsm=fsm,
+    )
+    args.output.parent.mkdir(parents=True, exist_ok=True)
+    models.save(args.output)
+    if not args.quiet:
+        print(f"wrote {args.output}: {len(models.maneuvers)} metastates ({', '.join(models.maneuvers)})")
+    return 0

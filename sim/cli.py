@@ -1,0 +1,94 @@
+"""The ``replay simulate`` subcommand: arguments and entry point (wired in by replay.cli).
+
+    replay simulate --map helsinki --seed 1 --egos 2 --out-dir drives/     # ad-hoc drives
+    replay simulate --corpus train --seed 1 --out-dir corpus/train         # the training corpus
+    replay simulate --corpus heldout --seed 1 --out-dir corpus/heldout     # the held-out set
+    replay simulate --recordings --out-dir recordings/                     # the bundled drives
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+from sim.drive import DriveOptions
+from sim.gps_model import GpsErrorModel
+
+logger = logging.getLogger(__name__)
+
+
+def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add the options of ``replay simulate`` to *parser*."""
+    parser.add_argument("--map", default="helsinki",
+                        help="bundled map (helsinki, e18) or an OSM file (.osm.pbf / .osm); default helsinki")
+    parser.add_argument("--seed", type=int, default=1, help="seed of routes, traffic and sensor noise (default 1)")
+    parser.add_argument("--duration", type=float, default=1200.0,
+                        help="longest simulated time in seconds; egos still driving then are cut (default 1200)")
+    parser.add_argument("--egos", type=int, default=1, help="ego vehicles, one drive each (default 1)")
+    parser.add_argument("--out-dir", type=Path, default=Path("."), help="where drives and labels are written")
+    parser.add_argument("--camera", action=argparse.BooleanOptionalAction, default=None,
+                        help="render a front camera (default: on for single drives, off for corpora)")
+    parser.add_argument("--gps-sigma", type=float, default=GpsErrorModel().sigma_m,
+                        help="GPS error standard deviation per horizontal axis in metres (default %(default)s)")
+    parser.add_argument("--format", choices=("mcap", "rosbag2", "ros1"), default="mcap", dest="drive_format",
+                        help="drive container (default mcap)")
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--corpus", choices=("train", "heldout"),
+                       help="generate a whole seeded corpus instead of --egos drives on --map")
+    group.add_argument("--recordings", action="store_true",
+                       help="regenerate the bundled demo and test drives (recordings/)")
+    parser.add_argument("--min-route-m", type=float, default=None, help="shortest ego route in metres")
+    parser.add_argument("--max-route-m", type=float, default=None, help="longest ego route in metres")
+    # fmt: skip
+
+
+def run_simulate(args: argparse.Namespace) -> int:
+    """Run ``replay simulate``; library errors propagate (the CLI maps SimError to exit code 2)."""
+    from sim.corpus import CITY_ROUTE, CORPUS_PLANS, HIGHWAY_ROUTE, generate_corpus, make_recordings
+    from sim.simulate import Scenario, maneuver_totals, simulate
+
+    camera = args.camera if args.camera is not None else args.corpus is None
+    options = DriveOptions(fmt=args.drive_format, camera=camera, gps=GpsErrorModel(sigma_m=args.gps_sigma))
+    if args.corpus:
+        summaries = generate_corpus(CORPUS_PLANS[args.corpus], args.seed, args.out_dir, options)
+    elif args.recordings:
+        summaries = make_recordings(args.out_dir, options)
+    else:
+        route = HIGHWAY_ROUTE if args.map == "e18" else CITY_ROUTE
+        if args.min_route_m is not None:
+            route = replace(route, min_length_m=args.min_route_m)
+        if args.max_route_m is not None:
+            route = replace(route, max_length_m=args.max_route_m)
+        scenario = Scenario(args.map, args.seed, args.egos, route, max_duration_s=args.duration)
+        summaries = simulate(scenario, args.out_dir, options, args.out_dir / ".sumo-cache")
+    out = sys.stdout
+    for s in summaries:
+        labels = ", ".join(f"{k} {v}" for k, v in sorted(s.maneuvers.items()))
+        out.write(f"{s.drive_path}  {s.duration_s:.0f} s  {s.intersections} intersections  {labels}\n")
+    minutes = sum(s.duration_s for s in summaries) / 60.0
+    totals = ", ".join(f"{k} {v}" for k, v in sorted(maneuver_totals(summaries).items()))
+    out.write(f"{len(summaries)} drives, {minutes:.1f} min: {totals}\n")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Standalone entry: ``python -m sim.cli ...`` (the same as ``replay simulate``)."""
+    parser = argparse.ArgumentParser(prog="replay simulate", description="Simulate drives with SUMO.")
+    add_simulate_arguments(parser)
+    parser.add_argument("-v", "--verbose", action="store_true")
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s")
+    from sim.errors import SimError
+
+    try:
+        return run_simulate(args)
+    except SimError as err:
+        sys.stderr.write(f"replay simulate: {err}\n")
+        return 2
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

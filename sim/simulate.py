@@ -1,0 +1,121 @@
+"""One simulation run as a list of named steps: network, traffic, SUMO, then a drive per ego."""
+
+from __future__ import annotations
+
+import logging
+import random
+import shutil
+import tempfile
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from sim.can_encoding import load_dbc
+from sim.drive import DriveOptions, DriveSummary, clock_base_ns, write_drive
+from sim.errors import SimError
+from sim.network import Network, build_network, resolve_map
+from sim.run import run_simulation
+from sim.traffic import (
+    RouteRequirements,
+    choose_ego_routes,
+    write_background_routes,
+    write_ego_routes,
+)
+
+logger = logging.getLogger(__name__)
+
+WARMUP_S = 60.0  # background traffic fills the network before the first ego departs
+EGO_SPACING_S = 15.0
+MIN_SPEED_FOR_BUDGET = 4.0  # m/s: the slowest plausible average, to size the simulation end
+
+#: Background vehicles: cars with the usual spread of desired speeds, and slow trucks to overtake.
+BACKGROUND_TYPES = """<additional>
+    <vTypeDistribution id="bgmix">
+        <vType id="bgcar" vClass="passenger" probability="0.85" speedDev="0.1" lcKeepRight="1"/>
+        <vType id="bgtruck" vClass="passenger" probability="0.15" length="12" maxSpeed="22.2" accel="1.0"
+               decel="4.0" guiShape="truck"/>
+    </vTypeDistribution>
+</additional>
+"""
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """What to simulate: the map, the seed, how many egos, what their routes must contain."""
+
+    map_name: str = "helsinki"
+    seed: int = 1
+    egos: int = 1
+    requirements: RouteRequirements = field(default_factory=RouteRequirements)
+    background_period_s: float = 2.0  # one background vehicle departs every this many seconds
+    max_duration_s: float = 1200.0
+    name_prefix: str = "drive"
+
+
+def simulate(
+    scenario: Scenario, out_dir: Path, options: DriveOptions, cache_dir: Path | None = None
+) -> list[DriveSummary]:
+    """Run *scenario* and write one drive (+ labels) per ego into *out_dir*."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    cache = cache_dir or out_dir / ".sumo-cache"
+    rng = random.Random(scenario.seed)
+    network = build_network(resolve_map(scenario.map_name), cache)
+    routes = choose_ego_routes(
+        network, scenario.egos, rng, scenario.requirements, WARMUP_S, EGO_SPACING_S, id_prefix="ego"
+    )
+    longest = max(sum(network.net.getEdge(e).getLength() for e in r.edges) for r in routes)
+    end_s = min(scenario.max_duration_s, routes[-1].depart_s + longest / MIN_SPEED_FOR_BUDGET + 60.0)
+    work = Path(tempfile.mkdtemp(prefix="sumo-", dir=cache))
+    try:
+        types = work / "types.add.xml"
+        types.write_text(BACKGROUND_TYPES)
+        background = write_background_routes(
+            network, work / "background.rou.xml", scenario.seed, end_s, scenario.background_period_s, types
+        )
+        egos = write_ego_routes(routes, work / "egos.rou.xml")
+        record = run_simulation(
+            network, [background, egos], [r.vehicle_id for r in routes], work, scenario.seed, end_s
+        )
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    db = load_dbc()
+    summaries = []
+    for i, route in enumerate(routes):
+        trace = record.traces.get(route.vehicle_id)
+        if trace is None or route.vehicle_id in record.teleported or len(trace.t_s) < 100:
+            logger.warning("seed %d: %s gave no usable trace; skipped", scenario.seed, route.vehicle_id)
+            continue
+        if trace.edge[-1] != route.edges[-1]:
+            logger.warning("seed %d: %s did not finish its route by %.0f s", scenario.seed, route.vehicle_id, end_s)
+        stem = out_dir / f"{scenario.name_prefix}_{scenario.map_name}_s{scenario.seed}_{route.vehicle_id}"
+        drive_rng = np.random.default_rng([scenario.seed, i])
+        summaries.append(
+            write_drive(
+                network,
+                trace,
+                record.lane_changes.get(route.vehicle_id, []),
+                stem,
+                db,
+                drive_rng,
+                clock_base_ns(scenario.seed),
+                options,
+            )
+        )
+    if not summaries:
+        raise SimError(f"seed {scenario.seed} on {scenario.map_name}: no ego produced a drive")
+    return summaries
+
+
+def maneuver_totals(summaries: Sequence[DriveSummary]) -> dict[str, int]:
+    """Number of labelled intervals of each maneuver over several drives."""
+    total: dict[str, int] = {}
+    for s in summaries:
+        for name, n in s.maneuvers.items():
+            total[name] = total.get(name, 0) + n
+    return total
+
+
+def load_network_for(scenario: Scenario, cache_dir: Path) -> Network:
+    return build_network(resolve_map(scenario.map_name), cache_dir)

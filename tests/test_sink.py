@@ -1,0 +1,306 @@
+"""The Rerun sink: drive it with synthetic frames into a real .rrd, read the file back, check the contract."""
+
+from __future__ import annotations
+
+import io
+import math
+import shutil
+import subprocess
+import sys
+import uuid
+from collections import defaultdict
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import rerun as rr
+from conftest import T0_NS
+from PIL import Image as PilImage
+from rerun.chunk import RrdReader
+
+from estimator.vocabulary import MANEUVERS
+from geo.osm_map import Intersection, Way
+from replay import entities as ep
+from replay.blueprint import default_blueprint
+from replay.evaluation import evaluate_drive, report, summary_markdown
+from replay.records import CameraImage
+from replay.sink import FrameLog, NullSink, RcBasis, RerunSink
+
+N_FRAMES = 250
+FLUSH_EVERY = 100
+DT_NS = 100_000_000
+BASE = ("Straight", "Stop")
+
+
+def members_at(i: int) -> tuple[str, ...]:
+    """LeftTurn is grafted for frames 80..159, RightTurn from 200 to the end (across flush blocks)."""
+    members = list(BASE)
+    if 80 <= i < 160:
+        members.append("LeftTurn")
+    if i >= 200:
+        members.append("RightTurn")
+    return tuple(members)
+
+
+def estimate_at(i: int) -> str:
+    return "LeftTurn" if 100 <= i < 130 else "RightTurn" if 210 <= i < 230 else "Straight"
+
+
+def truth_at(i: int) -> str:
+    return "LeftTurn" if 95 <= i < 130 else "RightTurn" if 205 <= i < 235 else "Straight"
+
+
+def rc_at(i: int) -> str:
+    return "Intersection" if 80 <= i < 160 or i >= 200 else "Road"
+
+
+@dataclass(frozen=True)
+class Event:
+    """The fields of ``estimator.dss.DssEvent`` the sink reads."""
+
+    t_ns: int
+    frame: int
+    kind: str
+    maneuver: str | None
+    external_before: dict[str, str] = field(default_factory=dict)
+    external_after: dict[str, str] = field(default_factory=dict)
+    size_before: int = 0
+    size_after: int = 0
+    detail: str = ""
+
+
+def frame_at(i: int, rng: np.random.Generator) -> FrameLog:
+    members = members_at(i)
+    lat, lon = 42.36 + i * 1e-5, -71.09 + i * 2e-6
+    return FrameLog(
+        frame=i,
+        t_ns=T0_NS + i * DT_NS,
+        estimate=estimate_at(i),
+        members=members,
+        loglik={m: float(-10.0 * rng.random() - i) for m in members},
+        predicted_next="Straight",
+        css={"speed": 10.0 + math.sin(i / 10), "can/yaw_rate": 0.5},
+        features={"speed_norm": 0.1 * i},
+        gps_fixes=((lat + 1e-6, lon),) if i % 5 else (),  # every fifth frame without a fix
+        track_lat=lat if i >= 3 else None,  # the filter needs a few frames to start
+        track_lon=lon if i >= 3 else None,
+        rc=rc_at(i),
+        rc_basis=RcBasis(
+            intersection_id=7, intersection_distance_m=50.0 - (i % 50), way_id=3, way_type="primary"
+        ),
+        truth=truth_at(i),
+    )
+
+
+def _jpeg() -> bytes:
+    buffer = io.BytesIO()
+    PilImage.new("RGB", (8, 6), (200, 30, 30)).save(buffer, format="JPEG")
+    return buffer.getvalue()
+
+
+def write_recording(path: Path, rng: np.random.Generator) -> RerunSink:
+    stream = rr.RecordingStream("replay_test", recording_id=uuid.uuid4())
+    stream.save(path)
+    stream.send_blueprint(default_blueprint(MANEUVERS, ["front"], have_truth=True))
+    sink = RerunSink(stream, maneuvers=MANEUVERS, flush_every_frames=FLUSH_EVERY)
+    sink.log_map(
+        [
+            Way(
+                1,
+                "motorway",
+                3,
+                "I-90",
+                "",
+                True,
+                np.array([42.36, 42.37]),
+                np.array([-71.1, -71.0]),
+                np.array([1, 2]),
+            ),
+            Way(
+                2,
+                "residential",
+                None,
+                "Elm",
+                "",
+                False,
+                np.array([42.36, 42.36, 42.361]),
+                np.array([-71.09, -71.08, -71.08]),
+                np.array([3, 4, 5]),
+            ),
+        ],
+        [Intersection(4, 42.36, -71.08, "urban", (2,), 3, ("residential",), ("Elm",))],
+    )
+    max_buffered = 0
+    for i in range(N_FRAMES):
+        if i == 80:
+            sink.log_dss_event(
+                Event(T0_NS + i * DT_NS, i, "graft", "LeftTurn", {"rc": "Road"}, {"rc": "Intersection"}, 2, 3)
+            )
+        if i == 160:
+            sink.log_dss_event(
+                Event(T0_NS + i * DT_NS, i, "prune", "LeftTurn", {"rc": "Intersection"}, {"rc": "Road"}, 3, 2)
+            )
+        if i == 10:
+            sink.log_camera_image(
+                CameraImage(T0_NS + i * DT_NS, "/camera/front/image/compressed", "front", _jpeg(), "jpeg"), i
+            )
+            raw = bytes(rng.integers(0, 255, size=6 * 16, dtype=np.uint8))  # 4x6 rgb8, rows padded to 16
+            sink.log_image(T0_NS + i * DT_NS, i, "front", raw, "rgb8", width=4, height=6, step=16)
+        sink.log_frame(frame_at(i, rng))
+        max_buffered = max(max_buffered, sink.buffered_rows)
+    sink.log_warning(T0_NS, 0, "camera rear: no messages")
+    times = [T0_NS + i * DT_NS for i in range(N_FRAMES)]
+    evaluation = evaluate_drive(
+        times,
+        [truth_at(i) for i in range(N_FRAMES)],
+        [estimate_at(i) for i in range(N_FRAMES)],
+        rc=[rc_at(i) for i in range(N_FRAMES)],
+        members=[members_at(i) for i in range(N_FRAMES)],
+    )
+    sink.log_mismatch_segments(evaluation.segments)
+    sink.log_summary(summary_markdown(report(evaluation.counts), evaluation.segments))
+    sink.close()
+    stream.flush()
+    stream.disconnect()
+    # Memory flat in drive length: never more than one block of rows per per-frame entity.
+    per_frame_entities = 12
+    assert max_buffered <= FLUSH_EVERY * per_frame_entities
+    assert sink.buffered_rows == 0
+    return sink
+
+
+@dataclass
+class Entity:
+    static: list[dict[str, Any]] = field(default_factory=list)
+    rows: list[dict[str, Any]] = field(default_factory=list)  # temporal rows, one dict per row
+
+
+def read_recording(path: Path) -> dict[str, Entity]:
+    entities: dict[str, Entity] = defaultdict(Entity)
+    for chunk in RrdReader(path).stream().to_chunks():
+        table = chunk.to_record_batch().to_pydict()
+        table.pop("rerun.controls.RowId", None)
+        rows = [dict(zip(table, values, strict=True)) for values in zip(*table.values(), strict=True)]
+        target = entities[chunk.entity_path]
+        (target.static if chunk.is_static else target.rows).extend(rows)
+    for entity in entities.values():
+        entity.rows.sort(key=lambda row: row.get("frame", -1))
+    return entities
+
+
+@pytest.fixture(scope="module")
+def recording(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, Entity]]:
+    path = tmp_path_factory.mktemp("sink") / "drive.rrd"
+    write_recording(path, np.random.default_rng(20261212))
+    return path, read_recording(path)
+
+
+def test_rerun_verifies_the_file(recording: tuple[Path, dict[str, Entity]]) -> None:
+    path, _ = recording
+    rerun_cli = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
+    assert rerun_cli, "the rerun CLI ships with rerun-sdk"
+    result = subprocess.run(
+        [rerun_cli, "rrd", "verify", str(path)], capture_output=True, text=True, timeout=60
+    )
+    assert result.returncode == 0, result.stderr
+    assert RrdReader(path).blueprints(), "the default blueprint travels with the recording"
+
+
+def test_every_contract_path_is_there(recording: tuple[Path, dict[str, Entity]]) -> None:
+    _, entities = recording
+    ever_members = ("Straight", "Stop", "LeftTurn", "RightTurn")
+    for path in ep.contract_paths(ever_members, have_truth=True):
+        assert entities[path].rows or entities[path].static, f"{path} missing"
+    for path in (
+        ep.css_path("speed"),
+        "/css/can/yaw_rate",
+        ep.feature_path("speed_norm"),
+        ep.camera_path("front"),
+        ep.RCS_BASIS,
+        ep.RCS_INTERSECTION_DISTANCE,
+    ):
+        assert entities[path].rows, f"{path} missing"
+    assert entities[ep.MAP_ROADS].static and not entities[ep.MAP_ROADS].rows  # the map is static
+    assert any(p.startswith(ep.VEHICLE_TRAIL + "/") and e.static for p, e in entities.items())
+    assert not any(p.startswith("/") and "log_time" in row for p, e in entities.items() for row in e.rows)
+
+
+def test_one_row_per_frame_on_both_timelines(recording: tuple[Path, dict[str, Entity]]) -> None:
+    _, entities = recording
+    speed = entities[ep.css_path("speed")].rows
+    assert [row["frame"] for row in speed] == list(range(N_FRAMES))
+    times = [row["time"].value for row in speed]  # pandas Timestamps -> ns
+    assert times == [T0_NS + i * DT_NS for i in range(N_FRAMES)]
+    track = entities[ep.VEHICLE_TRACK].rows
+    assert [row["frame"] for row in track] == list(range(3, N_FRAMES))
+    assert len(entities[ep.VEHICLE_GPS].rows) == N_FRAMES - N_FRAMES // 5
+
+
+def test_loglik_only_while_a_member(recording: tuple[Path, dict[str, Entity]]) -> None:
+    _, entities = recording
+    for maneuver in MANEUVERS:
+        rows = entities[ep.loglik_path(maneuver)].rows
+        values = {r["frame"] for r in rows if r["Scalars:scalars"]}
+        breaks = {r["frame"] for r in rows if not r["Scalars:scalars"]}
+        assert all(math.isfinite(v) for r in rows for v in r["Scalars:scalars"])
+        member_frames = {i for i in range(N_FRAMES) if maneuver in members_at(i)}
+        assert values == member_frames, maneuver
+        # an empty row (a clear: the viewer splits the line) at the first frame after each membership
+        assert breaks == {i for i in range(1, N_FRAMES) if i not in member_frames and i - 1 in member_frames}
+    assert {r["frame"] for r in entities[ep.loglik_path("LeftTurn")].rows} == set(range(80, 161))
+
+
+def _latest_at(rows: list[dict[str, Any]], column: str) -> list[Any]:
+    """The value of *column* at every frame, as the viewer shows it (last logged at or before)."""
+    values, current, by_frame = [], None, {row["frame"]: row[column] for row in rows}
+    for i in range(N_FRAMES):
+        current = by_frame.get(i, current)
+        values.append(current)
+    return values
+
+
+def test_state_lanes_reproduce_the_frames(recording: tuple[Path, dict[str, Entity]]) -> None:
+    _, entities = recording
+    estimate = entities[ep.DSS_ESTIMATE].rows
+    assert len(estimate) == 5  # logged on change only: S, LT, S, RT, S
+    shown = _latest_at(estimate, "StateChange:state")
+    assert [v[0] for v in shown] == [estimate_at(i) for i in range(N_FRAMES)]
+    truth = _latest_at(entities[ep.TRUTH_MANEUVER].rows, "StateChange:state")
+    assert [v[0] for v in truth] == [truth_at(i) for i in range(N_FRAMES)]
+    lanes = _latest_at(entities[ep.DSS_MEMBERS].rows, "StateChange:state")
+    assert all(len(row) == len(MANEUVERS) for row in lanes)
+    assert [tuple(m for m in row if m) for row in lanes] == [members_at(i) for i in range(N_FRAMES)]
+    rc = _latest_at(entities[ep.RCS_STATE].rows, "StateChange:state")
+    assert [v[0] for v in rc] == [rc_at(i) for i in range(N_FRAMES)]
+    assert entities[ep.DSS_ESTIMATE].static, "the lane colours are logged statically"
+
+
+def test_events_mismatches_and_summary(recording: tuple[Path, dict[str, Entity]]) -> None:
+    _, entities = recording
+    events = entities[ep.DSS_EVENTS].rows
+    texts = {row["frame"]: row["TextLog:text"][0] for row in events}
+    assert texts[80].startswith("graft LeftTurn: Road → Intersection, DSS 2 → 3")
+    assert texts[160].startswith("prune LeftTurn")
+    assert any(row["TextLog:level"] == ["WARN"] for row in events)
+    basis = entities[ep.RCS_BASIS].rows
+    assert [row["frame"] for row in basis] == [0, 80, 160, 200]  # one entry per RC change
+    assert "intersection 7" in basis[1]["TextLog:text"][0]
+    mismatch_text = [r for r in entities[ep.EVAL_MISMATCH].rows if r.get("TextLog:text")]
+    assert [r["frame"] for r in mismatch_text] == [95, 205, 230]
+    assert "LeftTurn shown as Straight" in mismatch_text[0]["TextLog:text"][0]
+    summary = entities[ep.EVAL_SUMMARY].static[0]["TextDocument:text"][0]
+    assert "# Evaluation" in summary
+
+
+def test_null_sink_takes_the_same_calls(rng: np.random.Generator) -> None:
+    sink = NullSink(maneuvers=MANEUVERS)
+    for i in range(20):
+        sink.log_frame(frame_at(i, rng))
+    sink.log_event(T0_NS, 0, "INFO", "x")
+    sink.log_map([], [])
+    sink.close()
+    assert sink.frames_logged == 20 and sink.map_logged
+    public = {n for n in dir(RerunSink) if not n.startswith("_")}
+    assert public <= {n for n in dir(NullSink) if not n.startswith("_")} | {"map_logged"}
