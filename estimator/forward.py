@@ -79,7 +79,7 @@ class ForwardBank:
         self._build(models)
         n_slots = window_frames or 1
         kn = self._k * self._n
-        self._p = np.empty((n_slots, kn))  # normalised forward variable per slot and metastate
+        self._p = np.zeros((n_slots, kn))  # normalised forward variable per slot and metastate
         self._cum = np.zeros((n_slots, self._k))  # log-likelihood accumulated since each slot's start
         self._fresh = np.ones(self._k, dtype=bool)  # metastates whose next frame is a first frame
         self._any_fresh = True

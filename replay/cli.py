@@ -52,7 +52,8 @@ def add_estimator_options(parser: argparse.ArgumentParser) -> None:
     inputs.add_argument("--models", type=Path, help="metastate model file from `replay train` "
                         "(default: the shipped models)")
     inputs.add_argument("--dbc", type=Path, help="DBC file of the vehicle (default: the reference vehicle)")
-    inputs.add_argument("--signals", type=Path, help="signal map TOML for the DBC (default: the reference vehicle's)")
+    inputs.add_argument("--signals", type=Path,
+                        help="signal map TOML for the DBC (default: the reference vehicle's)")
     inputs.add_argument("--dss-config", type=Path, help="DSS configuration TOML (default: the shipped one)")
     inputs.add_argument("--topic", action="append", type=_topic_override, default=[], metavar="ROLE=NAME",
                         help="use topic NAME for ROLE (gps, can, camera, ecs, tcs); repeatable")
@@ -99,7 +100,8 @@ def build_train_parser() -> argparse.ArgumentParser:
         description="Train one Gaussian-mixture HMM per maneuver (Baum-Welch) and the metastate FSM on "
         "labelled drives; write a model file (.npz arrays + JSON metadata, never a pickle).",
     )
-    parser.add_argument("drives", nargs="+", type=Path, help="labelled drives (<stem>.labels.csv beside each)")
+    parser.add_argument("drives", nargs="+", type=Path,
+                        help="labelled drives (<stem>.labels.csv beside each)")
     parser.add_argument("-o", "--output", type=Path, required=True, help="model file to write (.npz)")
     parser.add_argument("--dbc", type=Path, help="DBC file (default: the reference vehicle)")
     parser.add_argument("--signals", type=Path, help="signal map TOML (default: the reference vehicle's)")

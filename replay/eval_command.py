@@ -12,7 +12,14 @@ import json
 import logging
 import sys
 
-from replay.evaluation import combine, format_table, report, write_mismatch_csv
+from replay.evaluation import (
+    DriveCounts,
+    MismatchSegment,
+    combine,
+    format_table,
+    report,
+    write_mismatch_csv,
+)
 from replay.pipeline import DrivePipeline
 from replay.run import require_gps_or_can, run_drive
 from replay.setup import load_settings, map_source, truth_for
@@ -24,14 +31,15 @@ log = logging.getLogger(__name__)
 
 def eval_command(args: argparse.Namespace) -> int:
     settings = load_settings(args)
-    counts = []
-    segments = []
+    counts: list[DriveCounts] = []
+    segments: list[MismatchSegment] = []
     shared_map = map_source(args.map, args.drives[0]) if args.map is not None else None
     for path in args.drives:
         truth = truth_for(None, path, required=True)
         with open_drive(path, dict(args.topic)) as drive:
             require_gps_or_can(drive)
-            pipeline = DrivePipeline(drive, settings, road_map=shared_map or map_source(None, path), truth=truth,
+            road_map = shared_map or map_source(None, path)
+            pipeline = DrivePipeline(drive, settings, road_map=road_map, truth=truth,
                                      ecs=args.ecs, tcs=args.tcs)
             run = run_drive(pipeline, NullSink(maneuvers=settings.models.maneuvers), quiet=True)
         assert run.evaluation is not None

@@ -20,6 +20,7 @@ import math
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -53,7 +54,7 @@ class EstimatorSettings:
     decoder: CanDecoder
     models: MetastateModels
     dss_config: DssConfiguration
-    mode: str = "carry"
+    mode: Literal["reset", "carry"] = "carry"
     #: Sliding window of the scored sequence in seconds; None = since the last reset (the paper).
     window_s: float | None = None
     rate_hz: float = 10.0

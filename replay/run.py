@@ -17,6 +17,7 @@ import time
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from replay.errors import DriveError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
@@ -151,7 +152,7 @@ def atomic_output(final: Path) -> Iterator[Path]:
 
 
 def open_recording(path: Path, drive: Drive, settings: EstimatorSettings, *, have_truth: bool,
-                   spawn: bool, serve: bool):  # type: ignore[no-untyped-def]
+                   spawn: bool, serve: bool) -> Any:
     """A RecordingStream saving to *path* (and a viewer / gRPC server on request), blueprint sent."""
     import rerun as rr
 
@@ -160,7 +161,7 @@ def open_recording(path: Path, drive: Drive, settings: EstimatorSettings, *, hav
     stream = rr.RecordingStream("replay", recording_id=f"replay-{drive.path.name}")
     cameras = [camera_name(topic) for topic in drive.streams.get("camera", [])]
     blueprint = default_blueprint(settings.models.maneuvers, cameras, have_truth)
-    sinks: list[object] = [rr.FileSink(str(path))]
+    sinks: list[rr.FileSink | rr.GrpcSink | rr.GrpcServerSink] = [rr.FileSink(str(path))]
     if spawn:
         rr.spawn(connect=False)
         sinks.append(rr.GrpcSink())
@@ -185,7 +186,8 @@ def replay_command(args: argparse.Namespace) -> int:
         with atomic_output(out) as partial:
             stream = open_recording(partial, drive, settings, have_truth=truth is not None,
                                     spawn=args.spawn, serve=args.serve)
-            run = run_drive(pipeline, RerunSink(stream, maneuvers=settings.models.maneuvers), quiet=args.quiet)
+            sink = RerunSink(stream, maneuvers=settings.models.maneuvers)
+            run = run_drive(pipeline, sink, quiet=args.quiet)
             stream.flush()
             stream.disconnect()
     for warning in run.warnings:

@@ -10,6 +10,7 @@ import argparse
 import logging
 from importlib import resources
 from pathlib import Path
+from typing import Literal
 
 from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
@@ -24,7 +25,7 @@ log = logging.getLogger(__name__)
 MAP_SUFFIXES = (".osm.pbf", ".osm", ".pbf", ".osm.xml")
 
 #: The tuned defaults (README, "Choosing the defaults"): chosen from the held-out table.
-DEFAULT_MODE = "carry"
+DEFAULT_MODE: Literal["reset", "carry"] = "carry"
 DEFAULT_WINDOW_S = 3.0
 
 
@@ -42,7 +43,7 @@ def load_settings(args: argparse.Namespace) -> EstimatorSettings:
     models = MetastateModels.load(models_path)
     dss_config = DssConfiguration.load(getattr(args, "dss_config", None))
     window = DEFAULT_WINDOW_S if getattr(args, "window", None) is None else args.window
-    mode = getattr(args, "dss_mode", None) or DEFAULT_MODE
+    mode: Literal["reset", "carry"] = getattr(args, "dss_mode", None) or DEFAULT_MODE
     return EstimatorSettings(
         decoder=decoder,
         models=models,
@@ -68,7 +69,7 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
         if not map_arg.exists():
             raise UsageError(f"{map_arg}: map file not found")
         return RoadMap.load(map_arg)
-    folder = drive_path.parent if drive_path.is_file() else drive_path.parent
+    folder = drive_path.parent  # a bag file's folder, or the folder holding a rosbag2 directory
     candidates = sorted(p for p in folder.iterdir() if _is_map_file(p)) if folder.is_dir() else []
     if not candidates:
         return None

@@ -100,6 +100,7 @@ CAN_CDR_EMPTY_ID = np.dtype(
     ]
 )
 _CDR_LE_HEADER = b"\x00\x01\x00\x00"
+_CDR_LE_WORD = int(np.frombuffer(_CDR_LE_HEADER, "<u4")[0])
 
 
 def serialize_can_cdr(
@@ -134,34 +135,37 @@ def serialize_can_ros1(t_ns: int, can_id: int, data: bytes, is_extended: bool, d
 
 
 def parse_can_frames(raws: list[bytes], log_times: list[int], ros_version: int) -> dict[str, np.ndarray]:
-    """Parse N serialized can_msgs/msg/Frame messages at once.
+    """Parse N serialized can_msgs/msg/Frame messages at once (see :func:`parse_can_buffer`)."""
+    n = len(raws)
+    lengths = np.fromiter(map(len, raws), dtype=np.int64, count=n)
+    starts = np.zeros(n, dtype=np.int64)
+    np.cumsum(lengths[:-1], out=starts[1:])
+    buf = np.frombuffer(b"".join(raws), dtype=np.uint8)
+    return parse_can_buffer(buf, starts, lengths, np.asarray(log_times, np.int64), ros_version)
+
+
+def parse_can_buffer(
+    buf: np.ndarray, starts: np.ndarray, lengths: np.ndarray, log_times: np.ndarray, ros_version: int
+) -> dict[str, np.ndarray]:
+    """Parse N serialized can_msgs/msg/Frame messages lying at ``buf[starts[i]:starts[i]+lengths[i]]``.
 
     Returns arrays ``t_ns`` (header stamp, else log time), ``can_id``, ``is_extended``, ``dlc``,
     ``data`` (N, 8) and ``ok`` (False where the bytes did not have the expected layout; the caller
-    deserializes those one by one). The common case (CDR, empty frame_id, all 36 bytes) is a single
-    ``np.frombuffer`` with a structured dtype; otherwise the fields are gathered with fancy
-    indexing at per-message offsets computed from each frame_id length.
+    deserializes those one by one). The common case (CDR, empty frame_id, 36 bytes) is one gather
+    viewed through a structured dtype; otherwise the fields are gathered at per-message offsets
+    computed from each frame_id length.
     """
-    n = len(raws)
-    blob = b"".join(raws)
-    lengths = np.fromiter(map(len, raws), dtype=np.int64, count=n)
-    if ros_version == 2 and len(blob) == n * CAN_CDR_EMPTY_ID.itemsize:
-        rows = np.frombuffer(blob, dtype=CAN_CDR_EMPTY_ID)
-        ok = (rows["encap"] == np.frombuffer(_CDR_LE_HEADER, "<u4")[0]) & (rows["frame_id_len"] == 1)
+    n = len(starts)
+    size = CAN_CDR_EMPTY_ID.itemsize
+    if ros_version == 2 and n and (lengths == size).all():
+        if starts[-1] - starts[0] == (n - 1) * size:  # contiguous: a view, no copy
+            rows = buf[starts[0] : starts[0] + n * size].view(CAN_CDR_EMPTY_ID)
+        else:
+            rows = buf[starts[:, None] + np.arange(size)].reshape(-1).view(CAN_CDR_EMPTY_ID)
+        ok = (rows["encap"] == _CDR_LE_WORD) & (rows["frame_id_len"] == 1)
         if ok.all():
-            return _frames_result(
-                rows["sec"],
-                rows["nanosec"],
-                rows["id"],
-                rows["is_extended"],
-                rows["dlc"],
-                rows["data"],
-                log_times,
-                ok,
-            )
-    buf = np.frombuffer(blob, dtype=np.uint8)
-    starts = np.zeros(n, dtype=np.int64)
-    np.cumsum(lengths[:-1], out=starts[1:])
+            fields = (rows["sec"], rows["nanosec"], rows["id"], rows["is_extended"], rows["dlc"], rows["data"])
+            return _frames_result(*fields, log_times, ok)
     ok = lengths >= 16
     safe = np.where(ok, starts, 0)
 
@@ -181,16 +185,8 @@ def parse_can_frames(raws: list[bytes], log_times: list[int], ros_version: int) 
     ok &= body + 16 <= starts + lengths
     fields = gather(np.where(ok, body, 0), 16)
     can_id = np.ascontiguousarray(fields[:, :4]).view("<u4")[:, 0]
-    return _frames_result(
-        words[:, 1].view("<i4"),
-        words[:, 2],
-        can_id,
-        fields[:, 5],
-        fields[:, 7],
-        fields[:, 8:16],
-        log_times,
-        ok,
-    )
+    sec = words[:, 1].view("<i4")
+    return _frames_result(sec, words[:, 2], can_id, fields[:, 5], fields[:, 7], fields[:, 8:16], log_times, ok)
 
 
 def _frames_result(
@@ -200,7 +196,7 @@ def _frames_result(
     is_extended: np.ndarray,
     dlc: np.ndarray,
     data: np.ndarray,
-    log_times: list[int],
+    log_times: np.ndarray,
     ok: np.ndarray,
 ) -> dict[str, np.ndarray]:
     stamp = sec.astype(np.int64) * 1_000_000_000 + nanosec.astype(np.int64)

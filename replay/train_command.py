@@ -79,7 +79,8 @@ def train_command(args: argparse.Namespace) -> int:
     if not args.quiet:
         counts = ", ".join(f"{m} {len(segments.get(m, []))}" for m in MANEUVERS)
         frames = sum(len(d.labels) for d in drives)
-        print(f"{len(drives)} drives, {frames} frames ({frames / args.rate / 60:.1f} min); segments: {counts}")
+        minutes = frames / args.rate / 60
+        print(f"{len(drives)} drives, {frames} frames ({minutes:.1f} min); segments: {counts}")
     fsm = learn_fsm([d.labels for d in drives], tuple(m for m in MANEUVERS if m in segments))
     extractor = FeatureExtractor(rate_hz=args.rate)
     models = train_metastates(

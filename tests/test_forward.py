@@ -1,0 +1,124 @@
+"""The online forward bank equals hmmlearn's batch score: of the prefix, of the window, after a reset."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from estimator.errors import EstimatorError
+from estimator.forward import ForwardBank
+from estimator.models import MetastateModels, MetastateParams
+
+SEED = 20261212
+N_FEATURES = 4
+
+
+def random_params(rng: np.random.Generator, n_states: int, n_mix: int, n_features: int) -> MetastateParams:
+    """A left-to-right GMM-HMM (upper-triangular transitions: zeros below the diagonal)."""
+    trans = np.triu(rng.dirichlet(np.ones(n_states), size=n_states))
+    trans /= trans.sum(axis=1, keepdims=True)
+    start = np.zeros(n_states)
+    start[: max(1, n_states // 2)] = 1.0
+    return MetastateParams(
+        start / start.sum(), trans, rng.dirichlet(np.ones(n_mix), size=n_states),
+        rng.normal(size=(n_states, n_mix, n_features)),
+        rng.uniform(0.3, 2.0, size=(n_states, n_mix, n_features)),
+    )
+
+
+def random_models(seed: int = SEED) -> MetastateModels:
+    """Three metastates of different sizes, so the bank must pad states and mixtures."""
+    rng = np.random.default_rng(seed)
+    shapes = {"Straight": (3, 2), "Stop": (5, 2), "LeftTurn": (4, 1)}
+    params = {m: random_params(rng, n, k, N_FEATURES) for m, (n, k) in shapes.items()}
+    return MetastateModels(params, tuple("abcd"), ("m", "m/s", "deg", "1"),
+                           rng.normal(size=N_FEATURES), rng.uniform(0.5, 2.0, size=N_FEATURES))
+
+
+def observations(models: MetastateModels, n: int, seed: int = SEED) -> np.ndarray:
+    rng = np.random.default_rng(seed + 1)
+    return models.feature_mean + models.feature_std * rng.normal(scale=1.5, size=(n, N_FEATURES))
+
+
+def hmmlearn_score(models: MetastateModels, maneuver: str, raw: np.ndarray) -> float:
+    return float(models.to_hmm(maneuver).score(models.normalise(raw)))
+
+
+def test_prefix_loglik_equals_hmmlearn_score() -> None:
+    models = random_models()
+    x = observations(models, 120)
+    bank = ForwardBank(models)
+    for t in range(len(x)):
+        ll = bank.step(x[t])
+        if t % 7 == 0 or t == len(x) - 1:
+            for maneuver in bank.maneuvers:
+                expected = hmmlearn_score(models, maneuver, x[: t + 1])
+                assert ll[bank.index(maneuver)] == pytest.approx(expected, abs=1e-6, rel=0)
+
+
+@pytest.mark.parametrize("window", [1, 5, 23])
+def test_window_loglik_equals_hmmlearn_score_of_last_w(window: int) -> None:
+    models = random_models()
+    x = observations(models, 80)
+    bank = ForwardBank(models, window_frames=window)
+    for t in range(len(x)):
+        ll = bank.step(x[t]).copy()
+        lo = max(0, t - window + 1)
+        for maneuver in bank.maneuvers:
+            assert ll[bank.index(maneuver)] == pytest.approx(
+                hmmlearn_score(models, maneuver, x[lo : t + 1]), abs=1e-6, rel=0)
+        assert np.all(bank.frames_scored == t + 1 - lo)
+
+
+@pytest.mark.parametrize("window", [None, 9])
+def test_reset_of_one_metastate_restarts_only_its_sequence(window: int | None) -> None:
+    models = random_models()
+    x = observations(models, 60)
+    bank = ForwardBank(models, window_frames=window)
+    reset_at = 31
+    for t in range(len(x)):
+        if t == reset_at:
+            bank.reset(["Stop"])
+        ll = bank.step(x[t]).copy()
+        for maneuver in bank.maneuvers:
+            start = reset_at if (maneuver == "Stop" and t >= reset_at) else 0
+            if window is not None:
+                start = max(start, t - window + 1)
+            assert ll[bank.index(maneuver)] == pytest.approx(
+                hmmlearn_score(models, maneuver, x[start : t + 1]), abs=1e-6, rel=0)
+
+
+def test_increment_is_the_one_frame_predictive_of_the_window() -> None:
+    models = random_models()
+    x = observations(models, 40)
+    window = 6
+    bank = ForwardBank(models, window_frames=window)
+    for t in range(len(x)):
+        bank.step(x[t])
+        lo = max(0, t - window + 1)
+        for maneuver in bank.maneuvers:
+            # log P(o_t | o_lo..o_{t-1}) = score(o_lo..o_t) - score(o_lo..o_{t-1})
+            before = hmmlearn_score(models, maneuver, x[lo:t]) if t > lo else 0.0
+            expected = hmmlearn_score(models, maneuver, x[lo : t + 1]) - before
+            assert bank.increment[bank.index(maneuver)] == pytest.approx(expected, abs=1e-6, rel=0)
+
+
+def test_outlier_frames_stay_finite_and_raise_no_floating_point_errors() -> None:
+    models = random_models()
+    x = observations(models, 50)
+    x[10] += 1e4 * models.feature_std  # a frame no state explains: ~1e8 nats below everything
+    bank = ForwardBank(models, window_frames=8)
+    with np.errstate(divide="raise", invalid="raise", over="raise"):
+        for row in x:
+            ll = bank.step(row)
+            assert np.all(np.isfinite(ll))
+    assert ll[bank.index("Straight")] == pytest.approx(
+        hmmlearn_score(models, "Straight", x[-8:]), abs=1e-6, rel=0)
+
+
+def test_bad_arguments_are_refused() -> None:
+    models = random_models()
+    with pytest.raises(EstimatorError, match="window_frames"):
+        ForwardBank(models, window_frames=0)
+    with pytest.raises(EstimatorError, match="RightTurn"):
+        ForwardBank(models, maneuvers=["Straight", "RightTurn"])
