@@ -208,21 +208,24 @@ class MetastateModels:
         os.replace(tmp, path)
 
     @classmethod
-    def load(cls, path: str | os.PathLike[str]) -> MetastateModels:
-        """Read and validate a model file; any problem raises ``ModelFileError`` naming the file."""
+    def load(cls, path: str | os.PathLike[str], *, max_bytes: int = MAX_FILE_BYTES) -> MetastateModels:
+        """Read and validate a model file; any problem raises ``ModelFileError`` naming the file.
+
+        *max_bytes* caps both the file size and the size of its unpacked arrays.
+        """
         path = Path(path)
         try:
             size = path.stat().st_size
         except OSError as err:
             raise ModelFileError(f"{path}: cannot read model file ({err.strerror})") from err
-        if size > MAX_FILE_BYTES:
-            raise ModelFileError(f"{path}: model file is {size} bytes, larger than the {MAX_FILE_BYTES} limit")
+        if size > max_bytes:
+            raise ModelFileError(f"{path}: model file is {size} bytes, larger than the {max_bytes}-byte limit")
         try:
             with np.load(path, allow_pickle=False) as npz:
                 if not isinstance(npz, np.lib.npyio.NpzFile):
                     raise ModelFileError(f"{path}: not a model file (a bare .npy array, expected an .npz)")
                 unpacked = sum(info.file_size for info in npz.zip.infolist())
-                if unpacked > MAX_FILE_BYTES:
+                if unpacked > max_bytes:
                     raise ModelFileError(f"{path}: model file unpacks to {unpacked} bytes, over the limit")
                 arrays = {key: npz[key] for key in npz.files}
         except ModelFileError:

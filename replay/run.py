@@ -177,11 +177,11 @@ def replay_command(args: argparse.Namespace) -> int:
     """`replay DRIVE [-o OUT.rrd] ...`"""
     drive_path: Path = args.drive
     out = output_path(drive_path, args.output)
-    settings = load_settings(args)
-    truth = truth_for(args.labels, drive_path)
-    road_map = map_source(args.map, drive_path)
     with open_drive(drive_path, dict(args.topic)) as drive:
         require_gps_or_can(drive)
+        settings = load_settings(args)
+        truth = truth_for(args.labels, drive_path)
+        road_map = map_source(args.map, drive_path)
         pipeline = DrivePipeline(drive, settings, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs)
         with atomic_output(out) as partial:
             stream = open_recording(partial, drive, settings, have_truth=truth is not None,

@@ -20,11 +20,11 @@ import itertools
 import logging
 import mmap
 import struct
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
-from typing import Any, Protocol
+from typing import Any, BinaryIO, Protocol
 
 import numpy as np
 
@@ -164,7 +164,14 @@ def parse_can_buffer(
             rows = buf[starts[:, None] + np.arange(size)].reshape(-1).view(CAN_CDR_EMPTY_ID)
         ok = (rows["encap"] == _CDR_LE_WORD) & (rows["frame_id_len"] == 1)
         if ok.all():
-            fields = (rows["sec"], rows["nanosec"], rows["id"], rows["is_extended"], rows["dlc"], rows["data"])
+            fields = (
+                rows["sec"],
+                rows["nanosec"],
+                rows["id"],
+                rows["is_extended"],
+                rows["dlc"],
+                rows["data"],
+            )
             return _frames_result(*fields, log_times, ok)
     ok = lengths >= 16
     safe = np.where(ok, starts, 0)
@@ -186,7 +193,9 @@ def parse_can_buffer(
     fields = gather(np.where(ok, body, 0), 16)
     can_id = np.ascontiguousarray(fields[:, :4]).view("<u4")[:, 0]
     sec = words[:, 1].view("<i4")
-    return _frames_result(sec, words[:, 2], can_id, fields[:, 5], fields[:, 7], fields[:, 8:16], log_times, ok)
+    return _frames_result(
+        sec, words[:, 2], can_id, fields[:, 5], fields[:, 7], fields[:, 8:16], log_times, ok
+    )
 
 
 def _frames_result(
@@ -290,6 +299,9 @@ class Drive:
         self._scan_connections: list[_ScanConnection] | None = None
         self._selected: dict[str, str] = {}  # topic -> role
         self.late_records = 0
+        self.undecodable_can = 0
+        self._chunks: list[Any] = []  # indexed MCAP chunks: read by _groups_per_chunk
+        self._file: BinaryIO | None = None
         self._open()
 
     # --- opening ---
@@ -341,6 +353,9 @@ class Drive:
             self._open_truncated_mcap()
             return
         self._reader = reader
+        if reader.chunks and all(c.message_index_offsets or not c.channel_count for c in reader.chunks):
+            self._chunks = list(reader.chunks)
+            self._file = self.path.open("rb")
         meta = reader.metadata
         self.start_ns, self.end_ns = meta.start_time, max(meta.end_time - 1, meta.start_time)
 
@@ -403,6 +418,12 @@ class Drive:
 
     # --- reading ---
 
+    def _record_groups(self) -> Iterator[tuple[list[DriveRecord], int]]:
+        """Decoded records in groups, each with a log time no later message falls below."""
+        if self._chunks:
+            return self._groups_per_chunk()
+        return self._groups_per_message(self._raw_messages())
+
     def _raw_messages(self) -> Iterator[tuple[str, int, bytes]]:
         """(topic, log time, raw bytes) of the selected topics, in log-time order."""
         if self._scan_connections is not None:
@@ -422,6 +443,94 @@ class Drive:
             self.warnings.append(f"{self.path}: stopped reading at a corrupt part: {err}")
             logger.warning(self.warnings[-1])
 
+    def _groups_per_message(
+        self, messages: Iterator[tuple[str, int, bytes]]
+    ) -> Iterator[tuple[list[DriveRecord], int]]:
+        """Decode message by message, gathering each CAN topic's frames into batches."""
+        can_pending: dict[str, tuple[list[bytes], list[int]]] = {}
+        for topic, log_time, raw in messages:
+            role = self._selected[topic]
+            group: list[DriveRecord] = []
+            if role == "can":
+                raws, logs = can_pending.setdefault(topic, ([], []))
+                raws.append(raw)
+                logs.append(log_time)
+                if len(raws) >= CAN_BATCH_FRAMES or log_time - logs[0] >= CAN_BATCH_SPAN_NS:
+                    del can_pending[topic]
+                    frames = parse_can_frames(raws, logs, self._ros_version)
+                    group.extend(self._can_batches(topic, frames, raws.__getitem__))
+            else:
+                record = self._decode(topic, role, log_time, raw)
+                if record is not None:
+                    group.append(record)
+            yield group, min((logs[0] for _, logs in can_pending.values()), default=log_time)
+        for topic, (raws, logs) in can_pending.items():
+            frames = parse_can_frames(raws, logs, self._ros_version)
+            yield self._can_batches(topic, frames, raws.__getitem__), 2**63 - 1
+
+    def _groups_per_chunk(self) -> Iterator[tuple[list[DriveRecord], int]]:
+        """Indexed MCAP: one group per chunk; CAN frames found through the chunk's message index
+        and parsed straight out of the decompressed chunk with numpy, no per-message Python."""
+        chunks = sorted(self._chunks, key=lambda c: c.message_start_time)
+        wanted = {c.id: c.topic for c in self._reader.connections if c.topic in self._selected}
+        for i, chunk in enumerate(chunks):
+            # later chunks start no earlier than the next one: nothing later has a smaller log time
+            watermark = chunks[i + 1].message_start_time if i + 1 < len(chunks) else 2**63 - 1
+            if not any(cid in wanted for cid in chunk.message_index_offsets):
+                continue
+            try:
+                data, index = self._read_chunk(chunk)
+            except _rosbags_errors() as err:
+                self.warnings.append(
+                    f"{self.path}: skipped an unreadable chunk at byte {chunk.chunk_start_offset}: {err}"
+                )
+                logger.warning(self.warnings[-1])
+                continue
+            group: list[DriveRecord] = []
+            for channel_id, (log_times, offsets) in index.items():
+                topic = wanted.get(channel_id)
+                if topic is None:
+                    continue
+                lengths = data[offsets[:, None] + np.arange(1, 9)].view("<u8")[:, 0].astype(np.int64) - 22
+                starts = offsets + 31  # opcode 1, length 8, channel 2, sequence 4, log and publish time 16
+                role = self._selected[topic]
+                if role == "can":
+                    frames = parse_can_buffer(data, starts, lengths, log_times, self._ros_version)
+                    group.extend(
+                        self._can_batches(
+                            topic,
+                            frames,
+                            lambda k, s=starts, n=lengths, d=data: d[s[k] : s[k] + n[k]].tobytes(),
+                        )
+                    )
+                    continue
+                for log_time, begin, size in zip(
+                    log_times.tolist(), starts.tolist(), lengths.tolist(), strict=True
+                ):
+                    record = self._decode(topic, role, log_time, data[begin : begin + size].tobytes())
+                    if record is not None:
+                        group.append(record)
+            yield group, watermark
+
+    def _read_chunk(self, chunk: Any) -> tuple[np.ndarray, dict[int, tuple[np.ndarray, np.ndarray]]]:
+        """A chunk's decompressed records (uint8) and, per channel, its (log times, offsets) index."""
+        from rosbags.rosbag2.storage_mcap import decompress
+
+        f = self._file
+        assert f is not None
+        f.seek(chunk.chunk_start_offset + 9 + 24)
+        (crc,) = struct.unpack("<I", f.read(4))
+        f.seek(chunk.chunk_start_offset + 9 + 40 + len(chunk.compression))
+        raw = decompress(f.read(chunk.compressed_size), chunk.compression, chunk.uncompressed_size, crc)
+        index: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        for channel_id, offset in chunk.message_index_offsets.items():
+            f.seek(offset + 9 + 2)
+            (size,) = struct.unpack("<I", f.read(4))
+            pairs = np.frombuffer(f.read(size), dtype="<u8").reshape(-1, 2)
+            if len(pairs):
+                index[channel_id] = (pairs[:, 0].astype(np.int64), pairs[:, 1].astype(np.int64))
+        return np.frombuffer(raw, dtype=np.uint8), index
+
     def records(self) -> Iterator[DriveRecord]:
         """Every record of the selected topics in time order (header stamp, else log time).
 
@@ -432,39 +541,18 @@ class Drive:
         """
         heap: list[tuple[int, int, DriveRecord]] = []
         seq = itertools.count()
-        can_pending: dict[str, tuple[list[bytes], list[int]]] = {}
         last_out = -(2**63)
-
-        def push(record: DriveRecord) -> None:
-            key = int(record.t_ns[0]) if isinstance(record, CanBatch) else record.t_ns
-            heapq.heappush(heap, (key, next(seq), record))
-
-        def flush_can(topic: str) -> None:
-            raws, logs = can_pending.pop(topic)
-            push(self._can_batch(topic, raws, logs))
-
-        for topic, log_time, raw in self._raw_messages():
-            role = self._selected[topic]
-            if role == "can":
-                raws, logs = can_pending.setdefault(topic, ([], []))
-                raws.append(raw)
-                logs.append(log_time)
-                if len(raws) >= CAN_BATCH_FRAMES or log_time - logs[0] >= CAN_BATCH_SPAN_NS:
-                    flush_can(topic)
-            else:
-                record = self._decode(topic, role, log_time, raw)
-                if record is not None:
-                    push(record)
-            oldest_pending = min((logs[0] for _, logs in can_pending.values()), default=log_time)
-            watermark = min(log_time - REORDER_WINDOW_NS, oldest_pending - REORDER_WINDOW_NS)
+        for group, log_floor in self._record_groups():
+            for record in group:
+                key = int(record.t_ns[0]) if isinstance(record, CanBatch) else record.t_ns
+                heapq.heappush(heap, (key, next(seq), record))
+            watermark = log_floor - REORDER_WINDOW_NS
             while heap and (heap[0][0] < watermark or len(heap) > REORDER_MAX_RECORDS):
                 key, _, record = heapq.heappop(heap)
                 if key < last_out:
                     self.late_records += 1
                 last_out = max(last_out, key)
                 yield record
-        for topic in list(can_pending):
-            flush_can(topic)
         while heap:
             key, _, record = heapq.heappop(heap)
             if key < last_out:
@@ -477,23 +565,41 @@ class Drive:
                 f"{REORDER_WINDOW_NS / 1e9:g} s out of time order"
             )
 
-    def _can_batch(self, topic: str, raws: list[bytes], log_times: list[int]) -> CanBatch:
-        frames = parse_can_frames(raws, log_times, self._ros_version)
-        bad = np.flatnonzero(~frames["ok"])
-        for i in bad.tolist():  # unusual layouts (big-endian CDR, ...): the generic deserializer
-            msg = self._deserialize(raws[i], CAN_TYPE)
+    def _can_batches(
+        self, topic: str, frames: dict[str, np.ndarray], raw_at: Callable[[int], bytes]
+    ) -> list[CanBatch]:
+        """CanBatches of at most CAN_BATCH_FRAMES frames, time-sorted; frames the numpy parser
+        could not read (``ok`` False: big-endian CDR, odd lengths) go through rosbags one by one."""
+        for i in np.flatnonzero(~frames["ok"]).tolist():
+            try:
+                msg = self._deserialize(raw_at(i), CAN_TYPE)
+            except _READ_ERRORS:
+                self.undecodable_can += 1
+                frames["can_id"][i], frames["dlc"][i] = 0xFFFFFFFF, 0  # never in a DBC: counted unknown
+                continue
             stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
-            frames["t_ns"][i] = stamp or log_times[i]
+            if stamp:
+                frames["t_ns"][i] = stamp
             frames["can_id"][i] = msg.id
             frames["is_extended"][i] = msg.is_extended
             frames["dlc"][i] = msg.dlc
             frames["data"][i] = np.asarray(msg.data, np.uint8)[:8]
-        order = np.argsort(frames["t_ns"], kind="stable")
-        if (order[1:] < order[:-1]).any():
+        t_ns = frames["t_ns"]
+        if (t_ns[1:] < t_ns[:-1]).any():
+            order = np.argsort(t_ns, kind="stable")
             frames = {k: v[order] for k, v in frames.items()}
-        return CanBatch(
-            topic, frames["t_ns"], frames["can_id"], frames["is_extended"], frames["dlc"], frames["data"]
-        )
+        return [
+            CanBatch(
+                topic,
+                frames["t_ns"][lo:hi],
+                frames["can_id"][lo:hi],
+                frames["is_extended"][lo:hi],
+                frames["dlc"][lo:hi],
+                frames["data"][lo:hi],
+            )
+            for lo in range(0, len(frames["t_ns"]), CAN_BATCH_FRAMES)
+            for hi in [lo + CAN_BATCH_FRAMES]
+        ]
 
     def _deserialize(self, raw: bytes, msgtype: str) -> Any:
         if self._ros_version == 1:
@@ -535,6 +641,9 @@ class Drive:
     # --- lifecycle ---
 
     def close(self) -> None:
+        file, self._file = self._file, None
+        if file is not None:
+            file.close()
         reader, self._reader = self._reader, None
         if reader is not None:
             reader.close()
