@@ -52,15 +52,18 @@ def rerun_convert(drive: Path, rerun: str) -> float:
     target.unlink(missing_ok=True)
     env = {**os.environ, "RERUN_ANALYTICS": "0"}
     started = time.perf_counter()
-    subprocess.run([rerun, "mcap", "convert", str(drive), "-o", str(target)], check=True, env=env,
-                   capture_output=True)
+    subprocess.run(
+        [rerun, "mcap", "convert", str(drive), "-o", str(target)], check=True, env=env, capture_output=True
+    )
     seconds = time.perf_counter() - started
     target.unlink(missing_ok=True)
     return seconds
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("drive", type=Path)
     parser.add_argument("--flat", type=Path, help="a shorter drive, to check peak memory is flat")
     parser.add_argument("--rerun", default=str(Path(sys.executable).with_name("rerun")))
@@ -74,13 +77,17 @@ def main() -> None:
     replay = read_in_child(args.drive)
     print(f"drive: {args.drive} ({size_mb:.0f} MB)")
     print(f"(a) rerun mcap convert:      {convert_s:7.2f} s")
-    print(f"(b) replay read+decode+align: {replay['seconds']:7.2f} s  ({replay['frames']:.0f} frames, "
-          f"peak RSS {replay['peak_mb']:.0f} MB)")
+    print(
+        f"(b) replay read+decode+align: {replay['seconds']:7.2f} s  ({replay['frames']:.0f} frames, "
+        f"peak RSS {replay['peak_mb']:.0f} MB)"
+    )
     print(f"ratio (b)/(a): {replay['seconds'] / convert_s:.2f}x  (aim: <= 3x)")
     if args.flat:
         short = read_in_child(args.flat)
-        print(f"flatness: {args.flat} ({args.flat.stat().st_size / 1e6:.0f} MB): {short['seconds']:.2f} s, "
-              f"peak RSS {short['peak_mb']:.0f} MB vs {replay['peak_mb']:.0f} MB for the longer drive")
+        print(
+            f"flatness: {args.flat} ({args.flat.stat().st_size / 1e6:.0f} MB): {short['seconds']:.2f} s, "
+            f"peak RSS {short['peak_mb']:.0f} MB vs {replay['peak_mb']:.0f} MB for the longer drive"
+        )
 
 
 if __name__ == "__main__":

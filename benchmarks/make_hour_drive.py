@@ -19,14 +19,20 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from replay.drive_writer import DriveWriter  # noqa: E402
-from replay.records import CameraImage, GpsFix  # noqa: E402
+from replay.drive_writer import DriveWriter
+from replay.records import CameraImage, GpsFix
 
 T0_NS = 1_767_225_600_000_000_000
 CAN_PERIOD_NS = 10_000_000
 #: (frame id, the frame's offset in the 10 ms cycle) for the six reference DBC messages
-FRAMES = {"ENGINE_DATA": 344, "YAW_RATE_SENSOR": 401, "ACCEL_SENSOR": 402, "STEERING_SENSORS": 342,
-          "PEDALS": 380, "SCM_FEEDBACK": 660}
+FRAMES = {
+    "ENGINE_DATA": 344,
+    "YAW_RATE_SENSOR": 401,
+    "ACCEL_SENSOR": 402,
+    "STEERING_SENSORS": 342,
+    "PEDALS": 380,
+    "SCM_FEEDBACK": 660,
+}
 
 
 def little_endian(*fields: tuple[np.ndarray, int, int]) -> np.ndarray:
@@ -49,11 +55,17 @@ def can_payloads(t_s: np.ndarray) -> dict[int, np.ndarray]:
     return {
         344: little_endian((np.round(speed_kmh / 0.01), 0, 16), (np.full_like(t_s, 8000), 16, 16), counter),
         401: little_endian((np.round(yaw / 0.01), 0, 16), counter),
-        402: little_endian((np.round(0.5 * np.cos(t_s / 7) / 0.001), 0, 16),
-                           (np.round(0.3 * np.cos(t_s / 120) / 0.001), 16, 16), counter),
+        402: little_endian(
+            (np.round(0.5 * np.cos(t_s / 7) / 0.001), 0, 16),
+            (np.round(0.3 * np.cos(t_s / 120) / 0.001), 16, 16),
+            counter,
+        ),
         342: little_endian((np.round(steer / 0.1), 0, 16), (np.round(steer / 7), 16, 16), counter),
-        380: little_endian((np.round(np.clip(-np.cos(t_s / 120), 0, 1) * 50 / 0.01), 0, 16),
-                           (np.round(np.clip(np.cos(t_s / 120), 0, 1) * 40 / 0.5), 16, 8), counter),
+        380: little_endian(
+            (np.round(np.clip(-np.cos(t_s / 120), 0, 1) * 50 / 0.01), 0, 16),
+            (np.round(np.clip(np.cos(t_s / 120), 0, 1) * 40 / 0.5), 16, 8),
+            counter,
+        ),
         660: little_endian((left, 0, 1), (right, 1, 1), counter),
     }
 
@@ -97,7 +109,9 @@ def write_drive(path: Path, minutes: float, fmt: str = "mcap") -> None:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     parser.add_argument("output", type=Path)
     parser.add_argument("--minutes", type=float, default=60.0)
     parser.add_argument("--format", default="mcap", choices=["mcap", "rosbag2", "ros1"])

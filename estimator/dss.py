@@ -247,7 +247,8 @@ class Dss:
         self._next_of = {m: self.fsm.predict_next(m, self._members) for m in self._members}
 
     def _event(self, kind: Literal["graft", "prune", "reset"], maneuver: str, t_ns: int, frame: int,
-               before: Mapping[str, str], after: Mapping[str, str], size_before: int, detail: str) -> DssEvent:
+               before: Mapping[str, str], after: Mapping[str, str], size_before: int,
+               detail: str) -> DssEvent:
         return DssEvent(int(t_ns), int(frame), kind, maneuver, dict(before), dict(after),
                         size_before, len(self._members), detail)
 

@@ -69,7 +69,8 @@ class ForwardBank:
         self.maneuvers: tuple[str, ...] = tuple(maneuvers) if maneuvers is not None else models.maneuvers
         missing = [m for m in self.maneuvers if m not in models.params]
         if missing or not self.maneuvers:
-            raise EstimatorError(f"no model for metastate(s) {missing or 'any'}; models hold {models.maneuvers}")
+            raise EstimatorError(
+                f"no model for metastate(s) {missing or 'any'}; models hold {models.maneuvers}")
         if window_frames is not None and window_frames < 1:
             raise EstimatorError(f"window_frames must be >= 1 or None, got {window_frames}")
         self.window_frames = window_frames

@@ -16,6 +16,7 @@ mode, restricted to whichever metastates are in the DSS at the moment (a DSS con
 
 from __future__ import annotations
 
+import itertools
 import logging
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -174,7 +175,7 @@ def learn_fsm(
                 raise EstimatorError(f"label {label!r} is not one of the FSM maneuvers {tuple(maneuvers)}")
             run_frames[pos[label]] += length
             run_count[pos[label]] += 1
-        for (a, _), (b, _) in zip(runs[:-1], runs[1:], strict=True):
+        for (a, _), (b, _) in itertools.pairwise(runs):
             counts[pos[a], pos[b]] += 1
     counts += smoothing * (np.ones((k, k)) - np.eye(k))
     row = counts.sum(axis=1, keepdims=True)

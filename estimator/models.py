@@ -219,7 +219,8 @@ class MetastateModels:
         except OSError as err:
             raise ModelFileError(f"{path}: cannot read model file ({err.strerror})") from err
         if size > max_bytes:
-            raise ModelFileError(f"{path}: model file is {size} bytes, larger than the {max_bytes}-byte limit")
+            raise ModelFileError(
+                f"{path}: model file is {size} bytes, larger than the {max_bytes}-byte limit")
         try:
             with np.load(path, allow_pickle=False) as npz:
                 if not isinstance(npz, np.lib.npyio.NpzFile):

@@ -18,6 +18,7 @@ Choices (the reasons are in docs/ESTIMATOR.md):
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import logging
 import time
 from collections.abc import Mapping, Sequence
@@ -182,7 +183,7 @@ class _FlooredGMMHMM(GMMHMM):  # type: ignore[misc]
         posteriors = np.empty_like(log_frame)
         total = 0.0
         bounds = np.concatenate([[0], np.cumsum(lengths)])
-        for lo, hi in zip(bounds[:-1], bounds[1:], strict=True):
+        for lo, hi in itertools.pairwise(bounds):
             frames = log_frame[lo:hi]
             logprob, fwd = _hmmc.forward_log(self.startprob_, self.transmat_, frames)
             bwd = _hmmc.backward_log(self.startprob_, self.transmat_, frames)
@@ -217,19 +218,31 @@ def _logsumexp(a: np.ndarray, axis: int) -> np.ndarray:
 
 def _initial_params(
     segments: list[np.ndarray], n_states: int, n_mix: int, ergodic: bool,
-    hyper: TrainingConfig, rng: np.random.Generator, jitter: bool,
+    hyper: TrainingConfig, rng: np.random.Generator, restart: int,
 ) -> MetastateParams:
-    """Flat-start initialisation: uniform segmentation into states, k-means within each state."""
+    """Initial parameters for one Baum-Welch run; the frames are first split into states.
+
+    Restart 0 clusters all frames into ``n_states`` groups by k-means and, for a left-to-right
+    model, numbers the groups by their mean position within the segments (early group = state 0).
+    Restart 1 is the classic flat start (each segment split into equal parts, one per state);
+    later restarts jitter those boundaries. Within each state, k-means gives the mixture components.
+    """
     x = np.concatenate(segments)
-    if ergodic:
-        km = KMeans(n_clusters=n_states, n_init=1, random_state=int(rng.integers(2**31)))
+    if ergodic or restart == 0:
+        km = KMeans(n_clusters=n_states, n_init=3, random_state=int(rng.integers(2**31)))
         state_of = km.fit_predict(x)
+        if not ergodic:
+            phase = np.concatenate([(np.arange(len(s)) + 0.5) / len(s) for s in segments])
+            mean_phase = [phase[state_of == j].mean() if np.any(state_of == j) else j
+                          for j in range(n_states)]
+            rank = np.argsort(np.argsort(mean_phase))
+            state_of = rank[state_of]
     else:
         parts = []
         for seg in segments:
             phase = (np.arange(len(seg)) + 0.5) / len(seg)
-            if jitter:  # move every boundary a little: a different starting point for EM
-                phase = np.sort(np.clip(phase + rng.normal(0.0, 0.15 / n_states), 0.0, 1 - 1e-9))
+            if restart > 1:  # move every boundary: a different starting point for EM
+                phase = np.sort(np.clip(phase + rng.normal(0.0, 0.4 / n_states), 0.0, 1 - 1e-9))
             parts.append(np.minimum((phase * n_states).astype(int), n_states - 1))
         state_of = np.concatenate(parts)
     f = x.shape[1]
@@ -315,7 +328,7 @@ def _fit_one(
     best: tuple[float, MetastateParams, FitReport] | None = None
     finals: list[float] = []
     for restart in range(max(1, hyper.restarts)):
-        init = _initial_params(segments, n_states, hyper.n_mix, ergodic, hyper, rng, jitter=restart > 0)
+        init = _initial_params(segments, n_states, hyper.n_mix, ergodic, hyper, rng, restart)
         model = _FlooredGMMHMM(n_components=n_states, n_mix=hyper.n_mix, covariance_type=COVARIANCE_TYPE,
                                n_iter=hyper.n_iter, tol=tol, init_params="", params="tmcw",
                                random_state=int(rng.integers(2**31)))
@@ -372,7 +385,8 @@ def train_metastates(
     for maneuver in (m for m in MANEUVERS if m in segments_by_maneuver):
         segs = [np.asarray(s, dtype=float) for s in segments_by_maneuver[maneuver]]
         if len(segs) < hyper.min_examples:
-            raise TrainingError(f"{maneuver}: {len(segs)} training segment(s), need at least {hyper.min_examples}")
+            raise TrainingError(
+                f"{maneuver}: {len(segs)} training segment(s), need at least {hyper.min_examples}")
         if any(s.ndim != 2 or s.shape[1] != f or len(s) < 1 for s in segs):
             raise TrainingError(f"{maneuver}: a segment is not a (T, {f}) matrix")
         if not all(np.all(np.isfinite(s)) for s in segs):

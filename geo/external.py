@@ -27,9 +27,16 @@ DEFAULT_TCS = "FreeFlow"
 
 
 class TimedText(Protocol):
-    t_ns: int
-    role: str
-    text: str
+    """What :meth:`ExternalStates.observe` reads (the reader's ``TextMessage`` fits)."""
+
+    @property
+    def t_ns(self) -> int: ...
+
+    @property
+    def role(self) -> str: ...
+
+    @property
+    def text(self) -> str: ...
 
 
 @dataclass

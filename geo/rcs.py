@@ -29,6 +29,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.spatial import cKDTree
 
 from geo.osm_map import Intersection, RoadMap
@@ -43,6 +44,7 @@ UNKNOWN = "Unknown"
 
 _NO_INDEX = -1
 _FAR_AWAY_M = 1e9
+_NODE_CANDIDATES = 6  # junction nodes examined per position (some may not count for the matched way)
 _CHUNK = 65_536  # positions per vectorised block: bounds memory at ~ chunk * candidates * 8 B
 
 
@@ -240,14 +242,17 @@ class RoadwayClassifier:
         n = len(xy)
         if tree is None:
             return np.full(n, _NO_INDEX), np.full(n, math.inf)
-        k = min(4, tree.n)
+        k = min(_NODE_CANDIDATES, tree.n)
         dist, idx = tree.query(xy, k=k, distance_upper_bound=reach)
         dist, idx = dist.reshape(n, k), idx.reshape(n, k)
         found = idx < tree.n
         code = np.where(way >= 0, self._way_code[np.maximum(way, 0)], -1)
         key = np.where(found, idx, 0) * self._n_codes + code[:, None]
-        pos = np.minimum(np.searchsorted(keys, key), len(keys) - 1)
-        incident = (keys[pos] == key) & (code[:, None] >= 0)
+        if len(keys):
+            pos = np.minimum(np.searchsorted(keys, key), len(keys) - 1)
+            incident = (keys[pos] == key) & (code[:, None] >= 0)
+        else:
+            incident = np.zeros(key.shape, dtype=bool)
         counts = found & (incident | ~incident_only[:, None])
         dist = np.where(counts, dist, math.inf)
         best = np.argmin(dist, axis=1)
@@ -289,7 +294,7 @@ class RoadwayClassifier:
 
     # ---- public API ---------------------------------------------------------------------------
 
-    def classify_many(self, x: np.ndarray, y: np.ndarray, heading: np.ndarray) -> dict[str, np.ndarray]:
+    def classify_many(self, x: ArrayLike, y: ArrayLike, heading: ArrayLike) -> dict[str, np.ndarray]:
         """RC for N positions at once, no hysteresis (each position judged alone).
 
         Returns arrays of shape (N,): ``state`` (object, str), ``way_id`` (int64, -1 unmatched),

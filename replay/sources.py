@@ -164,7 +164,7 @@ def parse_can_buffer(
             rows = buf[starts[:, None] + np.arange(size)].reshape(-1).view(CAN_CDR_EMPTY_ID)
         ok = (rows["encap"] == _CDR_LE_WORD) & (rows["frame_id_len"] == 1)
         if ok.all():
-            fields = (
+            columns = (
                 rows["sec"],
                 rows["nanosec"],
                 rows["id"],
@@ -172,7 +172,7 @@ def parse_can_buffer(
                 rows["dlc"],
                 rows["data"],
             )
-            return _frames_result(*fields, log_times, ok)
+            return _frames_result(*columns, log_times, ok)
     ok = lengths >= 16
     safe = np.where(ok, starts, 0)
 
@@ -301,6 +301,7 @@ class Drive:
         self.late_records = 0
         self.undecodable_can = 0
         self._chunks: list[Any] = []  # indexed MCAP chunks: read by _groups_per_chunk
+        self._chunk_channels: dict[int, str] = {}  # MCAP channel id -> topic, for _groups_per_chunk
         self._file: BinaryIO | None = None
         self._open()
 
@@ -339,6 +340,19 @@ class Drive:
         self._reader = reader
         self._store = typestore_for(2)
         self.start_ns, self.end_ns = reader.start_time, max(reader.end_time - 1, reader.start_time)
+        # One uncompressed MCAP file (the usual `ros2 bag record -s mcap`): read it chunk by chunk.
+        from rosbags.rosbag2.storage_mcap import McapReader
+
+        storages = getattr(reader.storage, "storages", [])
+        if len(storages) == 1 and isinstance(storages[0], McapReader) and not reader.compression_mode:
+            self._use_chunks(storages[0])
+
+    def _use_chunks(self, mcap: Any) -> None:
+        """Read ``mcap`` (an open rosbags McapReader) through its chunk and message indexes."""
+        if mcap.chunks and all(c.message_index_offsets or not c.channel_count for c in mcap.chunks):
+            self._chunks = list(mcap.chunks)
+            self._chunk_channels = {c.id: c.topic for c in mcap.connections}
+            self._file = Path(mcap.path).open("rb")  # noqa: SIM115 (closed by Drive.close)
 
     def _open_mcap(self, errors: tuple[type[BaseException], ...]) -> None:
         from rosbags.rosbag2.storage_mcap import McapReader
@@ -348,20 +362,24 @@ class Drive:
         try:
             reader.open()
         except errors as err:
-            # No valid footer: a recording cut short. Scan forward and keep what is complete.
+            if "end magic" not in str(err):
+                raise DriveError(f"{self.path}: unreadable MCAP file: {err}") from err
+            # No footer: a recording cut short. Scan forward and keep what is complete.
             logger.debug("%s: rosbags refused the MCAP (%s); scanning forward", self.path, err)
             self._open_truncated_mcap()
             return
         self._reader = reader
-        if reader.chunks and all(c.message_index_offsets or not c.channel_count for c in reader.chunks):
-            self._chunks = list(reader.chunks)
-            self._file = self.path.open("rb")
+        self._use_chunks(reader)
         meta = reader.metadata
         self.start_ns, self.end_ns = meta.start_time, max(meta.end_time - 1, meta.start_time)
 
     def _open_truncated_mcap(self) -> None:
-        connections, start, end, count, complete = _scan_truncated_mcap_summary(self.path)
-        if not complete:
+        connections, start, end, count, data_complete = _scan_truncated_mcap_summary(self.path)
+        if data_complete:  # cut inside the summary section: every message is there
+            self.warnings.append(
+                f"{self.path}: truncated MCAP (summary and footer lost); read all {count} messages"
+            )
+        else:
             self.warnings.append(
                 f"{self.path}: truncated MCAP (no footer); read {count} complete messages before the cut"
             )
@@ -466,13 +484,14 @@ class Drive:
             yield group, min((logs[0] for _, logs in can_pending.values()), default=log_time)
         for topic, (raws, logs) in can_pending.items():
             frames = parse_can_frames(raws, logs, self._ros_version)
-            yield self._can_batches(topic, frames, raws.__getitem__), 2**63 - 1
+            last: list[DriveRecord] = [*self._can_batches(topic, frames, raws.__getitem__)]
+            yield last, 2**63 - 1
 
     def _groups_per_chunk(self) -> Iterator[tuple[list[DriveRecord], int]]:
         """Indexed MCAP: one group per chunk; CAN frames found through the chunk's message index
         and parsed straight out of the decompressed chunk with numpy, no per-message Python."""
         chunks = sorted(self._chunks, key=lambda c: c.message_start_time)
-        wanted = {c.id: c.topic for c in self._reader.connections if c.topic in self._selected}
+        wanted = {cid: topic for cid, topic in self._chunk_channels.items() if topic in self._selected}
         for i, chunk in enumerate(chunks):
             # later chunks start no earlier than the next one: nothing later has a smaller log time
             watermark = chunks[i + 1].message_start_time if i + 1 < len(chunks) else 2**63 - 1
@@ -496,13 +515,7 @@ class Drive:
                 role = self._selected[topic]
                 if role == "can":
                     frames = parse_can_buffer(data, starts, lengths, log_times, self._ros_version)
-                    group.extend(
-                        self._can_batches(
-                            topic,
-                            frames,
-                            lambda k, s=starts, n=lengths, d=data: d[s[k] : s[k] + n[k]].tobytes(),
-                        )
-                    )
+                    group.extend(self._can_batches(topic, frames, _message_bytes(data, starts, lengths)))
                     continue
                 for log_time, begin, size in zip(
                     log_times.tolist(), starts.tolist(), lengths.tolist(), strict=True
@@ -657,6 +670,15 @@ class Drive:
         self.close()
 
 
+def _message_bytes(data: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> Callable[[int], bytes]:
+    """Message k of a chunk as bytes (for the rare frame the numpy parser leaves to rosbags)."""
+
+    def message(k: int) -> bytes:
+        return data[starts[k] : starts[k] + lengths[k]].tobytes()
+
+    return message
+
+
 # --- truncated MCAP ------------------------------------------------------------------------------
 
 _OP_SCHEMA, _OP_CHANNEL, _OP_MESSAGE, _OP_CHUNK, _OP_FOOTER, _OP_DATA_END = 0x03, 0x04, 0x05, 0x06, 0x02, 0x0F
@@ -697,17 +719,20 @@ def _chunk_records(body: memoryview) -> list[tuple[int, memoryview]] | None:
     compression = bytes(body[32 : 32 + name_len]).decode()
     (size,) = struct.unpack_from("<Q", body, 32 + name_len)
     payload = body[40 + name_len : 40 + name_len + size]
-    if compression == "lz4":
-        from lz4.frame import decompress as lz4_decompress
+    try:
+        if compression == "lz4":
+            from lz4.frame import decompress as lz4_decompress
 
-        raw = memoryview(lz4_decompress(bytes(payload)))
-    elif compression == "zstd":
-        from backports import zstd
+            raw = memoryview(lz4_decompress(bytes(payload)))
+        elif compression == "zstd":
+            from backports import zstd
 
-        raw = memoryview(zstd.decompress(bytes(payload)))
-    elif compression == "":
-        raw = payload
-    else:
+            raw = memoryview(zstd.decompress(bytes(payload)))
+        elif compression == "":
+            raw = payload
+        else:
+            return None
+    except Exception:  # each decompressor has its own error types; the readable part ends here
         return None
     if len(raw) != uncompressed_size:
         return None

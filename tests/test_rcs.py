@@ -13,7 +13,6 @@ from geo.projection import LocalProjection
 from geo.rcs import RcsConfig, RoadwayClassifier
 
 RECORDINGS = Path(__file__).resolve().parents[1] / "recordings"
-SEED = 20261212
 
 
 @pytest.fixture(scope="module")
@@ -133,22 +132,24 @@ def test_far_from_every_road_or_no_position_is_unknown(helsinki: RoadwayClassifi
     assert out["state"].tolist() == ["Unknown", "Unknown"] and out["way_id"].tolist() == [-1, -1]
 
 
-def _wobbling_approach(rc: RoadwayClassifier) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+def _wobbling_approach(
+    rc: RoadwayClassifier, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
     """Along Bulevardi towards node 25291565: distance 40 m -> wobbling 28..33 m -> 0 -> back out."""
     x0, y0, heading = walk_from_node(rc, 25291565, "Bulevardi", 1.0)
     node_x, node_y = local(rc, *next((i.lat, i.lon) for i in rc.road_map.intersections if i.id == 25291565))
     ux, uy = x0 - node_x, y0 - node_y
-    rng = np.random.default_rng(SEED)
-    wobble = 30.5 + rng.choice([-2.5, 2.5], size=40) + rng.uniform(-0.4, 0.4, size=40)
+    # In and out on every frame (2.1..2.9 m either side), so the raw RC flickers for certain.
+    wobble = 30.5 + np.tile([2.5, -2.5], 20) + rng.uniform(-0.4, 0.4, size=40)
     distance = np.concatenate([np.linspace(40, 33, 8), wobble, np.linspace(28, 0, 20)])
     return node_x + ux * distance, node_y + uy * distance, heading, distance
 
 
-def test_hysteresis_wobble_changes_rc_once(helsinki: RoadwayClassifier) -> None:
-    xs, ys, heading, distance = _wobbling_approach(helsinki)
+def test_hysteresis_wobble_changes_rc_once(helsinki: RoadwayClassifier, rng: np.random.Generator) -> None:
+    xs, ys, heading, distance = _wobbling_approach(helsinki, rng)
     raw = helsinki.classify_many(xs, ys, np.full(len(xs), heading))["state"]
     raw_changes = int(np.sum(raw[1:] != raw[:-1]))
-    assert raw_changes > 10  # without hysteresis the boundary flickers
+    assert raw_changes >= 39  # without hysteresis the boundary flickers on every wobble
     helsinki.reset()
     decisions = [
         helsinki.update(k * 100_000_000, x, y, heading) for k, (x, y) in enumerate(zip(xs, ys, strict=True))
@@ -167,8 +168,10 @@ def test_hysteresis_wobble_changes_rc_once(helsinki: RoadwayClassifier) -> None:
     assert len(leave) == 1 and distance[::-1][leave[0]] > 35.5
 
 
-def test_dwell_time_suppresses_short_excursions(helsinki: RoadwayClassifier) -> None:
-    xs, ys, heading, distance = _wobbling_approach(helsinki)
+def test_dwell_time_suppresses_short_excursions(
+    helsinki: RoadwayClassifier, rng: np.random.Generator
+) -> None:
+    xs, ys, heading, distance = _wobbling_approach(helsinki, rng)
     rc = RoadwayClassifier(
         helsinki.road_map, helsinki.projection, RcsConfig(hysteresis_band_m=0.0, min_dwell_s=1.0)
     )
@@ -182,8 +185,9 @@ def test_dwell_time_suppresses_short_excursions(helsinki: RoadwayClassifier) -> 
     assert inside[k - 10 : k + 1].all()  # the state changed after 1 s (10 frames) of being inside
 
 
-def test_update_without_hysteresis_equals_classify_many(helsinki: RoadwayClassifier) -> None:
-    rng = np.random.default_rng(SEED)
+def test_update_without_hysteresis_equals_classify_many(
+    helsinki: RoadwayClassifier, rng: np.random.Generator
+) -> None:
     starts, _, _ = helsinki.indexed_segments()
     seg = rng.integers(0, len(starts), 300)
     xy = starts[seg] + rng.normal(0, 6, (300, 2))

@@ -185,12 +185,12 @@ def test_truncated_mcap_reads_every_complete_message(tmp_path: Path, small_drive
     assert can == full_can[: len(can)]
 
 
-def test_truncated_mcap_keeps_complete_chunks(
-    tmp_path: Path, make_small_drive: object, monkeypatch: pytest.MonkeyPatch
-) -> None:
+@pytest.fixture
+def small_chunks(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Make rosbags' MCAP writer close a chunk every 4 KiB (it uses 1 MiB), so small drives span
+    many chunks."""
     from rosbags.rosbag2 import storage_mcap
 
-    drive = make_small_drive(seconds=20.0)  # type: ignore[operator]
     original = storage_mcap.McapWriter.write
 
     def write_small_chunks(
@@ -201,6 +201,37 @@ def test_truncated_mcap_keeps_complete_chunks(
             self.close_chunk()
 
     monkeypatch.setattr(storage_mcap.McapWriter, "write", write_small_chunks)
+
+
+def test_chunked_fast_path_equals_rosbags_path(
+    tmp_path: Path, make_small_drive: object, small_chunks: None
+) -> None:
+    """MCAP (bare or in a rosbag2 directory) is read chunk by chunk through its message index
+    (numpy); sqlite3 storage through rosbags' message iterator. Both give exactly what was written."""
+    drive = make_small_drive(seconds=12.0)  # type: ignore[operator]
+    fast = drive.write(tmp_path / "fast.mcap")
+    fast_dir = drive.write(tmp_path / "fast_bag", "rosbag2")
+    generic = drive.write(tmp_path / "generic_bag", "rosbag2", storage="sqlite3")
+    with open_drive(fast) as d:
+        assert len(d._chunks) > 10
+        fast_records = list(d.records())
+    with open_drive(fast_dir) as d:
+        assert len(d._chunks) > 10
+        assert split(list(d.records())) == split(fast_records)
+    with open_drive(generic) as d:
+        assert d._chunks == []
+        generic_records = list(d.records())
+    assert split(fast_records) == split(generic_records)
+    gps, can, images, texts = split(fast_records)
+    assert (gps, can, images, texts) == (drive.gps, drive.can, drive.images, drive.texts)
+    times = [record_time(r) for r in fast_records]
+    assert times == sorted(times)
+
+
+def test_truncated_mcap_keeps_complete_chunks(
+    tmp_path: Path, make_small_drive: object, small_chunks: None, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    drive = make_small_drive(seconds=20.0)  # type: ignore[operator]
     full = drive.write(tmp_path / "full.mcap")
     monkeypatch.undo()
     blob = full.read_bytes()
@@ -251,3 +282,29 @@ def test_camera_names() -> None:
     assert camera_name("/camera/front/image/compressed") == "front"
     assert camera_name("/front_cam/image_raw") == "front_cam"
     assert camera_name("/cameras/rear/image") == "rear"
+
+
+def test_unreadable_rosbag2_directory_and_mcap_are_drive_errors(tmp_path: Path) -> None:
+    bag = tmp_path / "broken_bag"
+    bag.mkdir()
+    (bag / "metadata.yaml").write_text("rosbag2_bagfile_information: {version: 4, : : [\n")
+    with pytest.raises(DriveError, match=r"broken_bag: unreadable rosbag2"):
+        open_drive(bag)
+    with pytest.raises(DriveError, match=r"tmp.*without metadata\.yaml"):
+        open_drive(tmp_path)
+    wrong_profile = tmp_path / "ros1profile.mcap"
+    header = b"\x89MCAP0\r\n" + b"\x01" + (16).to_bytes(8, "little") + (4).to_bytes(4, "little") + b"ros1"
+    wrong_profile.write_bytes(header + (4).to_bytes(4, "little") + b"test" + bytes(37))
+    with pytest.raises(DriveError, match=r"ros1profile\.mcap: unreadable MCAP"):
+        open_drive(wrong_profile)
+    empty = tmp_path / "empty.bag"
+    empty.write_bytes(b"")
+    with pytest.raises(DriveError, match=r"empty\.bag: not a drive"):
+        open_drive(empty)
+
+
+def test_drive_without_can_or_gps_reads_what_it_has(tmp_path: Path, small_drive: SmallDrive) -> None:
+    path = SmallDrive(texts=small_drive.texts).write(tmp_path / "texts.mcap")
+    with open_drive(path) as drive:
+        assert drive.streams["gps"] == [] and drive.streams["can"] == []
+        assert list(drive.records()) == small_drive.texts

@@ -1,0 +1,188 @@
+"""The DSS: graft/prune properties (hypothesis), both modes, and recognition of generated maneuvers."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from estimator.dss import Dss, DssEvent
+from estimator.errors import EstimatorError
+from estimator.fsm import MetastateFsm
+from estimator.models import MetastateModels, MetastateParams
+from estimator.vocabulary import MANEUVERS, STRAIGHT
+
+SEED = 99
+F = 3
+
+
+def eight_models(seed: int = SEED) -> MetastateModels:
+    """A model per maneuver, left-to-right, with means far enough apart to be told apart."""
+    rng = np.random.default_rng(seed)
+    params = {}
+    for i, maneuver in enumerate(MANEUVERS):
+        n = 2 + i % 2
+        trans = np.zeros((n, n))
+        for j in range(n - 1):
+            trans[j, j], trans[j, j + 1] = 0.9, 0.1
+        trans[-1, -1] = 1.0
+        centre = 3.0 * rng.normal(size=F)
+        params[maneuver] = MetastateParams(
+            np.eye(n)[0], trans, np.full((n, 2), 0.5),
+            centre + rng.normal(scale=0.7, size=(n, 2, F)), rng.uniform(0.3, 1.0, size=(n, 2, F)))
+    fsm = MetastateFsm.uniform(MANEUVERS, mean_duration_frames=40.0)
+    return MetastateModels(params, ("a", "b", "c"), ("1", "1", "1"), np.zeros(F), np.ones(F), fsm=fsm)
+
+
+MODELS = eight_models()
+member_sets = st.sets(st.sampled_from(MANEUVERS)).map(lambda s: tuple(sorted(s | {STRAIGHT})))
+modes = st.sampled_from(["reset", "carry"])
+windows = st.sampled_from([None, 1, 7])
+
+
+def assert_normalised(dss: Dss) -> None:
+    log_post = dss.log_posterior()
+    assert set(log_post) == set(dss.members)
+    values = np.array(list(log_post.values()))
+    assert np.all(np.isfinite(values))
+    assert math.isclose(float(np.logaddexp.reduce(values)), 0.0, abs_tol=1e-9)
+    assert np.all(np.isfinite(list(dss.loglik().values())))
+    assert STRAIGHT in dss.members
+
+
+@settings(max_examples=40, deadline=None)
+@given(mode=modes, window=windows, start=member_sets,
+       plan=st.lists(st.tuples(member_sets, st.integers(0, 4)), min_size=1, max_size=5),
+       seed=st.integers(0, 2**16))
+def test_graft_and_prune_properties(mode, window, start, plan, seed) -> None:  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng(seed)
+    dss = Dss(MODELS, mode=mode, window_frames=window, initial_members=start)
+    assert_normalised(dss)
+    for target, n_frames in plan:
+        for _ in range(n_frames):
+            step = dss.step(rng.normal(scale=3.0, size=F))
+            assert step.members == dss.members and step.estimate in dss.members
+            assert math.isclose(sum(step.posterior.values()), 1.0, abs_tol=1e-9)
+        for m in sorted(set(target) - set(dss.members)):
+            before = set(dss.members)
+            events = dss.graft(m)
+            after = set(dss.members)
+            assert len(after) == len(before) + 1 and after > before and m in after
+            assert events[0].kind == "graft" and (events[0].size_before, events[0].size_after) == (
+                len(before), len(after))
+            assert [e.kind for e in events[1:]] == (["reset"] if mode == "reset" else [])
+            assert_normalised(dss)
+        for m in sorted(set(dss.members) - set(target)):
+            before = set(dss.members)
+            events = dss.prune(m)
+            after = set(dss.members)
+            assert len(after) == len(before) - 1 and after < before and m not in after
+            assert events[0].kind == "prune"
+            assert_normalised(dss)
+        assert set(dss.members) == set(target)
+
+
+def single_operations(dss: Dss, target: tuple[str, ...]) -> list[DssEvent]:
+    """The documented series: prunes, then grafts, each in vocabulary order."""
+    events: list[DssEvent] = []
+    for m in [m for m in MANEUVERS if m in dss.members and m not in target]:
+        events += dss.prune(m)
+    for m in [m for m in MANEUVERS if m in target and m not in dss.members]:
+        events += dss.graft(m)
+    return events
+
+
+@settings(max_examples=30, deadline=None)
+@given(mode=modes, window=windows, start=member_sets,
+       targets=st.lists(member_sets, min_size=1, max_size=4), seed=st.integers(0, 2**16))
+def test_configure_equals_the_series_of_single_operations(mode, window, start, targets, seed) -> None:  # type: ignore[no-untyped-def]
+    rng = np.random.default_rng(seed)
+    simultaneous = Dss(MODELS, mode=mode, window_frames=window, initial_members=start)
+    serial = Dss(MODELS, mode=mode, window_frames=window, initial_members=start)
+    for target in targets:
+        for _ in range(3):
+            x = rng.normal(scale=3.0, size=F)
+            assert simultaneous.step(x) == serial.step(x)
+        before = simultaneous.members
+        events = simultaneous.configure(target, 123, 4, {"rc": "Road"}, {"rc": "Intersection"})
+        series = single_operations(serial, target)
+        assert simultaneous.members == serial.members == tuple(m for m in MANEUVERS if m in target)
+        assert simultaneous.estimate == serial.estimate
+        assert simultaneous.log_posterior() == pytest.approx(serial.log_posterior(), abs=1e-12)
+        ops = [e for e in events if e.kind != "reset"]
+        expected = [(e.kind, e.maneuver) for e in series if e.kind != "reset"]
+        assert [(e.kind, e.maneuver) for e in ops] == expected
+        assert all(e.t_ns == 123 and e.frame == 4 for e in events)
+        assert all(e.external_after == {"rc": "Intersection"} for e in events)
+        resets = [e for e in events if e.kind == "reset"]
+        assert len(resets) == (1 if mode == "reset" and before != simultaneous.members else 0)
+        sizes = [len(before)] + [e.size_after for e in ops]
+        assert [e.size_before for e in ops] == sizes[:-1]
+        x = rng.normal(scale=3.0, size=F)
+        assert simultaneous.step(x) == serial.step(x)
+
+
+def test_straight_cannot_be_pruned_and_bad_operations_are_refused() -> None:
+    dss = Dss(MODELS, initial_members=("Straight", "Stop"))
+    with pytest.raises(EstimatorError, match="cannot prune Straight"):
+        dss.prune(STRAIGHT)
+    with pytest.raises(EstimatorError, match="already in the DSS"):
+        dss.graft("Stop")
+    with pytest.raises(EstimatorError, match="not in the DSS"):
+        dss.prune("LeftTurn")
+    with pytest.raises(EstimatorError, match="mode"):
+        Dss(MODELS, mode="hold")  # type: ignore[arg-type]
+    # a target without Straight keeps it: nothing to do here
+    assert dss.configure(["Stop"], 0, 0, {}, {}) == [] and dss.members == ("Straight", "Stop")
+
+
+def test_reset_mode_sends_a_pruned_estimate_to_straight() -> None:
+    rng = np.random.default_rng(SEED)
+    dss = Dss(MODELS, mode="reset", initial_members=("Straight", "Stop", "LeftTurn"))
+    z = MODELS.to_hmm("LeftTurn").sample(30, random_state=SEED)[0]
+    for x in z:
+        step = dss.step(x)
+    assert step.estimate == "LeftTurn"
+    events = dss.configure(("Straight", "Stop"), 10, 30, {"rc": "Intersection"}, {"rc": "Road"})
+    assert [e.kind for e in events] == ["prune", "reset"]
+    assert dss.estimate == STRAIGHT and "was the estimate" in events[0].detail
+    assert dss.loglik() == {"Straight": 0.0, "Stop": 0.0}  # history thrown away
+    dss.step(rng.normal(size=F))
+
+
+def test_carry_mode_keeps_evidence_and_starts_a_graft_from_its_entry_probability() -> None:
+    dss = Dss(MODELS, mode="carry", window_frames=10, initial_members=("Straight", "Stop"))
+    for x in MODELS.to_hmm("Stop").sample(25, random_state=SEED)[0]:
+        dss.step(x)
+    before = dss.log_posterior()
+    assert max(before, key=before.get) == "Stop"  # type: ignore[arg-type]
+    ll_before = dss.loglik()
+    (event,) = dss.graft("LeftTurn")
+    after = dss.log_posterior()
+    q = math.exp(after["LeftTurn"])
+    assert q < 0.05 and event.detail.startswith("starts with P=")
+    assert after["Stop"] == pytest.approx(before["Stop"] + math.log1p(-q))
+    assert dss.loglik()["Stop"] == ll_before["Stop"]  # survivors' forward recursions are not reset
+    assert dss.loglik()["LeftTurn"] == 0.0
+
+
+@pytest.mark.parametrize("mode", ["reset", "carry"])
+def test_the_dss_names_the_maneuver_that_generated_the_data(mode: str) -> None:
+    """Segments sampled from each model in turn; the estimate should follow them."""
+    print(f"seed {SEED}")
+    order = ["Straight", "Stop", "Straight", "LeftTurn", "Straight", "RightTurn", "Straight",
+             "LeftLaneChange", "Straight", "RightLaneChange", "Straight", "EnterHighway", "ExitHighway"]
+    dss = Dss(MODELS, mode=mode, window_frames=15)  # type: ignore[arg-type]
+    hits: dict[str, list[bool]] = {}
+    for i, maneuver in enumerate(order):
+        z = MODELS.to_hmm(maneuver).sample(60, random_state=SEED + i)[0]
+        for t, x in enumerate(z):
+            step = dss.step(x)
+            if t >= 15:  # the window has filled with this maneuver
+                hits.setdefault(maneuver, []).append(step.estimate == maneuver)
+    accuracy = {m: float(np.mean(v)) for m, v in hits.items()}
+    print(mode, {m: round(a, 2) for m, a in accuracy.items()})
+    assert min(accuracy.values()) > 0.8

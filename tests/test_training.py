@@ -1,0 +1,128 @@
+"""Training: recovery of known GMM-HMMs, segment cutting, the example count and convergence checks."""
+
+from __future__ import annotations
+
+import itertools
+import logging
+
+import numpy as np
+import pytest
+from hmmlearn.hmm import GMMHMM
+
+from estimator.errors import TrainingError
+from estimator.training import (
+    SegmentConfig,
+    TrainingConfig,
+    check_convergence,
+    cut_segments,
+    train_metastates,
+)
+
+SEED = 1234
+NAMES, UNITS = ("a", "b", "c"), ("1", "1", "1")
+
+
+def generating_hmm(n_states: int, seed: int) -> GMMHMM:
+    """A left-to-right GMM-HMM with well separated states: the truth training must recover."""
+    rng = np.random.default_rng(seed)
+    hmm = GMMHMM(n_components=n_states, n_mix=2, covariance_type="diag", init_params="", params="")
+    hmm.n_features = len(NAMES)
+    hmm.startprob_ = np.eye(n_states)[0]
+    trans = np.zeros((n_states, n_states))
+    for i in range(n_states - 1):
+        trans[i, i], trans[i, i + 1] = 0.85, 0.15
+    trans[-1, -1] = 1.0
+    hmm.transmat_ = trans
+    hmm.weights_ = rng.dirichlet(np.full(2, 3.0), size=n_states)
+    hmm.means_ = rng.normal(scale=2.0, size=(n_states, 2, len(NAMES)))
+    hmm.covars_ = rng.uniform(0.2, 1.0, size=(n_states, 2, len(NAMES)))
+    return hmm
+
+
+def sample(hmm: GMMHMM, count: int, seed: int, length: int = 40) -> list[np.ndarray]:
+    return [hmm.sample(length, random_state=seed + i)[0] for i in range(count)]
+
+
+LTR_ONLY = TrainingConfig(n_states_by_maneuver={}, ergodic=(), n_states=3)
+
+
+def test_training_recovers_known_models_on_held_out_data() -> None:
+    print(f"seed {SEED}")
+    truth = {"Straight": generating_hmm(3, SEED), "LeftTurn": generating_hmm(3, SEED + 1)}
+    train = {m: sample(h, 40, SEED + 1000 * i) for i, (m, h) in enumerate(truth.items())}
+    held_out = {m: sample(h, 20, SEED + 50_000 + 1000 * i) for i, (m, h) in enumerate(truth.items())}
+    models = train_metastates(train, NAMES, UNITS, LTR_ONLY, random_state=SEED)
+    for maneuver, hmm in truth.items():
+        frames = sum(len(s) for s in held_out[maneuver])
+        true_ll = sum(hmm.score(s) for s in held_out[maneuver]) / frames
+        fit_ll = sum(models.log_likelihood(maneuver, s) for s in held_out[maneuver]) / frames
+        print(f"{maneuver}: held-out log-likelihood per frame: "
+              f"generating {true_ll:.3f}, trained {fit_ll:.3f}")
+        assert fit_ll == pytest.approx(true_ll, abs=0.1)
+        # and the trained model prefers its own maneuver's held-out data
+        other = next(m for m in truth if m != maneuver)
+        assert fit_ll > sum(models.log_likelihood(other, s) for s in held_out[maneuver]) / frames + 0.5
+        history = models.provenance["loglik_history"][maneuver]
+        assert all(b >= a - 1e-6 for a, b in itertools.pairwise(history))
+        assert models.provenance["converged"][maneuver]
+        # Baum-Welch keeps the left-to-right zeros
+        assert np.all(np.tril(models.params[maneuver].transmat, k=-1) == 0)
+
+
+def test_too_few_examples_is_a_training_error_naming_maneuver_and_count() -> None:
+    hmm = generating_hmm(3, SEED)
+    segments = {"Straight": sample(hmm, 6, SEED), "RightTurn": sample(hmm, 3, SEED + 100)}
+    with pytest.raises(TrainingError, match=r"RightTurn: 3 training segment\(s\), need at least 5"):
+        train_metastates(segments, NAMES, UNITS, LTR_ONLY)
+    models = train_metastates(segments, NAMES, UNITS, TrainingConfig(min_examples=3, n_iter=5, restarts=1))
+    assert models.maneuvers == ("Straight", "RightTurn")
+
+
+def test_missing_straight_and_bad_features_are_training_errors() -> None:
+    hmm = generating_hmm(3, SEED)
+    with pytest.raises(TrainingError, match="no Straight"):
+        train_metastates({"Stop": sample(hmm, 6, SEED)}, NAMES, UNITS)
+    bad = sample(hmm, 6, SEED)
+    bad[2][5, 1] = np.nan
+    with pytest.raises(TrainingError, match="non-finite"):
+        train_metastates({"Straight": bad}, NAMES, UNITS)
+    with pytest.raises(TrainingError, match=r"\(T, 2\)"):
+        train_metastates({"Straight": sample(hmm, 6, SEED)}, NAMES[:2], UNITS[:2])
+
+
+def test_convergence_check_catches_a_run_that_only_hit_n_iter(caplog: pytest.LogCaptureFixture) -> None:
+    hmm = generating_hmm(3, SEED)
+    segments = {"Straight": sample(hmm, 10, SEED)}
+    short = TrainingConfig(n_iter=2, restarts=1, ergodic=())
+    with caplog.at_level(logging.WARNING, logger="estimator.training"):
+        models = train_metastates(segments, NAMES, UNITS, short)
+    assert models.provenance["hit_n_iter"]["Straight"] is True
+    assert models.provenance["converged"]["Straight"] is False
+    assert "without converging" in caplog.text
+    with pytest.raises(TrainingError, match="n_iter=2"):
+        strict = TrainingConfig(n_iter=2, restarts=1, on_not_converged="error")
+        train_metastates(segments, NAMES, UNITS, strict)
+
+
+def test_check_convergence_judges_histories() -> None:
+    ok = check_convergence([-100.0, -90.0, -89.999], iterations=3, n_iter=50, tol=0.01)
+    assert ok.increasing and ok.converged and not ok.hit_n_iter
+    ran_out = check_convergence([-100.0, -90.0, -85.0], iterations=3, n_iter=3, tol=0.01)
+    assert ran_out.increasing and ran_out.hit_n_iter and not ran_out.converged
+    falling = check_convergence([-100.0, -90.0, -95.0], iterations=3, n_iter=50, tol=0.01)
+    assert not falling.increasing
+
+
+def test_cut_segments_runs_windows_and_context() -> None:
+    labels = ["Straight"] * 130 + ["LeftTurn"] * 30 + ["Straight"] * 3 + ["Stop"] * 4 + ["Straight"] * 20
+    x = np.arange(len(labels), dtype=float)[:, None] * np.ones((1, 2))
+    config = SegmentConfig(min_len=5, window_frames=50, context_frames=10)
+    segments = cut_segments(x, labels, config=config)
+    assert set(segments) == {"Straight", "LeftTurn"}  # the 4-frame Stop and 3-frame Straight are dropped
+    assert [len(s) for s in segments["Straight"]] == [50, 50, 30, 20]
+    (turn,) = segments["LeftTurn"]
+    assert len(turn) == 40 and turn[0, 0] == 120.0 and turn[-1, 0] == 159.0  # 10 frames of context
+    with pytest.raises(TrainingError, match="do not match"):
+        cut_segments(x[:-1], labels)
+    with pytest.raises(TrainingError, match="Drift"):
+        cut_segments(x[:3], ["Straight", "Drift", "Drift"])
