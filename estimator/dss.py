@@ -21,10 +21,11 @@ vocabulary order: the order of the paper's Example 1); every operation is record
 from __future__ import annotations
 
 import logging
+import math
 from collections import deque
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
-from typing import Literal
+from dataclasses import dataclass
+from typing import Literal, NamedTuple
 
 import numpy as np
 
@@ -58,15 +59,18 @@ class DssEvent:
     detail: str = ""
 
 
-@dataclass(frozen=True)
-class DssStep:
-    """The DSS's output at one frame (dicts keyed by member, in vocabulary order)."""
+class DssStep(NamedTuple):
+    """The DSS's output at one frame (dicts keyed by member, in vocabulary order).
+
+    A NamedTuple rather than a frozen dataclass: one is built per frame, and its construction is
+    several times cheaper (the step budget is ~20 microseconds).
+    """
 
     members: tuple[str, ...]
-    loglik: dict[str, float]
+    loglik: dict[str, float]  #: forward log-likelihood of each member's scored sequence
     estimate: str
-    predicted_next: str | None
-    posterior: dict[str, float] = field(default_factory=dict)
+    predicted_next: str | None  #: most likely next metastate from the FSM (not staying)
+    posterior: dict[str, float]  #: P(member | observations): carry's posterior, reset's softmax
 
 
 def _log_normalise(log_p: np.ndarray) -> np.ndarray:
@@ -202,30 +206,31 @@ class Dss:
         if self._rescore_frames:
             self._buffer.append(x.copy())
         loglik = self._bank.step(x)
-        member_ll = loglik[self._member_idx]
+        members = self._members
+        member_ll = loglik[self._member_idx].tolist()
         if self.mode == "reset":
             scores = member_ll  # eq. 1: the member with the largest forward log-likelihood
         else:
             prob = np.exp(self._member_log_post)
             # log P(m_t | o_1..t) = log sum_m' P(m' | o_1..t-1) T[m', m] + log P(o_t | window, m)
-            scores = np.log(np.maximum(prob @ self._member_trans, _TINY))
-            scores += self._bank.increment[self._member_idx]
-        shifted = scores - scores.max()
-        posterior = np.exp(shifted)
-        total = posterior.sum()
-        posterior /= total
+            log_post = np.log(np.maximum(prob @ self._member_trans, _TINY))
+            log_post += self._bank.increment[self._member_idx]
+            scores = log_post.tolist()
+        # Softmax in plain Python: for <= 8 members it is cheaper than a chain of numpy calls.
+        peak = max(scores)
+        weights = [math.exp(v - peak) for v in scores]
+        total = sum(weights)
         if self.mode == "carry":
-            shifted -= np.log(total)
-            self._member_log_post = shifted  # stays finite where the posterior itself underflows
-        best = int(scores.argmax())
-        members = self._members
+            log_total = peak + math.log(total)
+            self._member_log_post = log_post - log_total  # finite even where P underflows
+        best = scores.index(peak)
         self._estimate = members[best]
         return DssStep(
             members=members,
-            loglik=dict(zip(members, member_ll.tolist(), strict=True)),
+            loglik=dict(zip(members, member_ll, strict=True)),
             estimate=self._estimate,
             predicted_next=self._next_of[self._estimate],
-            posterior=dict(zip(members, posterior.tolist(), strict=True)),
+            posterior={m: w / total for m, w in zip(members, weights, strict=True)},
         )
 
     # -- internals ----------------------------------------------------------------------------

@@ -13,9 +13,13 @@ computed for all K metastates in one chain of numpy calls (no Python loop over m
   mixtures gives ``log b`` (K*N,);
 * transitions: the forward variable is kept normalised per metastate, ``p = exp(alpha - log c_t)``
   (a probability vector; ``log c_t`` is the per-step normaliser), so the log-sum-exp over i is
-  exactly ``log(p @ A)``. All metastates' A are one block-diagonal (K*N, K*N) matrix: one product.
-  Emission differences never leave log space (we add ``log b`` before normalising), so a frame that
-  no state explains well cannot underflow the way the "scaling" implementation can;
+  exactly ``log(p @ A)``. All metastates' A are one block-diagonal (K*N, K*N) matrix: one product;
+* the new forward variable ``p_t ∝ (p_{t-1} A) * b`` is formed with ``b`` scaled by each
+  metastate's largest emission, ``exp(log b - max_j log b)`` in (0, 1] — exact, and it cannot
+  overflow. It could underflow only when every occupiable state explains the frame ~460+ nats
+  worse than an unoccupiable one; that is detected (normaliser below 1e-200) and the step is then
+  redone fully in log space (``alpha = log(p A) + log b``, normalised by log-sum-exp). Either way
+  the log-likelihood itself is only ever accumulated in log space;
 * metastates with fewer states are padded to the common N with states that are never entered
   (zero start and transition probability, i.e. ``-inf`` in log space).
 
@@ -46,6 +50,8 @@ from estimator.models import MetastateModels
 
 #: Stands in for log(0) in emission constants (a finite value keeps max-subtraction free of NaN).
 _LOG_ZERO = -1e300
+#: Below this a per-metastate normaliser of the fast path may have lost precision to underflow.
+_UNDERFLOW_GUARD = 1e-200
 
 
 class ForwardBank:
@@ -76,7 +82,6 @@ class ForwardBank:
         self.window_frames = window_frames
         self._position = {m: k for k, m in enumerate(self.maneuvers)}
         self._mean = models.feature_mean.astype(np.float64)
-        self._inv_std = 1.0 / models.feature_std.astype(np.float64)
         self._build(models)
         n_slots = window_frames or 1
         kn = self._k * self._n
@@ -87,7 +92,9 @@ class ForwardBank:
         self._t = 0
         # Work buffers reused every step (the step allocates almost nothing).
         self._u = np.empty(2 * self._f)
+        self._u_sq, self._u_lin = self._u[: self._f], self._u[self._f :]  # views: [(x-mean)^2, x-mean]
         self._comp = np.empty(self._w.shape[1])
+        self._comp_by_mix = self._comp.reshape(self._m, kn)
         self._logb = np.empty(kn)
         self._pred = np.empty((n_slots, kn))
         self._alpha = np.empty((n_slots, kn))
@@ -102,24 +109,30 @@ class ForwardBank:
         n = max(p.n_states for p in params)
         m = max(p.n_mix for p in params)
         self._k, self._n, self._m, self._f = k, n, m, f
-        w = np.zeros((2 * f, k, n, m))  # rows 0..F-1 multiply z^2, rows F..2F-1 multiply z
-        const = np.full((k, n, m), _LOG_ZERO)
+        # Component columns are ordered (mixture, metastate, state): the M mixtures of one state
+        # are then M contiguous rows of length K*N, combined by one logaddexp reduction.
+        w = np.zeros((2 * f, m, k, n))  # rows 0..F-1 multiply z^2, rows F..2F-1 multiply z
+        const = np.full((m, k, n), _LOG_ZERO)
         startprob = np.zeros((k, n))
         trans = np.zeros((k * n, k * n))
         for i, p in enumerate(params):
             ni, mi = p.n_states, p.n_mix
             prec = 1.0 / p.covars  # (ni, mi, F)
-            w[:f, i, :ni, :mi] = np.moveaxis(-0.5 * prec, -1, 0)  # z^2 * (-1 / 2v)
-            w[f:, i, :ni, :mi] = np.moveaxis(p.means * prec, -1, 0)  # z * (mu / v)
+            w[:f, :mi, i, :ni] = np.transpose(-0.5 * prec, (2, 1, 0))  # z^2 * (-1 / 2v)
+            w[f:, :mi, i, :ni] = np.transpose(p.means * prec, (2, 1, 0))  # z * (mu / v)
             with np.errstate(divide="ignore"):
                 log_w = np.where(p.weights > 0, np.log(p.weights), _LOG_ZERO)
             # const = log w - 1/2 sum(log 2 pi v) - 1/2 sum(mu^2 / v)
-            const[i, :ni, :mi] = (log_w - 0.5 * np.sum(np.log(2 * np.pi * p.covars), axis=-1)
-                                  - 0.5 * np.sum(p.means**2 * prec, axis=-1))
+            const[:mi, i, :ni] = (log_w - 0.5 * np.sum(np.log(2 * np.pi * p.covars), axis=-1)
+                                  - 0.5 * np.sum(p.means**2 * prec, axis=-1)).T
             startprob[i, :ni] = p.startprob
             trans[i * n:i * n + ni, i * n:i * n + ni] = p.transmat
-        self._w = w.reshape(2 * f, k * n * m)
-        self._const = const.reshape(k * n * m)
+        # z = (x - mean) / std: fold 1/std into the rows so the step only centres x
+        inv_std = 1.0 / models.feature_std
+        w[:f] *= (inv_std**2)[:, None, None, None]
+        w[f:] *= inv_std[:, None, None, None]
+        self._w = w.reshape(2 * f, m * k * n)
+        self._const = const.reshape(m * k * n)
         self._startprob = startprob.reshape(k * n)
         self._trans = trans
 
@@ -159,22 +172,21 @@ class ForwardBank:
     # -- the step -----------------------------------------------------------------------------
     def step(self, features: np.ndarray) -> np.ndarray:
         """Advance every metastate by one raw feature vector (F,); return ``loglik`` (K,)."""
-        f, k, n, m = self._f, self._k, self._n, self._m
-        u = self._u
-        np.subtract(features, self._mean, out=u[f:])
-        u[f:] *= self._inv_std  # z = (x - mean) / std
-        np.multiply(u[f:], u[f:], out=u[:f])  # z^2
+        n = self._n
+        centred, squared = self._u_lin, self._u_sq
+        np.subtract(features, self._mean, out=centred)  # x - mean (1/std is folded into _w)
+        np.multiply(centred, centred, out=squared)
         comp = self._comp
-        np.matmul(u, self._w, out=comp)
-        comp += self._const  # log w_m N(z; mu_m, v_m) for every component, (K*N*M,)
+        np.matmul(self._u, self._w, out=comp)
+        comp += self._const  # log w_m N(z; mu_m, v_m) for every component, (M*K*N,)
         logb = self._logb
-        np.logaddexp.reduce(comp.reshape(k * n, m), axis=1, out=logb)  # log b_j(o_t), (K*N,)
+        np.logaddexp.reduce(self._comp_by_mix, axis=0, out=logb)  # log b_j(o_t), (K*N,)
 
         pred = self._pred
         np.matmul(self._p, self._trans, out=pred)  # sum_i p(i) A_ij per slot, = exp(logsumexp)
         n_slots = pred.shape[0]
-        restart_slot = self._t % n_slots if self.window_frames else -1
-        if restart_slot >= 0:
+        if self.window_frames:
+            restart_slot = self._t % n_slots
             pred[restart_slot] = self._startprob
             self._cum[restart_slot] = 0.0
         if self._any_fresh:
@@ -183,19 +195,9 @@ class ForwardBank:
             self._cum[:, self._fresh] = 0.0
             self._fresh[:] = False
             self._any_fresh = False
-        alpha = self._alpha
-        alpha.fill(-np.inf)
-        np.log(pred, out=alpha, where=pred > 0)  # never-entered states stay -inf without a warning
-        alpha += logb  # alpha_t = log(p_{t-1} A) + log b(o_t), per slot
-        alpha3 = alpha.reshape(n_slots, k, n)
-        amax = alpha3.max(axis=2)
-        alpha3 -= amax[:, :, None]
-        p3 = self._p.reshape(n_slots, k, n)
-        np.exp(alpha3, out=p3)
-        total = p3.sum(axis=2)
-        p3 /= total[:, :, None]  # p_t = exp(alpha_t - log c_t), normalised per metastate
-        step_log_norm = np.log(total)
-        step_log_norm += amax  # log c_t = log P(o_t | slot's past)
+        step_log_norm = self._normalise_fast(pred, logb)
+        if step_log_norm is None:
+            step_log_norm = self._normalise_in_log_space(pred, logb)
         self._cum += step_log_norm
 
         oldest = (self._t + 1) % n_slots
@@ -204,3 +206,41 @@ class ForwardBank:
         self._frames += 1
         self._t += 1
         return self._loglik
+
+    def _normalise_fast(self, pred: np.ndarray, logb: np.ndarray) -> np.ndarray | None:
+        """p_t = pred * b / c_t with b scaled by each metastate's largest emission; None on underflow.
+
+        ``exp(log b - max_j log b)`` is in (0, 1], so nothing overflows; the product only underflows
+        when every state that can be occupied explains the frame ~700 nats worse than the best
+        state of that metastate (which cannot be occupied) — then the exact log-space path runs.
+        """
+        k, n = self._k, self._n
+        logb2 = logb.reshape(k, n)
+        shift = logb2.max(axis=1)  # (K,)
+        scaled_b = np.exp(logb2 - shift[:, None])
+        p3 = self._p.reshape(-1, k, n)
+        np.multiply(pred.reshape(-1, k, n), scaled_b, out=p3)
+        total = p3.sum(axis=2)  # (slots, K) = c_t * exp(-shift)
+        if total.min() < _UNDERFLOW_GUARD:
+            return None
+        p3 /= total[:, :, None]  # normalised per metastate
+        log_norm = np.log(total)
+        log_norm += shift  # log c_t = log P(o_t | slot's past)
+        return log_norm
+
+    def _normalise_in_log_space(self, pred: np.ndarray, logb: np.ndarray) -> np.ndarray:
+        """The same step fully in log space: alpha = log(pred) + log b, normalised by logsumexp."""
+        alpha = self._alpha
+        alpha.fill(-np.inf)
+        np.log(pred, out=alpha, where=pred > 0)  # never-entered states stay -inf without a warning
+        alpha += logb  # alpha_t = log(p_{t-1} A) + log b(o_t), per slot
+        alpha3 = alpha.reshape(pred.shape[0], self._k, self._n)
+        amax = alpha3.max(axis=2)
+        alpha3 -= amax[:, :, None]
+        p3 = self._p.reshape(alpha3.shape)
+        np.exp(alpha3, out=p3)
+        total = p3.sum(axis=2)
+        p3 /= total[:, :, None]  # p_t = exp(alpha_t - log c_t), normalised per metastate
+        log_norm = np.log(total)
+        log_norm += amax  # log c_t
+        return log_norm

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from estimator.errors import EstimatorError
-from estimator.vocabulary import MANEUVERS, check_maneuver
+from estimator.vocabulary import MANEUVERS, STRAIGHT, check_maneuver
 
 _log = logging.getLogger(__name__)
 
@@ -155,7 +155,9 @@ def learn_fsm(
     label_sequences : iterable of sequences of str
         Per-frame maneuver labels of each drive, in time order.
     maneuvers : sequence of str
-        The FSM's maneuvers; labels outside them raise ``EstimatorError``.
+        The FSM's maneuvers (those that have a model). A label of the vocabulary outside them (a
+        maneuver too rare to train) counts as Straight; a label outside the vocabulary raises
+        ``EstimatorError``.
     smoothing : float
         Additive count added to every off-diagonal transition (Laplace smoothing).
     default_duration_frames : float
@@ -168,8 +170,10 @@ def learn_fsm(
     counts = np.zeros((k, k))
     run_frames = np.zeros(k)
     run_count = np.zeros(k)
+    fallback = STRAIGHT if STRAIGHT in pos else None
     for labels in label_sequences:
-        runs = _runs(labels)
+        runs = _runs([lab if lab in pos or lab not in MANEUVERS or fallback is None else fallback
+                      for lab in labels])
         for label, length in runs:
             if label not in pos:
                 raise EstimatorError(f"label {label!r} is not one of the FSM maneuvers {tuple(maneuvers)}")

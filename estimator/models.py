@@ -222,12 +222,11 @@ class MetastateModels:
             raise ModelFileError(
                 f"{path}: model file is {size} bytes, larger than the {max_bytes}-byte limit")
         try:
+            with zipfile.ZipFile(path) as archive:  # sizes first: refuse a zip bomb unread
+                unpacked = sum(info.file_size for info in archive.infolist())
+            if unpacked > max_bytes:
+                raise ModelFileError(f"{path}: model file unpacks to {unpacked} bytes, over the limit")
             with np.load(path, allow_pickle=False) as npz:
-                if not isinstance(npz, np.lib.npyio.NpzFile):
-                    raise ModelFileError(f"{path}: not a model file (a bare .npy array, expected an .npz)")
-                unpacked = sum(info.file_size for info in npz.zip.infolist())
-                if unpacked > max_bytes:
-                    raise ModelFileError(f"{path}: model file unpacks to {unpacked} bytes, over the limit")
                 arrays = {key: npz[key] for key in npz.files}
         except ModelFileError:
             raise

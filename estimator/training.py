@@ -67,6 +67,9 @@ class TrainingConfig:
     restarts: int = 3
     min_examples: int = 5
     on_not_converged: Literal["warn", "error"] = "warn"
+    #: a maneuver with fewer than ``min_examples`` segments: TrainingError, or leave it untrained
+    #: (with a warning; the DSS then skips it wherever a configuration names it)
+    on_too_few: Literal["error", "skip"] = "error"
     #: at most this many segments per maneuver (windows of long Straight runs are subsampled)
     max_segments: int = 400
     segments: SegmentConfig = field(default_factory=SegmentConfig)
@@ -138,7 +141,7 @@ def merge_segments(*per_drive: Mapping[str, list[np.ndarray]]) -> dict[str, list
 
 
 # -- the HMM ----------------------------------------------------------------------------------
-class _FlooredGMMHMM(GMMHMM):  # type: ignore[misc]
+class _FlooredGMMHMM(GMMHMM):
     """GMMHMM whose M-step keeps every variance >= ``variance_floor`` and whose init is ours.
 
     Flooring a diagonal variance is the exact constrained maximiser of the M-step (the objective
@@ -155,7 +158,12 @@ class _FlooredGMMHMM(GMMHMM):  # type: ignore[misc]
         self._fix_priors_shape()
 
     def _do_mstep(self, stats: dict[str, Any]) -> None:
-        super()._do_mstep(stats)
+        previous_means, previous_covars = self.means_.copy(), self.covars_.copy()
+        with np.errstate(divide="ignore", invalid="ignore"):
+            super()._do_mstep(stats)
+        # A component no frame belongs to any more (weight 0) gets 0/0: keep its old values.
+        self.means_ = np.where(np.isfinite(self.means_), self.means_, previous_means)
+        self.covars_ = np.where(np.isfinite(self.covars_), self.covars_, previous_covars)
         np.maximum(self.covars_, self.variance_floor, out=self.covars_)
 
     def _log_weighted_densities(self, x: np.ndarray) -> np.ndarray:
@@ -368,12 +376,16 @@ def train_metastates(
     *,
     drives: Sequence[str] = (),
     fsm: MetastateFsm | None = None,
+    label_sequences: Sequence[Sequence[str]] | None = None,
 ) -> MetastateModels:
     """Train one GMM-HMM per maneuver on its segments (raw features, normalised here).
 
     Raises ``TrainingError`` for a maneuver with fewer than ``hyper.min_examples`` segments, for
     features that are not finite or do not match the names, when no Straight segments exist, and
     (``on_not_converged="error"``) when the best run only reached ``n_iter``.
+
+    With *label_sequences* (per-frame labels of each drive) the metastate FSM is learned too
+    (:func:`learn_fsm` over the trained maneuvers; a label without a model counts as Straight).
     """
     f = len(feature_names)
     if len(feature_units) != f or f == 0:
@@ -384,6 +396,10 @@ def train_metastates(
     segments: dict[str, list[np.ndarray]] = {}
     for maneuver in (m for m in MANEUVERS if m in segments_by_maneuver):
         segs = [np.asarray(s, dtype=float) for s in segments_by_maneuver[maneuver]]
+        if len(segs) < hyper.min_examples and hyper.on_too_few == "skip" and maneuver != STRAIGHT:
+            _log.warning("%s: %d training segment(s), fewer than %d; not trained", maneuver, len(segs),
+                         hyper.min_examples)
+            continue
         if len(segs) < hyper.min_examples:
             raise TrainingError(
                 f"{maneuver}: {len(segs)} training segment(s), need at least {hyper.min_examples}")
@@ -430,6 +446,10 @@ def train_metastates(
         provenance["seconds"][maneuver] = round(time.perf_counter() - started, 3)
         _log.info("%s: %d segments, %d iterations, log-likelihood %.1f", maneuver, len(segs),
                   report.iterations, report.history[-1])
+    if label_sequences is not None and fsm is None:
+        trained = set(params)
+        fsm = _learn_fsm(([m if m in trained else STRAIGHT for m in labels] for labels in label_sequences),
+                         tuple(params))
     if fsm is not None and set(fsm.maneuvers) != set(params):
         raise TrainingError(f"FSM maneuvers {fsm.maneuvers} differ from the trained ones {tuple(params)}")
     return MetastateModels(params=params, feature_names=tuple(feature_names),

@@ -2,7 +2,8 @@
 
 ``DriveWriter(path, fmt)`` writes a bare MCAP file (``fmt="mcap"``: a rosbag2 MCAP bag written to a
 temporary directory whose ``.mcap`` file is then moved to ``path``), a rosbag2 directory
-(``fmt="rosbag2"``, MCAP storage unless ``storage="sqlite3"``) or a ROS 1 bag (``fmt="ros1"``).
+(``fmt="rosbag2"``, MCAP storage unless ``storage="sqlite3"``) or a ROS 1 bag (``fmt="ros1"``);
+``compress=True`` compresses MCAP chunks with zstd.
 Header stamps and log times are the record's ``t_ns``. Callers write in time order.
 
 CAN frames are the bulk of a drive (2.16 M per hour), so their bytes are packed here with numpy /
@@ -23,18 +24,10 @@ from typing import Any, Literal
 
 import numpy as np
 
+from replay.can import CAN_TYPE, serialize_can_cdr, serialize_can_ros1
 from replay.errors import DriveError
 from replay.records import CameraImage, GpsFix, TextMessage
-from replay.sources import (
-    CAN_TYPE,
-    COMPRESSED_IMAGE_TYPE,
-    GPS_TYPE,
-    IMAGE_TYPE,
-    STRING_TYPE,
-    serialize_can_cdr,
-    serialize_can_ros1,
-    typestore_for,
-)
+from replay.sources import COMPRESSED_IMAGE_TYPE, GPS_TYPE, IMAGE_TYPE, STRING_TYPE, typestore_for
 
 logger = logging.getLogger(__name__)
 
@@ -55,12 +48,15 @@ class DriveWriter:
         fmt: Literal["mcap", "rosbag2", "ros1"] = "mcap",
         topics: Mapping[str, str] | None = None,
         storage: Literal["mcap", "sqlite3"] = "mcap",
+        compress: bool = False,
     ) -> None:
         if fmt not in ("mcap", "rosbag2", "ros1"):
             raise DriveError(f"{path}: unknown drive format {fmt!r} (expected mcap, rosbag2 or ros1)")
         self.path = Path(path)
         self.fmt = fmt
         self.storage = "mcap" if fmt == "mcap" else storage
+        #: zstd chunk compression (MCAP storage only; ROS 1 and sqlite3 bags are written plain)
+        self.compress = compress and self.storage == "mcap" and fmt != "ros1"
         self.topics = {**DEFAULT_TOPICS, **(topics or {})}
         self._ros1 = fmt == "ros1"
         self._store = typestore_for(1 if self._ros1 else 2)
@@ -86,8 +82,18 @@ class DriveWriter:
             # A bare .mcap is the MCAP file of a rosbag2 written next to it, moved into place on close.
             bare = self.fmt == "mcap"
             self._bag_dir = self.path.with_name(f".{self.path.name}.partial") if bare else self.path
+            if bare and self._bag_dir.is_dir():  # left by a writer that died: ours to replace
+                shutil.rmtree(self._bag_dir)
             self._writer = Ros2Writer(self._bag_dir, version=9, storage_plugin=plugin)
-        self._writer.open()
+            if self.compress:
+                from rosbags.rosbag2 import CompressionFormat, CompressionMode
+
+                self._writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
+        try:
+            self._writer.open()
+        except Exception as err:  # rosbags' WriterError (one per container) or an OSError
+            self._writer = None
+            raise DriveError(f"{self.path}: cannot write a drive here: {err}") from err
         return self
 
     def close(self) -> None:

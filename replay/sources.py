@@ -1,16 +1,22 @@
 """Reading drives: a bare MCAP file, a rosbag2 directory (sqlite3 or MCAP storage) or a ROS 1 bag.
 
 :func:`open_drive` finds the topics of each role by message type (contract: gps, can, camera,
-ecs, tcs), and :meth:`Drive.records` yields :mod:`replay.records` values in time order. CAN frames
-are the bulk of a drive (100 Hz per frame ID), so their CDR bytes are parsed in numpy batches
-(:func:`parse_can_cdr`), never one by one through rosbags' generic deserializer; GPS, images and
-strings are few and go through rosbags.
+ecs, tcs), and :meth:`Drive.records` yields :mod:`replay.records` values in time order. GPS,
+images and strings are few and go through rosbags' deserializer; CAN frames are the bulk of a
+drive (600 a second), so their bytes are parsed in numpy batches (:func:`replay.can.parse_can_buffer`),
+never one by one.
 
-Reading goes through rosbags' storage readers; rosbags' :class:`AnyReader` needs a rosbag2
-directory with ``metadata.yaml``, so a bare ``.mcap`` is opened with rosbags' own MCAP storage
-reader (:class:`rosbags.rosbag2.storage_mcap.McapReader`, which reads the file's summary and
-schemas). A truncated MCAP (no footer) is refused by that reader, so it is read by
-:func:`_scan_truncated_mcap`, a small forward scan of the records that stops at the cut.
+Containers are opened with rosbags: ``rosbag1.Reader``, ``rosbag2.Reader`` (directories), and for a
+bare ``.mcap`` its MCAP storage reader ``rosbag2.storage_mcap.McapReader`` directly. (rosbags 0.11
+can read a bare ``.mcap`` through ``AnyReader`` too; the storage reader is used because its parsed
+summary, the chunk and message indexes, lets :meth:`Drive._groups_per_chunk` pull every CAN message
+out of a decompressed chunk with numpy: 8x faster than rosbags' per-message iterator on a one-hour
+drive.) Everything else (sqlite3 storage, compressed or multi-file bags, ROS 1, MCAP without
+indexes) goes through rosbags' message iterator, CAN still parsed in batches.
+
+A truncated MCAP (cut mid-file: no summary, no footer) is refused by rosbags, so it is read by
+:func:`_scan_truncated_mcap`, a small forward scan of the records that keeps every complete message
+before the cut and says so in :attr:`Drive.warnings`.
 """
 
 from __future__ import annotations
@@ -24,10 +30,11 @@ from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
-from typing import Any, BinaryIO, Protocol
+from typing import Any, BinaryIO
 
 import numpy as np
 
+from replay.can import CAN_TYPE, parse_can_buffer, parse_can_frames
 from replay.errors import DriveError
 from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, TextMessage
 
@@ -36,7 +43,6 @@ logger = logging.getLogger(__name__)
 # --- message types -------------------------------------------------------------------------------
 
 GPS_TYPE = "sensor_msgs/msg/NavSatFix"
-CAN_TYPE = "can_msgs/msg/Frame"
 COMPRESSED_IMAGE_TYPE = "sensor_msgs/msg/CompressedImage"
 IMAGE_TYPE = "sensor_msgs/msg/Image"
 STRING_TYPE = "std_msgs/msg/String"
@@ -53,6 +59,13 @@ uint8[8] data
 """
 
 ROLES = ("gps", "can", "camera", "ecs", "tcs")
+ROLE_TYPES: dict[str, tuple[str, ...]] = {
+    "gps": (GPS_TYPE,),
+    "can": (CAN_TYPE,),
+    "camera": (COMPRESSED_IMAGE_TYPE, IMAGE_TYPE),
+    "ecs": (STRING_TYPE,),
+    "tcs": (STRING_TYPE,),
+}
 
 
 def typestore_for(ros_version: int) -> Any:
@@ -79,147 +92,6 @@ def camera_name(topic: str) -> str:
     return "_".join(kept) if kept else "camera"
 
 
-# --- CAN wire format -----------------------------------------------------------------------------
-
-#: CDR (little-endian) of a can_msgs/msg/Frame with an empty frame_id: encapsulation header,
-#: stamp sec/nanosec, frame_id length 1 + NUL + 3 pad bytes, id, is_rtr, is_extended, is_error, dlc,
-#: data[8]. Offsets in CDR are aligned relative to the byte after the 4-byte encapsulation header.
-CAN_CDR_EMPTY_ID = np.dtype(
-    [
-        ("encap", "<u4"),
-        ("sec", "<i4"),
-        ("nanosec", "<u4"),
-        ("frame_id_len", "<u4"),
-        ("frame_id", "u1", (4,)),
-        ("id", "<u4"),
-        ("is_rtr", "u1"),
-        ("is_extended", "u1"),
-        ("is_error", "u1"),
-        ("dlc", "u1"),
-        ("data", "u1", (8,)),
-    ]
-)
-_CDR_LE_HEADER = b"\x00\x01\x00\x00"
-_CDR_LE_WORD = int(np.frombuffer(_CDR_LE_HEADER, "<u4")[0])
-
-
-def serialize_can_cdr(
-    t_ns: np.ndarray, can_id: np.ndarray, data: np.ndarray, is_extended: np.ndarray, dlc: np.ndarray
-) -> np.ndarray:
-    """CDR bytes of N frames (empty frame_id) as an (N,) structured array; ``.tobytes()`` per row."""
-    n = len(t_ns)
-    out = np.zeros(n, dtype=CAN_CDR_EMPTY_ID)
-    out["encap"] = np.frombuffer(_CDR_LE_HEADER, "<u4")[0]
-    sec, nanosec = np.divmod(np.asarray(t_ns, dtype=np.int64), 1_000_000_000)
-    out["sec"] = sec
-    out["nanosec"] = nanosec
-    out["frame_id_len"] = 1
-    out["id"] = can_id
-    out["is_extended"] = is_extended
-    out["dlc"] = dlc
-    out["data"] = data
-    return out
-
-
-#: ROS 1 serialization of can_msgs/Frame: Header(seq u32, stamp secs/nsecs u32, frame_id string)
-#: then id, is_rtr, is_extended, is_error, dlc, data[8]; no alignment.
-_ROS1_CAN = struct.Struct("<IIII")
-_ROS1_CAN_TAIL = struct.Struct("<IBBBB8s")
-
-
-def serialize_can_ros1(t_ns: int, can_id: int, data: bytes, is_extended: bool, dlc: int) -> bytes:
-    sec, nanosec = divmod(t_ns, 1_000_000_000)
-    return _ROS1_CAN.pack(0, sec, nanosec, 0) + _ROS1_CAN_TAIL.pack(
-        can_id, 0, int(is_extended), 0, dlc, data.ljust(8, b"\0")
-    )
-
-
-def parse_can_frames(raws: list[bytes], log_times: list[int], ros_version: int) -> dict[str, np.ndarray]:
-    """Parse N serialized can_msgs/msg/Frame messages at once (see :func:`parse_can_buffer`)."""
-    n = len(raws)
-    lengths = np.fromiter(map(len, raws), dtype=np.int64, count=n)
-    starts = np.zeros(n, dtype=np.int64)
-    np.cumsum(lengths[:-1], out=starts[1:])
-    buf = np.frombuffer(b"".join(raws), dtype=np.uint8)
-    return parse_can_buffer(buf, starts, lengths, np.asarray(log_times, np.int64), ros_version)
-
-
-def parse_can_buffer(
-    buf: np.ndarray, starts: np.ndarray, lengths: np.ndarray, log_times: np.ndarray, ros_version: int
-) -> dict[str, np.ndarray]:
-    """Parse N serialized can_msgs/msg/Frame messages lying at ``buf[starts[i]:starts[i]+lengths[i]]``.
-
-    Returns arrays ``t_ns`` (header stamp, else log time), ``can_id``, ``is_extended``, ``dlc``,
-    ``data`` (N, 8) and ``ok`` (False where the bytes did not have the expected layout; the caller
-    deserializes those one by one). The common case (CDR, empty frame_id, 36 bytes) is one gather
-    viewed through a structured dtype; otherwise the fields are gathered at per-message offsets
-    computed from each frame_id length.
-    """
-    n = len(starts)
-    size = CAN_CDR_EMPTY_ID.itemsize
-    if ros_version == 2 and n and (lengths == size).all():
-        if starts[-1] - starts[0] == (n - 1) * size:  # contiguous: a view, no copy
-            rows = buf[starts[0] : starts[0] + n * size].view(CAN_CDR_EMPTY_ID)
-        else:
-            rows = buf[starts[:, None] + np.arange(size)].reshape(-1).view(CAN_CDR_EMPTY_ID)
-        ok = (rows["encap"] == _CDR_LE_WORD) & (rows["frame_id_len"] == 1)
-        if ok.all():
-            columns = (
-                rows["sec"],
-                rows["nanosec"],
-                rows["id"],
-                rows["is_extended"],
-                rows["dlc"],
-                rows["data"],
-            )
-            return _frames_result(*columns, log_times, ok)
-    ok = lengths >= 16
-    safe = np.where(ok, starts, 0)
-
-    def gather(offsets: np.ndarray, width: int) -> np.ndarray:
-        if not len(buf):
-            return np.zeros((n, width), np.uint8)
-        return buf[np.minimum(offsets[:, None] + np.arange(width), len(buf) - 1)]
-
-    head = gather(safe, 16)
-    words = np.ascontiguousarray(head).view("<u4")  # (N, 4): encap|seq, sec, nanosec, frame_id length
-    strlen = words[:, 3].astype(np.int64)
-    if ros_version == 2:
-        ok &= (head[:, 0] == 0) & (head[:, 1] == 1)  # CDR little-endian only; others fall back
-        body = safe + 4 + ((12 + strlen + 3) & ~3)
-    else:
-        body = safe + 16 + strlen
-    ok &= body + 16 <= starts + lengths
-    fields = gather(np.where(ok, body, 0), 16)
-    can_id = np.ascontiguousarray(fields[:, :4]).view("<u4")[:, 0]
-    sec = words[:, 1].view("<i4")
-    return _frames_result(
-        sec, words[:, 2], can_id, fields[:, 5], fields[:, 7], fields[:, 8:16], log_times, ok
-    )
-
-
-def _frames_result(
-    sec: np.ndarray,
-    nanosec: np.ndarray,
-    can_id: np.ndarray,
-    is_extended: np.ndarray,
-    dlc: np.ndarray,
-    data: np.ndarray,
-    log_times: np.ndarray,
-    ok: np.ndarray,
-) -> dict[str, np.ndarray]:
-    stamp = sec.astype(np.int64) * 1_000_000_000 + nanosec.astype(np.int64)
-    log = np.asarray(log_times, dtype=np.int64)
-    return {
-        "t_ns": np.where(stamp != 0, stamp, log),
-        "can_id": can_id.astype(np.uint32),
-        "is_extended": is_extended.astype(bool),
-        "dlc": dlc.astype(np.uint8),
-        "data": np.ascontiguousarray(data, dtype=np.uint8),
-        "ok": ok,
-    }
-
-
 # --- opening a drive -----------------------------------------------------------------------------
 
 _MCAP_MAGIC = b"\x89MCAP0\r\n"
@@ -230,14 +102,7 @@ REORDER_WINDOW_NS = 500_000_000
 REORDER_MAX_RECORDS = 20_000
 #: CAN frames of one topic are gathered into batches of at most this many frames / this long.
 CAN_BATCH_FRAMES = 4096
-CAN_BATCH_SPAN_NS = 200_000_000
-
-
-class _Connection(Protocol):
-    @property
-    def topic(self) -> str: ...
-    @property
-    def msgtype(self) -> str: ...
+CAN_BATCH_SPAN_NS = 1_000_000_000
 
 
 @dataclass(frozen=True, slots=True)
@@ -285,7 +150,13 @@ def open_drive(path: str | Path, topics: Mapping[str, str] | None = None) -> Dri
 
 
 class Drive:
-    """An open drive: its streams per role, time range, and its records in time order."""
+    """An open drive: its streams per role, time range, and its records in time order.
+
+    ``streams``: role -> topics used (gps, can, ecs, tcs: at most one each; camera: all).
+    ``start_ns``/``end_ns``: the first and last log time in the container (for drives written by
+    :class:`~replay.drive_writer.DriveWriter` the same as the header stamps). ``warnings``: what
+    the reader noticed (truncation, ignored topics, records out of order), one line each.
+    """
 
     def __init__(self, path: Path) -> None:
         self.path = path
@@ -298,6 +169,7 @@ class Drive:
         self._store: Any = None
         self._scan_connections: list[_ScanConnection] | None = None
         self._selected: dict[str, str] = {}  # topic -> role
+        self._types: dict[str, str] = {}  # selected topic -> message type
         self.late_records = 0
         self.undecodable_can = 0
         self._chunks: list[Any] = []  # indexed MCAP chunks: read by _groups_per_chunk
@@ -422,6 +294,11 @@ class Drive:
                 raise DriveError(f"{self.path}: unknown topic role {role!r} (roles: {', '.join(ROLES)})")
             if topic not in topic_types:
                 raise DriveError(f"{self.path}: no topic {topic} for role {role}")
+            if topic_types[topic] not in ROLE_TYPES[role]:
+                raise DriveError(
+                    f"{self.path}: topic {topic} carries {topic_types[topic]}, not what role {role} needs "
+                    f"({' or '.join(ROLE_TYPES[role])})"
+                )
             self.streams[role] = [topic]
         for role in ("gps", "can", "ecs", "tcs"):
             if len(self.streams[role]) > 1:
@@ -510,8 +387,9 @@ class Drive:
                 topic = wanted.get(channel_id)
                 if topic is None:
                     continue
-                lengths = data[offsets[:, None] + np.arange(1, 9)].view("<u8")[:, 0].astype(np.int64) - 22
-                starts = offsets + 31  # opcode 1, length 8, channel 2, sequence 4, log and publish time 16
+                starts, lengths = self._message_spans(data, offsets)
+                if len(starts) < len(offsets):
+                    log_times = log_times[: len(starts)]
                 role = self._selected[topic]
                 if role == "can":
                     frames = parse_can_buffer(data, starts, lengths, log_times, self._ros_version)
@@ -524,6 +402,29 @@ class Drive:
                     if record is not None:
                         group.append(record)
             yield group, watermark
+
+    def _message_spans(self, data: np.ndarray, offsets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(start, length) of each message's payload in a chunk, from its Message record offset.
+
+        A record is opcode (1 byte), length (8), channel (2), sequence (4), log and publish time
+        (16), payload. Entries from the first that does not point at a whole Message record on are
+        dropped, with a warning (a corrupt index).
+        """
+        if len(data) < 31:
+            return offsets[:0], offsets[:0]
+        inside = offsets + 31 <= len(data)
+        safe = np.where(inside, offsets, 0)
+        lengths = data[safe[:, None] + np.arange(1, 9)].view("<u8")[:, 0].astype(np.int64) - 22
+        starts = safe + 31
+        valid = inside & (data[safe] == 0x05) & (lengths >= 0) & (starts + lengths <= len(data))
+        if not valid.all():
+            first_bad = int(np.argmin(valid))
+            self.warnings.append(
+                f"{self.path}: corrupt message index; dropped {len(valid) - first_bad} messages of a chunk"
+            )
+            logger.warning(self.warnings[-1])
+            return starts[:first_bad], lengths[:first_bad]
+        return starts, lengths
 
     def _read_chunk(self, chunk: Any) -> tuple[np.ndarray, dict[int, tuple[np.ndarray, np.ndarray]]]:
         """A chunk's decompressed records (uint8) and, per channel, its (log times, offsets) index."""

@@ -116,7 +116,9 @@ class PinholeCamera:
         left = -dx * np.sin(heading) + dy * np.cos(heading)
         down = np.full_like(fwd, CAMERA_HEIGHT_M)
         # pitch the camera down: rotate (down, forward) about the right axis
-        return np.stack([-left, down * self.cos_p - fwd * self.sin_p, down * self.sin_p + fwd * self.cos_p], -1)
+        return np.stack(
+            [-left, down * self.cos_p - fwd * self.sin_p, down * self.sin_p + fwd * self.cos_p], -1
+        )
 
     def project(self, cam: np.ndarray) -> list[tuple[float, float]]:
         return [(self.cx + self.f * p[0] / p[2], self.cy + self.f * p[1] / p[2]) for p in cam]
@@ -143,10 +145,13 @@ def _clip_near(poly: np.ndarray) -> np.ndarray:
 def _background(camera: PinholeCamera) -> Image.Image:
     img = Image.new("RGB", (WIDTH, HEIGHT), GROUND)
     draw = ImageDraw.Draw(img)
-    horizon = int(round(camera.horizon_v))
+    horizon = round(camera.horizon_v)
     for v in range(max(horizon, 0)):
         w = v / max(horizon, 1)
-        draw.line([(0, v), (WIDTH, v)], fill=tuple(int(a + (b - a) * w) for a, b in zip(SKY_TOP, SKY_HORIZON)))
+        draw.line(
+            [(0, v), (WIDTH, v)],
+            fill=tuple(int(a + (b - a) * w) for a, b in zip(SKY_TOP, SKY_HORIZON, strict=False)),
+        )
     return img
 
 
@@ -174,12 +179,16 @@ def render_frame(geometry: RoadGeometry, camera: PinholeCamera, background: Imag
     return buf.getvalue()
 
 
-def camera_images(network: Network, kin: Kinematics, t_ns: np.ndarray, rate_hz: float) -> Iterator[CameraImage]:
+def camera_images(
+    network: Network, kin: Kinematics, t_ns: np.ndarray, rate_hz: float
+) -> Iterator[CameraImage]:
     """JPEG frames at *rate_hz* along the drive (generated lazily, in time order)."""
     geometry = road_geometry(network)
     camera = PinholeCamera()
     background = _background(camera)
     every = max(1, round(1.0 / (rate_hz * float(kin.t_s[1] - kin.t_s[0]))))
     for i in range(0, len(kin.t_s), every):
-        data = render_frame(geometry, camera, background, float(kin.x[i]), float(kin.y[i]), float(kin.heading_rad[i]))
+        data = render_frame(
+            geometry, camera, background, float(kin.x[i]), float(kin.y[i]), float(kin.heading_rad[i])
+        )
         yield CameraImage(int(t_ns[i]), CAMERA_TOPIC, CAMERA_NAME, data, "jpeg")

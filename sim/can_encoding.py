@@ -31,10 +31,14 @@ class EncodedFrames:
 
 
 def load_dbc(path: Path = DEFAULT_DBC) -> cantools.database.can.Database:
+    """The CAN database of a DBC file (the reference vehicle by default)."""
     try:
-        return cantools.database.load_file(str(path))
+        db = cantools.database.load_file(str(path))
     except (OSError, cantools.database.UnsupportedDatabaseFormatError) as err:
         raise SimError(f"{path}: cannot load DBC ({err})") from err
+    if not isinstance(db, cantools.database.can.Database):
+        raise SimError(f"{path}: not a CAN database")
+    return db
 
 
 def encode_message(

@@ -1,9 +1,9 @@
 """The ``replay simulate`` subcommand: arguments and entry point (wired in by replay.cli).
 
-    replay simulate --map helsinki --seed 1 --egos 2 --out-dir drives/     # ad-hoc drives
-    replay simulate --corpus train --seed 1 --out-dir corpus/train         # the training corpus
-    replay simulate --corpus heldout --seed 1 --out-dir corpus/heldout     # the held-out set
-    replay simulate --recordings --out-dir recordings/                     # the bundled drives
+replay simulate --map helsinki --seed 1 --egos 2 --out-dir drives/     # ad-hoc drives
+replay simulate --corpus train --seed 1 --out-dir corpus/train         # the training corpus
+replay simulate --corpus heldout --seed 1 --out-dir corpus/heldout     # the held-out set
+replay simulate --recordings --out-dir recordings/                     # the bundled drives
 """
 
 from __future__ import annotations
@@ -22,27 +22,52 @@ logger = logging.getLogger(__name__)
 
 def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
     """Add the options of ``replay simulate`` to *parser*."""
-    parser.add_argument("--map", default="helsinki",
-                        help="bundled map (helsinki, e18) or an OSM file (.osm.pbf / .osm); default helsinki")
-    parser.add_argument("--seed", type=int, default=1, help="seed of routes, traffic and sensor noise (default 1)")
-    parser.add_argument("--duration", type=float, default=1200.0,
-                        help="longest simulated time in seconds; egos still driving then are cut (default 1200)")
+    parser.add_argument(
+        "--map",
+        default="helsinki",
+        help="bundled map (helsinki, e18) or an OSM file (.osm.pbf / .osm); default helsinki",
+    )
+    parser.add_argument(
+        "--seed", type=int, default=1, help="seed of routes, traffic and sensor noise (default 1)"
+    )
+    parser.add_argument(
+        "--duration",
+        type=float,
+        default=1200.0,
+        help="longest simulated time in seconds; egos still driving then are cut (default 1200)",
+    )
     parser.add_argument("--egos", type=int, default=1, help="ego vehicles, one drive each (default 1)")
     parser.add_argument("--out-dir", type=Path, default=Path("."), help="where drives and labels are written")
-    parser.add_argument("--camera", action=argparse.BooleanOptionalAction, default=None,
-                        help="render a front camera (default: on for single drives, off for corpora)")
-    parser.add_argument("--gps-sigma", type=float, default=GpsErrorModel().sigma_m,
-                        help="GPS error standard deviation per horizontal axis in metres (default %(default)s)")
-    parser.add_argument("--format", choices=("mcap", "rosbag2", "ros1"), default="mcap", dest="drive_format",
-                        help="drive container (default mcap)")
+    parser.add_argument(
+        "--camera",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="render a front camera (default: on for single drives, off for corpora)",
+    )
+    parser.add_argument(
+        "--gps-sigma",
+        type=float,
+        default=GpsErrorModel().sigma_m,
+        help="GPS error standard deviation per horizontal axis in metres (default %(default)s)",
+    )
+    parser.add_argument(
+        "--format",
+        choices=("mcap", "rosbag2", "ros1"),
+        default="mcap",
+        dest="drive_format",
+        help="drive container (default mcap)",
+    )
     group = parser.add_mutually_exclusive_group()
-    group.add_argument("--corpus", choices=("train", "heldout"),
-                       help="generate a whole seeded corpus instead of --egos drives on --map")
-    group.add_argument("--recordings", action="store_true",
-                       help="regenerate the bundled demo and test drives (recordings/)")
+    group.add_argument(
+        "--corpus",
+        choices=("train", "heldout"),
+        help="generate a whole seeded corpus instead of --egos drives on --map",
+    )
+    group.add_argument(
+        "--recordings", action="store_true", help="regenerate the bundled demo and test drives (recordings/)"
+    )
     parser.add_argument("--min-route-m", type=float, default=None, help="shortest ego route in metres")
     parser.add_argument("--max-route-m", type=float, default=None, help="longest ego route in metres")
-    # fmt: skip
 
 
 def run_simulate(args: argparse.Namespace) -> int:
@@ -80,7 +105,9 @@ def main(argv: list[str] | None = None) -> int:
     add_simulate_arguments(parser)
     parser.add_argument("-v", "--verbose", action="store_true")
     args = parser.parse_args(argv)
-    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s")
+    logging.basicConfig(
+        level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s"
+    )
     from sim.errors import SimError
 
     try:

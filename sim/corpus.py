@@ -16,49 +16,61 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from sim.compress import compress_mcap
 from sim.drive import DriveOptions, DriveSummary
 from sim.errors import SimError
+from sim.highway import GENERATED_MOTORWAY
 from sim.simulate import Scenario, maneuver_totals, simulate
 from sim.traffic import RouteRequirements
 
 logger = logging.getLogger(__name__)
 
 CITY_ROUTE = RouteRequirements(min_length_m=1500.0, max_length_m=3000.0, min_junctions=10)
-HIGHWAY_ROUTE = RouteRequirements(
-    min_length_m=2500.0, max_length_m=7000.0, min_junctions=4, min_left_turns=0, min_right_turns=0, motorway=True
-)
+#: The real E18 interchange: local roads, the on-ramp, a short motorway stretch, the off-ramp.
+HIGHWAY_ROUTE = RouteRequirements(2500.0, 7000.0, 4, min_left_turns=0, min_right_turns=0, motorway=True)
+#: The generated motorway: on at one interchange, off at another, overtaking on the way.
+MOTORWAY_ROUTE = RouteRequirements(3000.0, 9000.0, 3, min_left_turns=0, min_right_turns=0, motorway=True)
 
 
 @dataclass(frozen=True)
 class CorpusPlan:
-    """Simulations to run: (map, seed) pairs with a number of egos each."""
+    """Simulations to run: seed offsets per map, and egos per simulation."""
 
     name: str
-    city_seeds: tuple[int, ...]
-    highway_seeds: tuple[int, ...]
+    city_seeds: tuple[int, ...]  # central Helsinki (real OSM)
+    interchange_seeds: tuple[int, ...]  # the real E18 interchange near Kotka (real OSM)
+    motorway_seeds: tuple[int, ...]  # the generated motorway beside the E18 (sim.highway)
     city_egos: int = 4
-    highway_egos: int = 6
+    interchange_egos: int = 4
+    motorway_egos: int = 6
 
     def scenarios(self, base_seed: int) -> list[Scenario]:
-        city = [
-            Scenario("helsinki", base_seed + s, self.city_egos, CITY_ROUTE, 2.0, name_prefix=self.name)
-            for s in self.city_seeds
+        def plan(
+            map_name: str, seeds: tuple[int, ...], egos: int, route: RouteRequirements, period: float
+        ) -> list[Scenario]:
+            return [
+                Scenario(map_name, base_seed + s, egos, route, period, name_prefix=self.name) for s in seeds
+            ]
+
+        return [
+            *plan("helsinki", self.city_seeds, self.city_egos, CITY_ROUTE, 2.0),
+            *plan("e18", self.interchange_seeds, self.interchange_egos, HIGHWAY_ROUTE, 3.0),
+            *plan(GENERATED_MOTORWAY, self.motorway_seeds, self.motorway_egos, MOTORWAY_ROUTE, 1.5),
         ]
-        highway = [
-            Scenario("e18", base_seed + s, self.highway_egos, HIGHWAY_ROUTE, 1.5, name_prefix=self.name)
-            for s in self.highway_seeds
-        ]
-        return city + highway
 
 
 #: Seed offsets per corpus; ``--seed`` is added, and train/heldout offsets never collide.
 CORPUS_PLANS: dict[str, CorpusPlan] = {
-    "train": CorpusPlan("train", city_seeds=(100, 101, 102, 103), highway_seeds=(200, 201, 202, 203)),
-    "heldout": CorpusPlan("heldout", city_seeds=(500, 501), highway_seeds=(600, 601)),
-}
+    "train": CorpusPlan("train", city_seeds=(100, 101, 102, 103), interchange_seeds=(200, 201),
+                        motorway_seeds=(300, 301, 302)),
+    "heldout": CorpusPlan("heldout", city_seeds=(500, 501), interchange_seeds=(600,),
+                          motorway_seeds=(700, 701), city_egos=3, motorway_egos=5),
+}  # fmt: skip
 
 
-def generate_corpus(plan: CorpusPlan, base_seed: int, out_dir: Path, options: DriveOptions) -> list[DriveSummary]:
+def generate_corpus(
+    plan: CorpusPlan, base_seed: int, out_dir: Path, options: DriveOptions
+) -> list[DriveSummary]:
     """Run every scenario of *plan* and write ``corpus.json`` (drives, durations, label counts)."""
     summaries: list[DriveSummary] = []
     cache = out_dir / ".sumo-cache"
@@ -104,45 +116,46 @@ class Recording:
 RECORDINGS: tuple[Recording, ...] = (
     Recording(
         "demo_helsinki",
-        Scenario("helsinki", 7, 1, RouteRequirements(1600.0, 2600.0, 14, 2, 2), 2.0),
+        Scenario("helsinki", 1, 1, RouteRequirements(1600.0, 2600.0, 14, 2, 2), 2.0),
         camera=True, min_s=180.0, max_s=360.0,
         must_have=("LeftTurn", "RightTurn", "Stop", "LeftLaneChange", "RightLaneChange"),
         min_intersections=8,
     ),
     Recording(
         "short_city",
-        Scenario("helsinki", 3, 1, RouteRequirements(250.0, 450.0, 3, 1, 0), 2.0),
+        Scenario("helsinki", 1, 1, RouteRequirements(250.0, 450.0, 3, 1, 0), 2.0),
         camera=True, min_s=30.0, max_s=60.0, must_have=("LeftTurn",),
     ),
     Recording(
         "short_highway",
-        Scenario("e18", 5, 1, RouteRequirements(1500.0, 2600.0, 2, 0, 0, motorway=True), 1.5),
-        camera=False, min_s=30.0, max_s=100.0, must_have=("EnterHighway", "ExitHighway"),
+        Scenario("e18", 1, 1, RouteRequirements(800.0, 3000.0, 2, 0, 0, True, ramp_to_ramp=True), 1.5),
+        camera=True, min_s=30.0, max_s=100.0, must_have=("EnterHighway", "ExitHighway"),
     ),
 )  # fmt: skip
 
 
 def make_recording(rec: Recording, out_dir: Path, options: DriveOptions, attempts: int = 40) -> DriveSummary:
-    """Simulate seeds rec.seed, rec.seed+1, ... until one drive shows what *rec* requires."""
-    options = replace(options, camera=rec.camera)
+    """Simulate seeds rec.seed, rec.seed+1, ... until one drive shows what *rec* requires.
+
+    Candidates are judged on a camera-less run (fast); the chosen seed is then simulated again
+    with the camera, which gives the same drive because everything is seeded.
+    """
+    cache = out_dir / ".sumo-cache"
     for k in range(attempts):
         scenario = replace(rec.scenario, seed=rec.scenario.seed + k)
         with tempfile.TemporaryDirectory(prefix="replay-rec-") as tmp:
             try:
-                (summary,) = simulate(scenario, Path(tmp), options, out_dir / ".sumo-cache")
+                (summary,) = simulate(scenario, Path(tmp), replace(options, camera=False), cache)
             except SimError as err:
                 logger.info("%s seed %d: %s", rec.stem, scenario.seed, err)
                 continue
-            ok = (
-                rec.min_s <= summary.duration_s <= rec.max_s
-                and all(summary.maneuvers[m] for m in rec.must_have)
-                and summary.intersections >= rec.min_intersections
-            )
-            if not ok:
-                logger.info("%s seed %d: %.0f s, %s: not suitable", rec.stem, scenario.seed,
-                            summary.duration_s, dict(summary.maneuvers))  # fmt: skip
-                continue
-            drive = out_dir / (rec.stem + summary.drive_path.name[len(summary.drive_path.stem):])
+        if not _suitable(rec, summary):
+            logger.info("%s seed %d: %.0f s, %d intersections, %s: not suitable", rec.stem, scenario.seed,
+                        summary.duration_s, summary.intersections, dict(summary.maneuvers))  # fmt: skip
+            continue
+        with tempfile.TemporaryDirectory(prefix="replay-rec-") as tmp:
+            (summary,) = simulate(scenario, Path(tmp), replace(options, camera=rec.camera), cache)
+            drive = out_dir / (rec.stem + summary.drive_path.name[len(summary.drive_path.stem) :])
             labels = out_dir / f"{rec.stem}.labels.csv"
             for old in (drive, labels):
                 if old.is_dir():
@@ -150,9 +163,22 @@ def make_recording(rec: Recording, out_dir: Path, options: DriveOptions, attempt
                 old.unlink(missing_ok=True)
             shutil.move(summary.drive_path, drive)
             shutil.move(summary.labels_path, labels)
-            logger.info("%s: seed %d, %.0f s, %s", rec.stem, scenario.seed, summary.duration_s, dict(summary.maneuvers))
-            return replace(summary, drive_path=drive, labels_path=labels)
-    raise SimError(f"{rec.stem}: no seed in {rec.scenario.seed}..{rec.scenario.seed + attempts - 1} gives a suitable drive")
+        if drive.suffix == ".mcap":
+            compress_mcap(drive)
+        logger.info(
+            "%s: seed %d, %.0f s, %s", rec.stem, scenario.seed, summary.duration_s, dict(summary.maneuvers)
+        )
+        return replace(summary, drive_path=drive, labels_path=labels)
+    last = rec.scenario.seed + attempts - 1
+    raise SimError(f"{rec.stem}: no seed in {rec.scenario.seed}..{last} gives a suitable drive")
+
+
+def _suitable(rec: Recording, summary: DriveSummary) -> bool:
+    return (
+        rec.min_s <= summary.duration_s <= rec.max_s
+        and all(summary.maneuvers[m] for m in rec.must_have)
+        and summary.intersections >= rec.min_intersections
+    )
 
 
 def make_recordings(out_dir: Path, options: DriveOptions) -> list[DriveSummary]:
@@ -160,7 +186,18 @@ def make_recordings(out_dir: Path, options: DriveOptions) -> list[DriveSummary]:
     summaries = [make_recording(rec, out_dir, options) for rec in RECORDINGS]
     shutil.rmtree(out_dir / ".sumo-cache", ignore_errors=True)
     (out_dir / "recordings.json").write_text(
-        json.dumps([{"drive": s.drive_path.name, "seconds": round(s.duration_s, 1), "intersections": s.intersections,
-                     "maneuvers": dict(s.maneuvers)} for s in summaries], indent=1) + "\n"  # fmt: skip
+        json.dumps(
+            [
+                {
+                    "drive": s.drive_path.name,
+                    "seconds": round(s.duration_s, 1),
+                    "intersections": s.intersections,
+                    "maneuvers": dict(s.maneuvers),
+                }
+                for s in summaries
+            ],
+            indent=1,
+        )
+        + "\n"
     )
     return summaries

@@ -6,7 +6,7 @@ import heapq
 import logging
 from collections import Counter
 from collections.abc import Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
@@ -36,9 +36,11 @@ CLOCK_ORIGIN_NS = 1_780_293_600_000_000_000
 
 @dataclass(frozen=True)
 class DriveOptions:
+    """How each ego becomes a drive: container format, camera or not, the GPS receiver's error."""
+
     fmt: DriveFormat = "mcap"
     camera: bool = False
-    gps: GpsErrorModel = GpsErrorModel()
+    gps: GpsErrorModel = field(default_factory=GpsErrorModel)
 
 
 @dataclass(frozen=True)
@@ -128,7 +130,7 @@ def _write_streams(
                 written = upto
             if isinstance(record, GpsFix):
                 writer.write_gps(record)
-            else:
+            elif isinstance(record, CameraImage):
                 writer.write_image(record)
         if written < len(t_can):
             writer.write_can_batch(t_can[written:], ids[written:], data[written:])

@@ -79,5 +79,7 @@ def _steering_wheel_deg(speed: np.ndarray, yaw_rate: np.ndarray) -> np.ndarray:
     idx = np.where(moving, np.arange(len(speed)), 0)
     np.maximum.accumulate(idx, out=idx)
     curvature = curvature[idx]
-    road_wheel = np.clip(np.degrees(np.arctan(WHEELBASE_M * curvature)), -MAX_ROAD_WHEEL_DEG, MAX_ROAD_WHEEL_DEG)
+    road_wheel = np.clip(
+        np.degrees(np.arctan(WHEELBASE_M * curvature)), -MAX_ROAD_WHEEL_DEG, MAX_ROAD_WHEEL_DEG
+    )
     return STEERING_RATIO * road_wheel

@@ -30,6 +30,7 @@ Left/RightLaneChange; steps no label covers are ``Straight``. After that, label 
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -54,7 +55,15 @@ HIGHWAY_LANE_CHANGE_WINDOW_S = 25.0
 MIN_LABEL_S = 0.5
 
 #: Painting order: later entries overwrite earlier ones where intervals overlap.
-PRIORITY = ("LeftLaneChange", "RightLaneChange", "LeftTurn", "RightTurn", "Stop", "EnterHighway", "ExitHighway")
+PRIORITY = (
+    "LeftLaneChange",
+    "RightLaneChange",
+    "LeftTurn",
+    "RightTurn",
+    "Stop",
+    "EnterHighway",
+    "ExitHighway",
+)
 
 
 @dataclass(frozen=True)
@@ -231,7 +240,7 @@ def resolve(intervals: Sequence[StepInterval], n_steps: int) -> list[StepInterva
     out = []
     change = np.flatnonzero(painted[1:] != painted[:-1]) + 1
     bounds = np.concatenate(([0], change, [n_steps]))
-    for a, b in zip(bounds[:-1], bounds[1:], strict=True):
+    for a, b in itertools.pairwise(bounds):
         if painted[a] != STRAIGHT and (b - a) * STEP_S >= MIN_LABEL_S:
             out.append(StepInterval(int(a), int(b) - 1, str(painted[a])))
     return out

@@ -81,6 +81,15 @@ def run_tool(cmd: list[str], what: str) -> None:
         raise SumoError(f"{what} failed (exit {proc.returncode}): {errors[0]}")
 
 
+def network_for(map_name: str, work_dir: Path) -> Network:
+    """The network of a ``--map`` value: a bundled extract, an OSM file, or the generated motorway."""
+    from sim.highway import GENERATED_MOTORWAY, build_generated_motorway
+
+    if map_name == GENERATED_MOTORWAY:
+        return build_generated_motorway(work_dir)
+    return build_network(resolve_map(map_name), work_dir)
+
+
 def resolve_map(name_or_path: str) -> Path:
     """A bundled map name (``helsinki``, ``e18``) or a path to an OSM file."""
     path = BUNDLED_MAPS.get(name_or_path, Path(name_or_path))

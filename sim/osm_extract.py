@@ -35,12 +35,14 @@ def extract_drivable(src: Path, dst: Path) -> tuple[int, int]:
     try:
         keep_nodes: set[int] = set()
         for way in osmium.FileProcessor(str(src), osmium.osm.WAY):
+            assert isinstance(way, osmium.osm.Way)  # the entity filter yields ways only
             if way.tags.get("highway") in DRIVABLE_HIGHWAYS:
                 keep_nodes.update(n.ref for n in way.nodes)
         writer = osmium.SimpleWriter(str(dst), overwrite=True)
         n_nodes = n_ways = 0
         try:
             for obj in osmium.FileProcessor(str(src), osmium.osm.NODE | osmium.osm.WAY):
+                assert isinstance(obj, osmium.osm.Node | osmium.osm.Way)
                 if obj.is_node() and obj.id in keep_nodes:
                     writer.add_node(obj)
                     n_nodes += 1
@@ -61,6 +63,7 @@ def to_osm_xml(src: Path, dst: Path) -> Path:
         writer = osmium.SimpleWriter(str(dst), overwrite=True)
         try:
             for obj in osmium.FileProcessor(str(src), osmium.osm.NODE | osmium.osm.WAY):
+                assert isinstance(obj, osmium.osm.Node | osmium.osm.Way)
                 if obj.is_node():
                     writer.add_node(obj)
                 else:

@@ -15,7 +15,7 @@ import numpy as np
 from sim.can_encoding import load_dbc
 from sim.drive import DriveOptions, DriveSummary, clock_base_ns, write_drive
 from sim.errors import SimError
-from sim.network import Network, build_network, resolve_map
+from sim.network import network_for
 from sim.run import run_simulation
 from sim.traffic import (
     RouteRequirements,
@@ -61,7 +61,7 @@ def simulate(
     out_dir.mkdir(parents=True, exist_ok=True)
     cache = cache_dir or out_dir / ".sumo-cache"
     rng = random.Random(scenario.seed)
-    network = build_network(resolve_map(scenario.map_name), cache)
+    network = network_for(scenario.map_name, cache)
     routes = choose_ego_routes(
         network, scenario.egos, rng, scenario.requirements, WARMUP_S, EGO_SPACING_S, id_prefix="ego"
     )
@@ -88,7 +88,9 @@ def simulate(
             logger.warning("seed %d: %s gave no usable trace; skipped", scenario.seed, route.vehicle_id)
             continue
         if trace.edge[-1] != route.edges[-1]:
-            logger.warning("seed %d: %s did not finish its route by %.0f s", scenario.seed, route.vehicle_id, end_s)
+            logger.warning(
+                "seed %d: %s did not finish its route by %.0f s", scenario.seed, route.vehicle_id, end_s
+            )
         stem = out_dir / f"{scenario.name_prefix}_{scenario.map_name}_s{scenario.seed}_{route.vehicle_id}"
         drive_rng = np.random.default_rng([scenario.seed, i])
         summaries.append(
@@ -116,6 +118,3 @@ def maneuver_totals(summaries: Sequence[DriveSummary]) -> dict[str, int]:
             total[name] = total.get(name, 0) + n
     return total
 
-
-def load_network_for(scenario: Scenario, cache_dir: Path) -> Network:
-    return build_network(resolve_map(scenario.map_name), cache_dir)

@@ -7,6 +7,7 @@ paths through random waypoints, scored and filtered; everything is seeded by one
 
 from __future__ import annotations
 
+import itertools
 import logging
 import random
 import sys
@@ -72,12 +73,13 @@ class RouteRequirements:
     min_left_turns: int = 1
     min_right_turns: int = 1
     motorway: bool = False  # must enter a motorway by a ramp and leave it by a ramp
+    ramp_to_ramp: bool = False  # start just before an on-ramp and end just after an off-ramp
 
 
 def junction_passages(net: sumolib.net.Net, edges: Sequence[str]) -> tuple[JunctionPassage, ...]:
     """The connection direction at every junction between consecutive *edges*."""
     passages = []
-    for a, b in zip(edges, edges[1:], strict=False):
+    for a, b in itertools.pairwise(edges):
         conns = net.getEdge(a).getConnections(net.getEdge(b))
         if not conns:
             raise RouteError(f"route edges {a} -> {b} are not connected")
@@ -109,18 +111,33 @@ def _candidate(net: sumolib.net.Net, rng: random.Random, req: RouteRequirements)
     motorway = [e for e in pool if e.getType() == MOTORWAY]
     if req.motorway and not motorway:
         raise RouteError("the network has no motorway edges")
+    if req.ramp_to_ramp:
+        return _ramp_to_ramp(net, rng, local)
     stops = [rng.choice(local)]
     for _ in range(rng.randint(1, 3)):
         stops.append(rng.choice(motorway) if req.motorway and len(stops) == 1 else rng.choice(local))
     if len(stops) == 2 and req.motorway:
         stops.append(rng.choice(local))
     route: list[str] = [stops[0].getID()]
-    for a, b in zip(stops, stops[1:], strict=False):
+    for a, b in itertools.pairwise(stops):
         leg = _shortest(net, a, b)
         if not leg:
             return []
         route.extend(leg[1:])
     return route
+
+
+def _ramp_to_ramp(net: sumolib.net.Net, rng: random.Random, local: list) -> list[str]:
+    """Shortest path from a road feeding an on-ramp to a road fed by an off-ramp (a short highway drive)."""
+
+    def link(e: sumolib.net.edge.Edge) -> bool:
+        return e.getType() == MOTORWAY_LINK
+
+    feeders = [e for e in local if any(link(o) for o in e.getOutgoing())]
+    fed = [e for e in local if any(link(i) for i in e.getIncoming())]
+    if not feeders or not fed:
+        return []
+    return _shortest(net, rng.choice(feeders), rng.choice(fed))
 
 
 def choose_ego_routes(
@@ -158,7 +175,9 @@ def choose_ego_routes(
             depart = first_depart_s + len(chosen) * depart_spacing_s
             chosen.append(EgoRoute(route.vehicle_id, route.edges, depart, passages))
             used_starts.add(edges[0])
-            logger.debug("attempt %d: %s, %.0f m, %d junctions", attempt, route.vehicle_id, length, len(passages))
+            logger.debug(
+                "attempt %d: %s, %.0f m, %d junctions", attempt, route.vehicle_id, length, len(passages)
+            )
     if len(chosen) < count:
         raise RouteError(f"{network.net_path}: found only {len(chosen)} of {count} ego routes meeting {req}")
     return chosen
@@ -197,7 +216,8 @@ def write_background_routes(
     run_tool(
         [
             str(sumo_binary("duarouter")), "-n", str(network.net_path), "--route-files", str(trips),
-            "--additional-files", str(types_file), "-o", str(path), "--seed", str(seed), "--ignore-errors", "--no-warnings", "--no-step-log",
+            "--additional-files", str(types_file), "-o", str(path), "--seed", str(seed),
+            "--ignore-errors", "--no-warnings", "--no-step-log",
         ],
         "duarouter",
     )  # fmt: skip

@@ -49,7 +49,9 @@ class SensorNoise:
 def pedals(speed: np.ndarray, long_accel: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(brake pressure in bar, throttle in %) that produce *long_accel* at *speed*."""
     required = long_accel + ROLLING_RESISTANCE * (speed > 0.1) + AERO_DRAG_PER_V2 * speed**2
-    throttle = np.where(required > COAST_DEADBAND, np.clip(100.0 * required / FULL_THROTTLE_ACCEL, 0, 100), 0.0)
+    throttle = np.where(
+        required > COAST_DEADBAND, np.clip(100.0 * required / FULL_THROTTLE_ACCEL, 0, 100), 0.0
+    )
     brake = np.where(required < -COAST_DEADBAND, np.clip(-100.0 * required / FULL_BRAKE_DECEL, 0, 100), 0.0)
     brake = np.where(speed < 0.1, np.maximum(brake, HOLD_BRAKE_BAR), brake)
     return brake, throttle
@@ -66,7 +68,7 @@ def engine_rpm(speed: np.ndarray) -> np.ndarray:
 
 def frame_times(t0_ns: int, t1_ns: int, rate_hz: float, rng: np.random.Generator) -> np.ndarray:
     """Nominal periodic send times in [t0, t1] with +-0.3 ms jitter, kept strictly increasing."""
-    period_ns = int(round(1e9 / rate_hz))
+    period_ns = round(1e9 / rate_hz)
     nominal = np.arange(t0_ns + int(rng.integers(0, period_ns)), t1_ns, period_ns, dtype=np.int64)
     jitter = rng.integers(-300_000, 300_001, size=len(nominal))
     return np.clip(nominal + jitter, t0_ns, t1_ns)

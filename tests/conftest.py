@@ -51,11 +51,12 @@ class SmallDrive:
 
     def write(self, path: Path, fmt: str = "mcap", **kwargs: object) -> Path:
         """Write every message in time order with :class:`DriveWriter`; returns ``path``."""
-        events: list[tuple[int, int, object]] = []
-        for order, group in enumerate((self.gps, self.can, self.images, self.texts)):
-            for item in group:
-                t = item[0] if isinstance(item, tuple) else item.t_ns  # type: ignore[union-attr]
-                events.append((t, order, item))
+        Item = GpsFix | CameraImage | TextMessage | tuple[int, int, bytes]
+        events: list[tuple[int, int, Item]] = []
+        events += [(f.t_ns, 0, f) for f in self.gps]
+        events += [(c[0], 1, c) for c in self.can]
+        events += [(i.t_ns, 2, i) for i in self.images]
+        events += [(t.t_ns, 3, t) for t in self.texts]
         events.sort(key=lambda e: (e[0], e[1]))
         with DriveWriter(path, fmt, **kwargs) as writer:  # type: ignore[arg-type]
             for _, _, item in events:
@@ -66,8 +67,7 @@ class SmallDrive:
                 elif isinstance(item, TextMessage):
                     writer.write_text(item)
                 else:
-                    t_ns, can_id, data = item  # type: ignore[misc]
-                    writer.write_can(t_ns, can_id, data)
+                    writer.write_can(*item)
         return path
 
 

@@ -1,10 +1,12 @@
-"""Helpers for the end-to-end tests: write a small labelled drive file, read a recording back.
+"""Helpers for the end-to-end tests: labelled drive files, models trained on them, recordings read back.
 
 ``write_labelled_drive`` turns the kinematic generator of ``tests/kinematics.py`` into what a user
 hands the tool: a bare MCAP drive (NavSatFix at 10 Hz, raw CAN frames of the reference vehicle at
 100 Hz, a small JPEG camera at 10 Hz) written with the real :class:`replay.drive_writer.DriveWriter`,
 and ``<stem>.labels.csv`` beside it whose intervals are the generator's own segments (never the
-estimator's output). ``read_recording`` reads an ``.rrd`` back into rows per entity path.
+estimator's output). ``trained_models`` trains a model file on such drives with ``replay train``
+once per test session; ``read_recording`` reads an ``.rrd`` back into rows per entity path;
+``assert_contract_report`` checks a ``replay eval --json`` report against the contract's shape.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pytest
 from kinematics import (
     Segment,
     city_drive,
@@ -30,6 +33,7 @@ from kinematics import (
 )
 from PIL import Image as PilImage
 
+from estimator.vocabulary import MANEUVERS
 from replay.drive_writer import DriveWriter
 from replay.labels import LabelInterval, write_labels
 from replay.records import CameraImage, GpsFix
@@ -147,8 +151,11 @@ def _can_frames(signals: dict[str, np.ndarray], t_ns: np.ndarray) -> list[tuple[
 
 
 def write_labelled_drive(path: Path, segments: Sequence[Segment], *, seed: int, t0_ns: int = T0_NS,
-                         labels: bool = True) -> Path:
-    """Write *segments* as a bare MCAP drive (and ``<stem>.labels.csv`` beside it); returns *path*."""
+                         labels: bool = True, gps_from_s: float = 0.0) -> Path:
+    """Write *segments* as a bare MCAP drive (and ``<stem>.labels.csv`` beside it); returns *path*.
+
+    ``gps_from_s``: no GPS fix before this many seconds into the drive (CAN and camera from the start).
+    """
     sim = simulate_drive(segments, seed=seed, rate_hz=CAN_RATE_HZ, t0_ns=t0_ns, gps_sigma_m=1.5)
     obs = sim.observations
     t_ns = np.array([o.t_ns for o in obs], dtype=np.int64)
@@ -167,7 +174,8 @@ def write_labelled_drive(path: Path, segments: Sequence[Segment], *, seed: int, 
             writer.write_can_batch(cycle_t[order], ids[order], data[order])
             fix = obs[lo].gps
             stamp = int(t_ns[hi - 1]) + 9_000_000  # just after the cycle's last CAN frame
-            if fix is not None and math.isfinite(fix.lat):
+            late_enough = t_ns[lo] - t0_ns >= gps_from_s * 1e9
+            if fix is not None and math.isfinite(fix.lat) and late_enough:
                 cov = (2.25, 0.0, 0.0, 0.0, 2.25, 0.0, 0.0, 0.0, 9.0)
                 writer.write_gps(GpsFix(stamp, "", fix.lat, fix.lon, 20.0, 0, cov))
             writer.write_image(CameraImage(stamp + 100_000, "", "front", jpeg, "jpeg"))
@@ -184,4 +192,60 @@ def labels_path(drive: Path) -> Path:
 
 def short_route() -> list[Segment]:
     """About 40 s: a left turn, a stop, a right turn (a drive quick to replay in a test)."""
-    return [straight(5.0), left_turn(), straight(4.0), stop(2.0), straight(4.0, 1.0), right_turn(), straight(5.0)]
+    return [straight(5.0), left_turn(), straight(4.0), stop(2.0), straight(4.0, 1.0), right_turn(),
+            straight(5.0)]
+
+
+def training_drives(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A folder with a labelled training drive and a short labelled test drive (made once a session)."""
+    folder = tmp_path_factory.getbasetemp() / "labelled_drives"
+    done = folder / "complete"
+    if not done.exists():
+        folder.mkdir(exist_ok=True)
+        for stale in folder.iterdir():
+            stale.unlink()
+        write_labelled_drive(folder / "train.mcap", training_route(laps=4), seed=3)
+        write_labelled_drive(folder / "short.mcap", short_route(), seed=4, t0_ns=T0_NS + 10**12)
+        done.touch()
+    return folder
+
+
+def trained_models(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A model file (every metastate) from ``replay train`` on the training drive, made once a session."""
+    from replay.cli import main
+
+    out = tmp_path_factory.getbasetemp() / "trained_models" / "models.npz"
+    if not out.exists():
+        drives = training_drives(tmp_path_factory)
+        code = main(["train", str(drives / "train.mcap"), "-o", str(out), "-q"])
+        assert code == 0 and out.is_file(), "replay train failed on the generated training drive"
+    return out
+
+
+def assert_contract_report(report: dict[str, Any], drives: int) -> None:
+    """A ``replay eval --json`` report has the contract's shape, its figures in range and consistent."""
+    assert set(report) >= {"drives", "frames", "frame_accuracy", "macro_f1", "per_maneuver", "events",
+                           "confusion"}
+    assert report["drives"] == drives
+    frames = report["frames"]
+    assert isinstance(frames, int) and frames > 0
+    for key in ("frame_accuracy", "macro_f1"):
+        value = report[key]
+        assert isinstance(value, float | int) and 0.0 <= value <= 1.0, (key, value)
+    per_maneuver = report["per_maneuver"]
+    assert isinstance(per_maneuver, dict) and per_maneuver and set(per_maneuver) <= set(MANEUVERS)
+    for name, figures in per_maneuver.items():
+        assert set(figures) == {"precision", "recall", "f1", "support"}, name
+        assert all(0.0 <= figures[k] <= 1.0 for k in ("precision", "recall", "f1")), (name, figures)
+        assert isinstance(figures["support"], int) and figures["support"] >= 0
+    assert sum(f["support"] for f in per_maneuver.values()) == frames
+    events = report["events"]
+    assert isinstance(events, dict) and set(events) == {"total", "detected", "false", "mean_latency_s"}
+    assert 0 <= events["detected"] <= events["total"] and events["false"] >= 0
+    latency = events["mean_latency_s"]
+    assert latency is None or latency >= 0.0
+    confusion = report["confusion"]
+    assert isinstance(confusion, dict)
+    assert sum(n for row in confusion.values() for n in row.values()) == frames
+    for truth, row in confusion.items():
+        assert sum(row.values()) == per_maneuver[truth]["support"], truth

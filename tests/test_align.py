@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import functools
 import math
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 
 import cantools
@@ -12,16 +14,24 @@ from conftest import T0_NS, SmallDrive
 
 from replay.align import BLOCK_TICKS, Aligner, FrameBundle
 from replay.can import DEFAULT_DBC, CanDecoder
-from replay.records import CanBatch, GpsFix, TextMessage
+from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, TextMessage
 from replay.sources import open_drive
 
 MS = 1_000_000
-DB = cantools.database.load_file(str(DEFAULT_DBC))
+
+
+@functools.cache
+def reference_dbc() -> cantools.database.can.Database:
+    db = cantools.database.load_file(str(DEFAULT_DBC))
+    assert isinstance(db, cantools.database.can.Database)
+    return db
 
 
 def speed_frame(kmh: float) -> bytes:
-    return DB.get_message_by_name("ENGINE_DATA").encode(
-        {"XMISSION_SPEED": kmh, "ENGINE_RPM": 0, "COUNTER": 0}
+    return (
+        reference_dbc()
+        .get_message_by_name("ENGINE_DATA")
+        .encode({"XMISSION_SPEED": kmh, "ENGINE_RPM": 0, "COUNTER": 0})
     )
 
 
@@ -41,9 +51,9 @@ def fix(t_ns: int, lat: float, lon: float, status: int = 0, cov: tuple[float, ..
     return GpsFix(t_ns, "/gps/fix", lat, lon, 100.0, status, cov)
 
 
-def run(records: list[object], rate_hz: float = 10.0) -> tuple[Aligner, list[FrameBundle]]:
+def run(records: Sequence[DriveRecord], rate_hz: float = 10.0) -> tuple[Aligner, list[FrameBundle]]:
     aligner = Aligner(CanDecoder.from_files(), rate_hz)
-    return aligner, list(aligner.frames(records))  # type: ignore[arg-type]
+    return aligner, list(aligner.frames(records))
 
 
 def test_latest_value_and_age_at_each_tick() -> None:
@@ -129,7 +139,8 @@ def test_every_raw_message_lands_in_exactly_one_frame(tmp_path: Path, small_driv
     assert ticks == [t0 + k * 100 * MS for k in range(len(frames))]
     previous = t0 - 1
     for frame in frames:
-        for record in (*frame.fixes, *frame.images, *frame.texts):
+        raw: list[GpsFix | CameraImage | TextMessage] = [*frame.fixes, *frame.images, *frame.texts]
+        for record in raw:
             assert previous < record.t_ns <= frame.observation.t_ns
         previous = frame.observation.t_ns
     assert [g for f in frames for g in f.fixes] == small_drive.gps
@@ -153,3 +164,23 @@ def test_empty_drive_gives_no_frames() -> None:
     assert run([])[1] == []
     with pytest.raises(ValueError, match="positive"):
         Aligner(CanDecoder.from_files(), 0.0)
+
+
+def test_frames_lag_records_by_a_bounded_amount() -> None:
+    """Frames come out while records are still being read (memory stays bounded): when frame k is
+    yielded, no record later than its tick plus one block of ticks (and a batch) has been read."""
+    consumed: list[int] = []
+
+    def records() -> Iterator[DriveRecord]:
+        for i in range(600):  # 60 s, one 100 ms batch of 10 speed frames each
+            times = [T0_NS + i * 100 * MS + k * 10 * MS for k in range(10)]
+            consumed.append(times[0])
+            yield can_batch(times, [speed_frame(50)] * 10)
+
+    aligner = Aligner(CanDecoder.from_files(), 10.0)
+    bound = (BLOCK_TICKS + 2) * 100 * MS
+    count = 0
+    for frame in aligner.frames(records()):
+        assert consumed[-1] - frame.observation.t_ns <= bound
+        count += 1
+    assert count == 601  # ticks 0 .. 60 s: the last record (59.99 s) falls in the final tick

@@ -63,15 +63,23 @@ offset = 0.0
 """
 
 
+def load_dbc(path: Path) -> cantools.database.can.Database:
+    db = cantools.database.load_file(str(path))
+    assert isinstance(db, cantools.database.can.Database)
+    return db
+
+
 def encode_frames(
-    db: cantools.database.Database, message: str, rng: np.random.Generator, n: int
+    db: cantools.database.can.Database, message: str, rng: np.random.Generator, n: int
 ) -> tuple[list[bytes], list[dict[str, float]]]:
     """n frames of random in-range raw values encoded with cantools, and cantools' own decoding."""
     msg = db.get_message_by_name(message)
-    frames, decoded = [], []
+    frames: list[bytes] = []
+    decoded: list[dict[str, float]] = []
     for _ in range(n):
         values = {}
         for sig in msg.signals:
+            assert sig.minimum is not None and sig.maximum is not None
             lo_raw = -(1 << (sig.length - 1)) if sig.is_signed else 0
             hi_raw = (1 << (sig.length - 1)) - 1 if sig.is_signed else (1 << sig.length) - 1
             lo = max(lo_raw, int(np.ceil((sig.minimum - sig.offset) / sig.scale)))
@@ -79,7 +87,9 @@ def encode_frames(
             values[sig.name] = int(rng.integers(lo, hi + 1)) * sig.scale + sig.offset
         data = msg.encode(values, strict=False)
         frames.append(data)
-        decoded.append(msg.decode(data, decode_choices=False))
+        result = msg.decode(data, decode_choices=False)
+        assert isinstance(result, dict)
+        decoded.append({name: float(value) for name, value in result.items()})  # type: ignore[arg-type]
     return frames, decoded
 
 
@@ -105,7 +115,7 @@ def mixed(tmp_path: Path) -> tuple[Path, Path]:
 
 
 def test_reference_vehicle_matches_cantools(rng: np.random.Generator) -> None:
-    db = cantools.database.load_file(str(DEFAULT_DBC))
+    db = load_dbc(DEFAULT_DBC)
     decoder = CanDecoder.from_files()
     import tomllib
 
@@ -134,7 +144,7 @@ def test_reference_vehicle_matches_cantools(rng: np.random.Generator) -> None:
 
 
 def test_intel_and_motorola_match_cantools(mixed: tuple[Path, Path], rng: np.random.Generator) -> None:
-    db = cantools.database.load_file(str(mixed[0]))
+    db = load_dbc(mixed[0])
     decoder = CanDecoder.from_files(*mixed)
     frames_a, decoded_a = encode_frames(db, "MIXED", rng, 200)
     frames_b, decoded_b = encode_frames(db, "EXT_FRAME", rng, 200)

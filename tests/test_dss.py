@@ -57,7 +57,7 @@ def assert_normalised(dss: Dss) -> None:
 @given(mode=modes, window=windows, start=member_sets,
        plan=st.lists(st.tuples(member_sets, st.integers(0, 4)), min_size=1, max_size=5),
        seed=st.integers(0, 2**16))
-def test_graft_and_prune_properties(mode, window, start, plan, seed) -> None:  # type: ignore[no-untyped-def]
+def test_graft_and_prune_properties(mode, window, start, plan, seed) -> None:
     rng = np.random.default_rng(seed)
     dss = Dss(MODELS, mode=mode, window_frames=window, initial_members=start)
     assert_normalised(dss)
@@ -98,7 +98,7 @@ def single_operations(dss: Dss, target: tuple[str, ...]) -> list[DssEvent]:
 @settings(max_examples=30, deadline=None)
 @given(mode=modes, window=windows, start=member_sets,
        targets=st.lists(member_sets, min_size=1, max_size=4), seed=st.integers(0, 2**16))
-def test_configure_equals_the_series_of_single_operations(mode, window, start, targets, seed) -> None:  # type: ignore[no-untyped-def]
+def test_configure_equals_the_series_of_single_operations(mode, window, start, targets, seed) -> None:
     rng = np.random.default_rng(seed)
     simultaneous = Dss(MODELS, mode=mode, window_frames=window, initial_members=start)
     serial = Dss(MODELS, mode=mode, window_frames=window, initial_members=start)

@@ -122,3 +122,23 @@ def test_bad_arguments_are_refused() -> None:
         ForwardBank(models, window_frames=0)
     with pytest.raises(EstimatorError, match="RightTurn"):
         ForwardBank(models, maneuvers=["Straight", "RightTurn"])
+
+
+def test_exact_log_space_path_when_only_an_unreachable_state_explains_the_frame() -> None:
+    """Left-to-right, start in state 0; the first frame sits on state 2 and ~5000 nats from state 0.
+
+    The fast (scaled) normalisation would underflow to zero here; the bank must fall back to the
+    log-space step and still equal hmmlearn.
+    """
+    n = 3
+    trans = np.array([[0.9, 0.1, 0.0], [0.0, 0.9, 0.1], [0.0, 0.0, 1.0]])
+    means = np.array([[[-50.0] * N_FEATURES], [[0.0] * N_FEATURES], [[50.0] * N_FEATURES]])
+    params = MetastateParams(np.eye(n)[0], trans, np.ones((n, 1)), means, np.full((n, 1, N_FEATURES), 1.0))
+    models = MetastateModels({"Straight": params}, tuple("abcd"), ("1",) * 4, np.zeros(4), np.ones(4))
+    x = np.vstack([np.full(N_FEATURES, 50.0), np.full(N_FEATURES, 49.0), np.zeros(N_FEATURES)])
+    bank = ForwardBank(models)
+    with np.errstate(divide="raise", invalid="raise", over="raise"):
+        for t in range(len(x)):
+            ll = bank.step(x[t])
+            assert np.isfinite(ll[0])
+            assert ll[0] == pytest.approx(hmmlearn_score(models, "Straight", x[: t + 1]), abs=1e-6, rel=1e-12)

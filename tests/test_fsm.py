@@ -55,6 +55,9 @@ def test_entry_probability_is_the_one_step_inflow() -> None:
 def test_invalid_fsms_are_refused() -> None:
     with pytest.raises(EstimatorError, match="not one of"):
         learn_fsm([["Straight", "Drift"]], MANEUVERS)
+    # a vocabulary maneuver without a model counts as Straight
+    fsm = learn_fsm([["Straight"] * 3 + ["ExitHighway"] * 2 + ["Stop"] * 4], ("Straight", "Stop"))
+    assert fsm.mean_duration_frames.tolist() == [5.0, 4.0]
     with pytest.raises(EstimatorError, match="rows must sum"):
         MetastateFsm(MANEUVERS, np.zeros((4, 4)), np.full(4, 10.0))
     with pytest.raises(EstimatorError, match="not in the FSM"):

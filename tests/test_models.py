@@ -38,7 +38,7 @@ def saved(tmp_path: Path) -> Path:
     return path
 
 
-def rewrite(path: Path, change) -> None:  # type: ignore[no-untyped-def]
+def rewrite(path: Path, change) -> None:
     """Load the raw arrays, let *change* edit the dict, write them back as a plain npz."""
     with np.load(path, allow_pickle=False) as npz:
         arrays = {k: npz[k] for k in npz.files}
@@ -122,7 +122,7 @@ def test_object_array_inside_the_npz_is_rejected(tmp_path: Path) -> None:
         (lambda a: a.__setitem__("Straight/means", a["Straight/means"].astype(np.complex128)), "dtype"),
     ],
 )
-def test_wrong_arrays_are_rejected(tmp_path: Path, change, message: str) -> None:  # type: ignore[no-untyped-def]
+def test_wrong_arrays_are_rejected(tmp_path: Path, change, message: str) -> None:
     path = saved(tmp_path)
     rewrite(path, change)
     with pytest.raises(ModelFileError, match=message) as info:
@@ -140,7 +140,7 @@ def test_wrong_arrays_are_rejected(tmp_path: Path, change, message: str) -> None
         (lambda m: m.__setitem__("feature_units", ["m/s"]), "units"),
     ],
 )
-def test_wrong_metadata_is_rejected(tmp_path: Path, edit, message: str) -> None:  # type: ignore[no-untyped-def]
+def test_wrong_metadata_is_rejected(tmp_path: Path, edit, message: str) -> None:
     path = saved(tmp_path)
 
     def change(arrays: dict[str, np.ndarray]) -> None:

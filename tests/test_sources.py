@@ -8,18 +8,13 @@ import numpy as np
 import pytest
 from conftest import SmallDrive
 
+from replay.can import CAN_CDR_EMPTY_ID, parse_can_frames, serialize_can_cdr
 from replay.errors import DriveError
-from replay.records import CameraImage, CanBatch, GpsFix, TextMessage
-from replay.sources import (
-    CAN_CDR_EMPTY_ID,
-    camera_name,
-    open_drive,
-    parse_can_frames,
-    serialize_can_cdr,
-    typestore_for,
-)
+from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, TextMessage
+from replay.sources import camera_name, open_drive, typestore_for
 
 FORMATS = [
+    ("mcap", "zstd.mcap", {"compress": True}),
     ("mcap", "drive.mcap", {}),
     ("rosbag2", "drive_bag", {}),
     ("rosbag2", "drive_sqlite", {"storage": "sqlite3"}),
@@ -27,14 +22,14 @@ FORMATS = [
 ]
 
 
-def read_all(path: Path, **kwargs: object) -> tuple[list[object], list[str]]:
+def read_all(path: Path, **kwargs: object) -> tuple[list[DriveRecord], list[str]]:
     with open_drive(path, **kwargs) as drive:  # type: ignore[arg-type]
         records = list(drive.records())
         return records, drive.warnings
 
 
 def split(
-    records: list[object],
+    records: list[DriveRecord],
 ) -> tuple[list[GpsFix], list[tuple[int, int, bytes]], list[CameraImage], list[TextMessage]]:
     gps = [r for r in records if isinstance(r, GpsFix)]
     images = [r for r in records if isinstance(r, CameraImage)]
@@ -47,13 +42,13 @@ def split(
     return gps, can, images, texts
 
 
-def record_time(record: object) -> int:
-    return int(record.t_ns[0]) if isinstance(record, CanBatch) else record.t_ns  # type: ignore[attr-defined]
+def record_time(record: DriveRecord) -> int:
+    return int(record.t_ns[0]) if isinstance(record, CanBatch) else record.t_ns
 
 
 @pytest.mark.parametrize(("fmt", "name", "kwargs"), FORMATS, ids=[f[1] for f in FORMATS])
 def test_round_trip_same_values_and_order(
-    tmp_path: Path, small_drive: SmallDrive, fmt: str, name: str, kwargs: dict[str, str]
+    tmp_path: Path, small_drive: SmallDrive, fmt: str, name: str, kwargs: dict[str, object]
 ) -> None:
     path = small_drive.write(tmp_path / name, fmt, **kwargs)
     records, warnings = read_all(path)
@@ -73,6 +68,8 @@ def test_round_trip_same_values_and_order(
             "ecs": ["/ecs"],
             "tcs": ["/tcs"],
         }
+        if kwargs.get("compress"):  # read through the chunk index, zstd-decompressed
+            assert drive._chunks and all(c.compression == "zstd" for c in drive._chunks)
         assert drive.start_ns == small_drive.gps[0].t_ns
         assert drive.end_ns == max(t for t, _, _ in small_drive.can)
 
@@ -276,6 +273,10 @@ def test_topic_override_and_errors(tmp_path: Path, small_drive: SmallDrive) -> N
         open_drive(path, topics={"lidar": "/x"})
     with pytest.raises(DriveError, match=r"d\.mcap: no topic /nope for role gps"):
         open_drive(path, topics={"gps": "/nope"})
+    with pytest.raises(
+        DriveError, match=r"topic /can/rx carries can_msgs/msg/Frame, not what role gps needs"
+    ):
+        open_drive(path, topics={"gps": "/can/rx"})
 
 
 def test_camera_names() -> None:
@@ -308,3 +309,38 @@ def test_drive_without_can_or_gps_reads_what_it_has(tmp_path: Path, small_drive:
     with open_drive(path) as drive:
         assert drive.streams["gps"] == [] and drive.streams["can"] == []
         assert list(drive.records()) == small_drive.texts
+
+
+def test_corrupt_chunk_record_drops_only_that_part(
+    tmp_path: Path, make_small_drive: object, small_chunks: None
+) -> None:
+    from rosbags.rosbag2.storage_mcap import McapReader
+
+    drive = make_small_drive(seconds=12.0)  # type: ignore[operator]
+    path = drive.write(tmp_path / "corrupt.mcap")
+    reader = McapReader(path)
+    reader.open()
+    chunk = sorted(reader.chunks, key=lambda c: c.message_start_time)[3]
+    reader.close()
+    records_start = chunk.chunk_start_offset + 9 + 40 + len(chunk.compression)
+    blob = bytearray(path.read_bytes())
+    assert blob[records_start] == 0x05  # a Message record opens this chunk
+    blob[records_start] = 0x00
+    path.write_bytes(bytes(blob))
+    records, warnings = read_all(path)
+    assert any("corrupt message index" in w for w in warnings)
+    _, can, _, _ = split(records)
+    assert 0 < len(drive.can) - len(can) <= sum(chunk.channel_count.values())
+    assert set(can) <= set(drive.can)
+
+
+def test_writer_refuses_to_overwrite_and_reports_unwritable_paths(tmp_path: Path) -> None:
+    from replay.drive_writer import DriveWriter
+
+    existing = tmp_path / "exists.mcap"
+    existing.write_bytes(b"keep me")
+    with pytest.raises(DriveError, match=r"exists\.mcap: already exists"):
+        DriveWriter(existing).open()
+    assert existing.read_bytes() == b"keep me"
+    with pytest.raises(DriveError, match=r"no_dir/d\.bag: cannot write"):
+        DriveWriter(tmp_path / "no_dir" / "d.bag", "ros1").open()

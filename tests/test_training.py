@@ -126,3 +126,16 @@ def test_cut_segments_runs_windows_and_context() -> None:
         cut_segments(x[:-1], labels)
     with pytest.raises(TrainingError, match="Drift"):
         cut_segments(x[:3], ["Straight", "Drift", "Drift"])
+
+
+def test_rare_maneuvers_can_be_skipped_and_the_fsm_learned_alongside() -> None:
+    hmm = generating_hmm(3, SEED)
+    segments = {"Straight": sample(hmm, 6, SEED), "Stop": sample(hmm, 6, SEED + 10),
+                "RightTurn": sample(hmm, 2, SEED + 100)}
+    labels = [["Straight"] * 30 + ["Stop"] * 10 + ["Straight"] * 5 + ["RightTurn"] * 8 + ["Straight"] * 4]
+    config = TrainingConfig(on_too_few="skip", n_iter=5, restarts=1)
+    models = train_metastates(segments, NAMES, UNITS, config, label_sequences=labels)
+    assert models.maneuvers == ("Straight", "Stop")
+    assert models.fsm is not None and models.fsm.maneuvers == ("Straight", "Stop")
+    # the RightTurn run counts as Straight: runs Straight 30, Stop 10, Straight 17
+    assert models.fsm.mean_duration_frames.tolist() == pytest.approx([(30 + 17) / 2, 10.0])

@@ -1,0 +1,129 @@
+"""A generated motorway placed at real coordinates beside the E18 near Kotka, Finland.
+
+The bundled E18 extract is real but its motorway is short: about 2 km per direction with one
+interchange, so an ego is on the motorway for some 15 s between the on- and off-ramp, too short to
+overtake. For motorway lane changes and for more entries and exits the simulator also builds this
+network: NOT real road geometry, but a 2+2-lane motorway of ``LENGTH_M`` with an interchange every
+``INTERCHANGE_SPACING_M`` (diamond ramps to a crossing secondary road), parallel service roads that
+link the crossings, laid out along the bearing of the E18 west of Kotka and geo-referenced with a
+transverse Mercator projection at ``ORIGIN_LAT, ORIGIN_LON`` (netconvert ``--proj.plain-geo``),
+so its drives have plausible GPS coordinates. Edge types are the OSM ones netconvert uses
+(``highway.motorway``, ``highway.motorway_link``, ``highway.secondary``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import logging
+from pathlib import Path
+
+import numpy as np
+
+from geo.projection import LocalProjection
+from sim.network import Network, load_network, run_tool, sumo_binary
+
+logger = logging.getLogger(__name__)
+
+GENERATED_MOTORWAY = "e18-motorway"
+ORIGIN_LAT, ORIGIN_LON = 60.4990, 26.7400  # beside the E18 between Loviisa and Kotka
+BEARING_DEG = 75.0  # direction of the motorway's x axis, clockwise from north (the E18 runs ENE)
+LENGTH_M = 9000.0
+INTERCHANGE_SPACING_M = 2000.0
+RAMP_OFFSET_M = 350.0  # distance along the motorway from the crossing to the ramp nose
+CARRIAGEWAY_OFFSET_M = 12.0  # half the distance between the two carriageways
+RAMP_END_Y_M = 120.0  # where the ramps meet the crossing road, beside the motorway
+SERVICE_ROAD_Y_M = 500.0
+MOTORWAY_SPEED = 33.33  # 120 km/h
+LOCAL_SPEED = 16.67  # 60 km/h
+
+
+Edge = tuple[str, str, str, str, int, float]  # id, from node, to node, type, lanes, speed
+
+
+def _layout() -> tuple[dict[str, tuple[float, float]], list[Edge]]:
+    """Nodes (id -> local x along the motorway, y to its left) and the edges between them."""
+    nodes: dict[str, tuple[float, float]] = {}
+    edges: list[Edge] = []
+    crossings = np.arange(INTERCHANGE_SPACING_M, LENGTH_M - 500.0, INTERCHANGE_SPACING_M)
+    east_chain, west_chain = ["E_start"], ["W_start"]
+    nodes["E_start"], nodes["W_start"] = (0.0, -CARRIAGEWAY_OFFSET_M), (LENGTH_M, CARRIAGEWAY_OFFSET_M)
+    for k, xk in enumerate(crossings):
+        # eastbound (right-hand traffic: its ramps are on the south side, y < 0)
+        before, after = xk - RAMP_OFFSET_M, xk + RAMP_OFFSET_M
+        east_y, west_y = -CARRIAGEWAY_OFFSET_M, CARRIAGEWAY_OFFSET_M
+        nodes[f"E_off{k}"], nodes[f"E_on{k}"] = (before, east_y), (after, east_y)
+        nodes[f"W_off{k}"], nodes[f"W_on{k}"] = (after, west_y), (before, west_y)
+        nodes[f"S{k}"], nodes[f"N{k}"] = (xk, -RAMP_END_Y_M), (xk, RAMP_END_Y_M)
+        nodes[f"SS{k}"], nodes[f"NN{k}"] = (xk, -SERVICE_ROAD_Y_M), (xk, SERVICE_ROAD_Y_M)
+        east_chain += [f"E_off{k}", f"E_on{k}"]
+        edges += [
+            (f"ramp_E_off{k}", f"E_off{k}", f"S{k}", "highway.motorway_link", 1, 22.2),
+            (f"ramp_E_on{k}", f"S{k}", f"E_on{k}", "highway.motorway_link", 1, 22.2),
+            (f"ramp_W_off{k}", f"W_off{k}", f"N{k}", "highway.motorway_link", 1, 22.2),
+            (f"ramp_W_on{k}", f"N{k}", f"W_on{k}", "highway.motorway_link", 1, 22.2),
+        ]
+        # the crossing road (a bridge over the motorway: no junction with it) and its ends
+        for a, b in ((f"SS{k}", f"S{k}"), (f"S{k}", f"N{k}"), (f"N{k}", f"NN{k}")):
+            edges += [(f"{a}_{b}", a, b, "highway.secondary", 1, LOCAL_SPEED),
+                      (f"{b}_{a}", b, a, "highway.secondary", 1, LOCAL_SPEED)]  # fmt: skip
+    west_chain += [n for k in reversed(range(len(crossings))) for n in (f"W_off{k}", f"W_on{k}")]
+    nodes["E_end"], nodes["W_end"] = (LENGTH_M, -CARRIAGEWAY_OFFSET_M), (0.0, CARRIAGEWAY_OFFSET_M)
+    east_chain.append("E_end")
+    west_chain.append("W_end")
+    for chain in (east_chain, west_chain):
+        for a, b in itertools.pairwise(chain):
+            edges.append((f"mw_{a}_{b}", a, b, "highway.motorway", 2, MOTORWAY_SPEED))
+    # service roads linking the crossings on both sides, with fringe ends for local traffic
+    for side, y in (("SS", -SERVICE_ROAD_Y_M), ("NN", SERVICE_ROAD_Y_M)):
+        nodes[f"{side}_w"], nodes[f"{side}_e"] = (crossings[0] - 900.0, y), (crossings[-1] + 900.0, y)
+        chain = [f"{side}_w", *(f"{side}{k}" for k in range(len(crossings))), f"{side}_e"]
+        for a, b in itertools.pairwise(chain):
+            edges += [(f"{a}_{b}", a, b, "highway.tertiary", 1, LOCAL_SPEED),
+                      (f"{b}_{a}", b, a, "highway.tertiary", 1, LOCAL_SPEED)]  # fmt: skip
+    return nodes, edges
+
+
+def _plain_xml(work_dir: Path) -> tuple[Path, Path]:
+    nodes, edges = _layout()
+    proj = LocalProjection(ORIGIN_LAT, ORIGIN_LON)
+    theta = np.radians(90.0 - BEARING_DEG)  # the motorway x axis, CCW from east
+    ids = list(nodes)
+    local = np.array([nodes[i] for i in ids])
+    east = local[:, 0] * np.cos(theta) - local[:, 1] * np.sin(theta)
+    north = local[:, 0] * np.sin(theta) + local[:, 1] * np.cos(theta)
+    lat, lon = proj.to_geodetic(east, north)
+    nod = work_dir / "motorway.nod.xml"
+    edg = work_dir / "motorway.edg.xml"
+    node_lines = [
+        f'    <node id="{i}" x="{lo:.7f}" y="{la:.7f}"/>' for i, la, lo in zip(ids, lat, lon, strict=True)
+    ]
+    nod.write_text("<nodes>\n" + "\n".join(node_lines) + "\n</nodes>\n")
+    edge_lines = [
+        f'    <edge id="{e}" from="{a}" to="{b}" type="{t}" numLanes="{n}" speed="{v}" '
+        f'priority="{9 if t == "highway.motorway" else 5}"/>'
+        for e, a, b, t, n, v in edges
+    ]
+    edg.write_text("<edges>\n" + "\n".join(edge_lines) + "\n</edges>\n")
+    return nod, edg
+
+
+def build_generated_motorway(work_dir: Path) -> Network:
+    """Build (or reuse) the generated motorway network in *work_dir*."""
+    work_dir.mkdir(parents=True, exist_ok=True)
+    nod, edg = _plain_xml(work_dir)
+    digest = hashlib.sha256(nod.read_bytes() + edg.read_bytes()).hexdigest()[:12]
+    net_path = work_dir / f"{GENERATED_MOTORWAY}-{digest}.net.xml"
+    if not net_path.exists():
+        tmp = net_path.with_suffix(".tmp.xml")
+        run_tool(
+            [
+                str(sumo_binary("netconvert")), "--node-files", str(nod), "--edge-files", str(edg),
+                "--proj.plain-geo", "--proj.utm", "--ramps.guess", "--no-turnarounds.except-deadend",
+                "--junctions.corner-detail", "5", "-o", str(tmp), "--no-warnings",
+            ],
+            "netconvert of the generated motorway",
+        )  # fmt: skip
+        tmp.rename(net_path)
+        logger.info("built %s", net_path)
+    return load_network(Path(GENERATED_MOTORWAY), net_path)

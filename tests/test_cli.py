@@ -1,0 +1,269 @@
+"""The command line's contract, exercised as a user meets it.
+
+Every command answers ``--help``; bad input exits 2 with one line on stderr that names the file and
+no traceback; a run that fails part-way leaves nothing under the output name. The commands run
+in-process through :func:`replay.cli.main` (fast), plus real subprocesses for the module entry point.
+Models come from ``replay train`` on a small generated drive (a session fixture), so these tests
+do not depend on the shipped model file.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from rrd_helpers import (
+    T0_NS,
+    assert_contract_report,
+    labels_path,
+    short_route,
+    small_jpeg,
+    trained_models,
+    training_drives,
+    write_labelled_drive,
+)
+
+from replay.cli import main
+from replay.drive_writer import DriveWriter
+from replay.records import CameraImage
+
+REPO = Path(__file__).resolve().parents[1]
+os.environ.setdefault("RERUN_ANALYTICS", "0")
+
+Run = tuple[int, str, str]  # exit code, stdout, stderr
+
+
+@pytest.fixture(autouse=True)
+def _fresh_logging() -> Iterator[None]:
+    """main() configures the root logger with the stderr of the moment; undo it between tests so
+    each test's captured stderr receives its own warnings (and no handler writes to a closed one)."""
+    root = logging.getLogger()
+    saved = (root.handlers[:], root.level)
+    yield
+    root.handlers[:], root.level = saved[0], saved[1]
+
+
+def run_cli(capsys: pytest.CaptureFixture[str], *argv: str | Path) -> Run:
+    """``replay ARGV...`` in-process: (exit code, stdout, stderr)."""
+    logging.getLogger().handlers.clear()  # let basicConfig bind this test's stderr
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as exit_:  # argparse: --help and usage errors
+        code = int(exit_.code or 0)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def assert_bad_input(run: Run, names: Path | str) -> None:
+    """Exit 2, exactly one error line naming *names*, and no traceback."""
+    code, _, err = run
+    errors = [line for line in err.splitlines() if line.startswith("replay: error:")]
+    assert code == 2, err
+    assert len(errors) == 1, err
+    assert str(names) in errors[0], errors[0]
+    assert "Traceback" not in err
+
+
+@pytest.fixture(scope="session")
+def corpus(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A folder with a labelled training drive and a short labelled test drive."""
+    return training_drives(tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def models(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A model file trained by ``replay train`` on the training drive (every metastate)."""
+    return trained_models(tmp_path_factory)
+
+
+@pytest.fixture
+def drive(corpus: Path, tmp_path: Path) -> Path:
+    """A private copy of the short labelled drive (tests add files beside it)."""
+    path = tmp_path / "drive.mcap"
+    path.write_bytes((corpus / "short.mcap").read_bytes())
+    labels_path(path).write_bytes(labels_path(corpus / "short.mcap").read_bytes())
+    return path
+
+
+# --- help ------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("argv", "mentions"),
+    [
+        (["--help"], "--output"),
+        (["train", "--help"], "--output"),
+        (["eval", "--help"], "--json"),
+        (["simulate", "--help"], "simulate"),
+    ],
+)
+def test_every_command_has_help(capsys: pytest.CaptureFixture[str], argv: list[str], mentions: str) -> None:
+    code, out, err = run_cli(capsys, *argv)
+    assert code == 0, err
+    assert out.startswith("usage: replay")
+    assert mentions in out
+
+
+def test_usage_error_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = run_cli(capsys, "--dss-mode", "sometimes", "x.mcap")
+    assert code == 2
+    assert "Traceback" not in err and "--dss-mode" in err
+
+
+# --- bad input: exit 2, one line naming the file ------------------------------------------------
+
+
+def test_missing_drive(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    missing = tmp_path / "nowhere.mcap"
+    assert_bad_input(run_cli(capsys, missing), missing)
+    assert not list(tmp_path.iterdir())
+
+
+def test_text_file_is_no_bag(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    fake = tmp_path / "x.mcap"
+    fake.write_text("this is not an MCAP file\n")
+    assert_bad_input(run_cli(capsys, fake), fake)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["x.mcap"]
+
+
+def test_drive_without_gps_or_can(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    camera_only = tmp_path / "camera_only.mcap"
+    jpeg = small_jpeg()
+    with DriveWriter(camera_only, "mcap") as writer:
+        for i in range(20):
+            writer.write_image(CameraImage(T0_NS + i * 100_000_000, "", "front", jpeg, "jpeg"))
+    run = run_cli(capsys, camera_only)
+    assert_bad_input(run, camera_only)
+    assert "neither GPS" in run[2]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["camera_only.mcap"]
+
+
+def test_garbage_model_file(capsys: pytest.CaptureFixture[str], drive: Path, tmp_path: Path) -> None:
+    garbage = tmp_path / "models.npz"
+    garbage.write_bytes(os.urandom(4096))
+    assert_bad_input(run_cli(capsys, drive, "--models", garbage), garbage)
+    assert not drive.with_suffix(".rrd").exists()
+
+
+def test_missing_model_file(capsys: pytest.CaptureFixture[str], drive: Path, tmp_path: Path) -> None:
+    missing = tmp_path / "none.npz"
+    assert_bad_input(run_cli(capsys, drive, "--models", missing), missing)
+
+
+@pytest.mark.parametrize("spelling", ["same", "dotted"])
+def test_output_equal_to_input_is_refused(
+    capsys: pytest.CaptureFixture[str], drive: Path, models: Path, spelling: str
+) -> None:
+    before = drive.read_bytes()
+    out = drive if spelling == "same" else drive.parent / "." / ".." / drive.parent.name / drive.name
+    run = run_cli(capsys, drive, "-o", out, "--models", models)
+    assert_bad_input(run, out)
+    assert drive.read_bytes() == before
+
+
+def test_labels_with_a_bad_row(capsys: pytest.CaptureFixture[str], drive: Path, models: Path) -> None:
+    bad = drive.with_name("bad.labels.csv")
+    bad.write_text(f"start_ns,end_ns,maneuver\n{T0_NS},{T0_NS + 10**9},Stop\nsoon,later,LeftTurn\n")
+    run = run_cli(capsys, drive, "--labels", bad, "--models", models)
+    assert_bad_input(run, bad)
+    assert ":3:" in run[2]  # the line of the bad row
+    assert not drive.with_suffix(".rrd").exists()
+
+
+def test_eval_needs_labels(capsys: pytest.CaptureFixture[str], drive: Path, models: Path) -> None:
+    labels_path(drive).unlink()
+    assert_bad_input(run_cli(capsys, "eval", drive, "--models", models, "--json"), drive)
+
+
+# --- a failed run leaves nothing under the output name -----------------------------------------
+
+
+def _no_output(folder: Path, out: Path) -> None:
+    assert not out.exists()
+    leftovers = [p.name for p in folder.iterdir() if out.name in p.name]
+    assert not leftovers, f"partial output left behind: {leftovers}"
+
+
+def test_unknown_maneuver_in_labels_leaves_no_output(
+    capsys: pytest.CaptureFixture[str], drive: Path, models: Path
+) -> None:
+    labels = labels_path(drive)
+    start = T0_NS + 10**12 + 30 * 10**9  # after the drive's last labelled maneuver
+    labels.write_text(labels.read_text() + f"{start},{start + 10**9},Wheelie\n")
+    out = drive.with_name("result.rrd")
+    run = run_cli(capsys, drive, "-o", out, "--models", models)
+    assert_bad_input(run, labels)
+    assert "Wheelie" in run[2]
+    _no_output(drive.parent, out)
+
+
+def test_failure_part_way_leaves_no_output(
+    capsys: pytest.CaptureFixture[str], corpus: Path, models: Path, tmp_path: Path
+) -> None:
+    """The map beside a drive is read when the first GPS fix chooses it; a corrupt one fails the run
+    after frames were already written to the (temporary) recording."""
+    late_fix = tmp_path / "late_fix.mcap"
+    write_labelled_drive(late_fix, short_route(), seed=5, gps_from_s=12.0)
+    broken_map = tmp_path / "area.osm.pbf"
+    broken_map.write_bytes(b"\x00\x00\x00\x0eOSMHeader" + os.urandom(64))
+    out = tmp_path / "late_fix.rrd"
+    assert_bad_input(run_cli(capsys, late_fix, "--models", models, "-q"), broken_map)
+    _no_output(tmp_path, out)
+
+
+# --- success ------------------------------------------------------------------------------------
+
+
+def test_replay_writes_the_recording_beside_the_drive(
+    capsys: pytest.CaptureFixture[str], drive: Path, models: Path
+) -> None:
+    code, out, err = run_cli(capsys, drive, "--models", models)
+    assert code == 0, err
+    rrd = drive.with_suffix(".rrd")
+    assert rrd.is_file() and rrd.stat().st_size > 0
+    assert str(rrd) in out and "frames" in out
+    assert sorted(p.name for p in drive.parent.iterdir()) == sorted(
+        [drive.name, labels_path(drive).name, rrd.name]
+    )
+
+
+def test_quiet_prints_nothing(
+    capsys: pytest.CaptureFixture[str], drive: Path, models: Path, tmp_path: Path
+) -> None:
+    out_path = tmp_path / "sub" / "quiet.rrd"
+    code, out, err = run_cli(capsys, drive, "-o", out_path, "--models", models, "-q", "--dss-mode", "reset")
+    assert code == 0, err
+    assert out == "" and err == ""
+    assert out_path.is_file()
+
+
+def test_eval_json_shape(capsys: pytest.CaptureFixture[str], drive: Path, models: Path) -> None:
+    code, out, err = run_cli(capsys, "eval", drive, "--models", models, "--json", "--window", "0")
+    assert code == 0, err
+    report = json.loads(out)
+    assert_contract_report(report, drives=1)
+
+
+# --- real processes -----------------------------------------------------------------------------
+
+
+def _subprocess(*argv: str | Path) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "RERUN_ANALYTICS": "0", "PYTHONPATH": str(REPO)}
+    return subprocess.run([sys.executable, "-m", "replay.cli", *map(str, argv)], capture_output=True,
+                          text=True, timeout=60, env=env, cwd=REPO)
+
+
+def test_module_entry_point_help_and_bad_input(tmp_path: Path) -> None:
+    helped = _subprocess("--help")
+    assert helped.returncode == 0 and helped.stdout.startswith("usage: replay")
+    missing = tmp_path / "gone.mcap"
+    failed = _subprocess(missing)
+    assert failed.returncode == 2
+    assert failed.stderr.strip().splitlines() == [failed.stderr.strip()], failed.stderr
+    assert str(missing) in failed.stderr and "Traceback" not in failed.stderr
