@@ -98,7 +98,7 @@ def main() -> None:
     parser.add_argument("--features", type=int, default=20)
     parser.add_argument("--frames", type=int, default=1900)
     parser.add_argument("--window", type=int, default=30)
-    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--repeats", type=int, default=15)
     parser.add_argument("--literal-samples", type=int, default=24)
     parser.add_argument("--seed", type=int, default=20261212)
     args = parser.parse_args()

@@ -36,7 +36,7 @@ from geo.osm_map import RoadMap
 from geo.projection import LocalProjection
 from geo.rcs import RcDecision, RcsConfig, RoadwayClassifier
 from replay.align import Aligner, FrameBundle
-from replay.can import CanDecoder
+from replay.can import CanDecoder, CanStats
 from replay.errors import DriveError
 from replay.labels import Labels
 from replay.sources import Drive
@@ -110,6 +110,7 @@ class DrivePipeline:
         self.drive = drive
         self.settings = settings
         self.truth = truth
+        settings.decoder.stats = CanStats()  # counted per drive (the decoder is shared by a run)
         self.aligner = Aligner(settings.decoder, rate_hz=settings.rate_hz)
         self.css_filter = CssFilter()
         self.feature_extractor = FeatureExtractor(rate_hz=settings.rate_hz)
@@ -128,7 +129,6 @@ class DrivePipeline:
         self.road_map: RoadMap | None = road_map if isinstance(road_map, RoadMap) else None
         self._classifier: RoadwayClassifier | None = None
         self._external: dict[str, str] = {"rc": RC_UNKNOWN, **self.externals.at(0)}
-        self.warnings: list[str] = []
 
     # -- the loop -------------------------------------------------------------------------------
     def frames(self) -> Iterator[FrameResult]:
@@ -189,6 +189,24 @@ class DrivePipeline:
 
     def estimate_metastate(self, features: np.ndarray) -> DssStep:
         return self.dss.step(features)
+
+    def data_warnings(self) -> list[str]:
+        """What the drive's data lacked or held that could not be used, one line each."""
+        path = self.drive.path
+        stats = self.settings.decoder.stats
+        lines: list[str] = []
+        if stats.unknown_frames:
+            ids = ", ".join(f"0x{i:X}" for i, _ in stats.unknown_ids.most_common(8))
+            lines.append(f"{path}: {stats.unknown_frames} CAN frames with IDs not in the DBC skipped ({ids})")
+        for signal, count in sorted(stats.out_of_range.items()):
+            lines.append(f"{path}: CAN signal {signal}: {count} values outside the DBC range dropped")
+        for signal, count in sorted(stats.short.items()):
+            lines.append(f"{path}: CAN signal {signal}: {count} frames too short to carry it dropped")
+        missing = [name for name in self.settings.decoder.signals if stats.decoded[name] == 0]
+        if self.drive.streams.get("can") and missing:
+            names = ", ".join(missing)
+            lines.append(f"{path}: no values of CAN signal(s) {names}; the estimator runs without them")
+        return lines
 
     # -- helpers --------------------------------------------------------------------------------
     def _roadway_classifier(self) -> RoadwayClassifier | None:

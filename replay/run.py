@@ -106,6 +106,7 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     total_s = max((drive.end_ns - drive.start_ns) / 1e9, 0.0)
     progress = Progress(total_s, enabled=not quiet)
     evaluator = DriveEvaluator(pipeline.truth.intervals) if pipeline.truth is not None else None
+    opening_warnings = len(drive.warnings)
     for warning in drive.warnings:
         sink.log_warning(drive.start_ns, 0, warning)
     frames = 0
@@ -128,7 +129,10 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     progress.close()
     if frames == 0:
         raise DriveError(f"{drive.path}: no observation frame could be formed (no GPS fix or CAN frame)")
-    warnings = (*drive.warnings, *pipeline.warnings, *pipeline.externals.warnings)
+    # Warnings found while reading (a truncated file, bad CAN data) are logged at the end.
+    warnings = (*drive.warnings, *pipeline.data_warnings(), *pipeline.externals.warnings)
+    for warning in warnings[opening_warnings:]:
+        sink.log_warning(drive.end_ns, frames - 1, warning)
     evaluation = evaluator.finish() if evaluator is not None else None
     if evaluation is not None:
         sink.log_mismatch_segments(evaluation.segments)
