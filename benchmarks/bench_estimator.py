@@ -56,8 +56,9 @@ def synthetic_models(n_features: int, seed: int) -> MetastateModels:
 
 def sample_drive(models: MetastateModels, frames: int, seed: int) -> np.ndarray:
     """Raw observations: 100-frame stretches of each maneuver in turn."""
-    out, i = [], 0
-    while sum(len(o) for o in out) < frames:
+    out: list[np.ndarray] = []
+    i = 0
+    while sum(o.shape[0] for o in out) < frames:
         maneuver = models.maneuvers[i % len(models.maneuvers)]
         z = models.to_hmm(maneuver).sample(100, random_state=seed + i)[0]
         out.append(z * models.feature_std + models.feature_mean)
@@ -93,7 +94,8 @@ def literal_seconds(models: MetastateModels, x: np.ndarray, samples: int) -> tup
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--models", type=Path, help="a model file (default: synthetic models)")
     parser.add_argument("--features", type=int, default=20)
     parser.add_argument("--frames", type=int, default=1900)

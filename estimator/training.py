@@ -56,13 +56,13 @@ class TrainingConfig:
     """Hyperparameters of the metastate HMMs (defaults and reasons in docs/ESTIMATOR.md)."""
 
     n_states: int = 4
-    n_states_by_maneuver: Mapping[str, int] = field(default_factory=lambda: {STRAIGHT: 3})
-    n_mix: int = 2
+    n_states_by_maneuver: Mapping[str, int] = field(default_factory=lambda: {STRAIGHT: 4})
+    n_mix: int = 3
     ergodic: tuple[str, ...] = (STRAIGHT,)
     #: startprob of a left-to-right model: this much on state 0, the rest spread evenly.
     first_state_entry: float = 0.7
-    variance_floor: float = 0.02  #: in normalised units (features have unit variance overall)
-    n_iter: int = 60
+    variance_floor: float = 0.1  #: in normalised units (features have unit variance overall)
+    n_iter: int = 100
     tol_per_frame: float = 1e-4  #: EM stops when the log-likelihood gain per frame drops below
     restarts: int = 3
     min_examples: int = 5
@@ -71,7 +71,7 @@ class TrainingConfig:
     #: (with a warning; the DSS then skips it wherever a configuration names it)
     on_too_few: Literal["error", "skip"] = "error"
     #: at most this many segments per maneuver (windows of long Straight runs are subsampled)
-    max_segments: int = 400
+    max_segments: int = 2500
     segments: SegmentConfig = field(default_factory=SegmentConfig)
 
     def states_for(self, maneuver: str) -> int:
@@ -149,6 +149,9 @@ class _FlooredGMMHMM(GMMHMM):
     """
 
     variance_floor = 1e-3
+    means_: np.ndarray
+    covars_: np.ndarray
+    weights_: np.ndarray
 
     def _init(self, X: np.ndarray, lengths: Any = None) -> None:
         # Parameters are set by _initial_params; skip GMMHMM's k-means init (it runs even when
@@ -162,8 +165,9 @@ class _FlooredGMMHMM(GMMHMM):
         with np.errstate(divide="ignore", invalid="ignore"):
             super()._do_mstep(stats)
         # A component no frame belongs to any more (weight 0) gets 0/0: keep its old values.
-        self.means_ = np.where(np.isfinite(self.means_), self.means_, previous_means)
-        self.covars_ = np.where(np.isfinite(self.covars_), self.covars_, previous_covars)
+        means: np.ndarray = np.where(np.isfinite(self.means_), self.means_, previous_means)
+        covars: np.ndarray = np.where(np.isfinite(self.covars_), self.covars_, previous_covars)
+        self.means_, self.covars_ = means, covars
         np.maximum(self.covars_, self.variance_floor, out=self.covars_)
 
     def _log_weighted_densities(self, x: np.ndarray) -> np.ndarray:

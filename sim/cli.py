@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
+import tempfile
 from dataclasses import replace
 from pathlib import Path
 
@@ -68,11 +69,13 @@ def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--min-route-m", type=float, default=None, help="shortest ego route in metres")
     parser.add_argument("--max-route-m", type=float, default=None, help="longest ego route in metres")
+    parser.add_argument("-v", "--verbose", action="store_true", help="log each simulation and drive")
+    parser.add_argument("-q", "--quiet", action="store_true", help="log warnings only")
 
 
 def run_simulate(args: argparse.Namespace) -> int:
     """Run ``replay simulate``; library errors propagate (the CLI maps SimError to exit code 2)."""
-    from sim.corpus import CITY_ROUTE, CORPUS_PLANS, HIGHWAY_ROUTE, generate_corpus, make_recordings
+    from sim.corpus import CITY_ROUTE, CORPUS_PLANS, DEFAULT_ROUTES, generate_corpus, make_recordings
     from sim.simulate import Scenario, maneuver_totals, simulate
 
     camera = args.camera if args.camera is not None else args.corpus is None
@@ -82,13 +85,14 @@ def run_simulate(args: argparse.Namespace) -> int:
     elif args.recordings:
         summaries = make_recordings(args.out_dir, options)
     else:
-        route = HIGHWAY_ROUTE if args.map == "e18" else CITY_ROUTE
+        route = DEFAULT_ROUTES.get(args.map, CITY_ROUTE)
         if args.min_route_m is not None:
             route = replace(route, min_length_m=args.min_route_m)
         if args.max_route_m is not None:
             route = replace(route, max_length_m=args.max_route_m)
         scenario = Scenario(args.map, args.seed, args.egos, route, max_duration_s=args.duration)
-        summaries = simulate(scenario, args.out_dir, options, args.out_dir / ".sumo-cache")
+        with tempfile.TemporaryDirectory(prefix="replay-sumo-") as cache:
+            summaries = simulate(scenario, args.out_dir, options, Path(cache))
     out = sys.stdout
     for s in summaries:
         labels = ", ".join(f"{k} {v}" for k, v in sorted(s.maneuvers.items()))
@@ -103,7 +107,6 @@ def main(argv: list[str] | None = None) -> int:
     """Standalone entry: ``python -m sim.cli ...`` (the same as ``replay simulate``)."""
     parser = argparse.ArgumentParser(prog="replay simulate", description="Simulate drives with SUMO.")
     add_simulate_arguments(parser)
-    parser.add_argument("-v", "--verbose", action="store_true")
     args = parser.parse_args(argv)
     logging.basicConfig(
         level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s"

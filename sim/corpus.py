@@ -16,7 +16,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from sim.compress import compress_mcap
 from sim.drive import DriveOptions, DriveSummary
 from sim.errors import SimError
 from sim.highway import GENERATED_MOTORWAY
@@ -30,6 +29,13 @@ CITY_ROUTE = RouteRequirements(min_length_m=1500.0, max_length_m=3000.0, min_jun
 HIGHWAY_ROUTE = RouteRequirements(2500.0, 7000.0, 4, min_left_turns=0, min_right_turns=0, motorway=True)
 #: The generated motorway: on at one interchange, off at another, overtaking on the way.
 MOTORWAY_ROUTE = RouteRequirements(3000.0, 9000.0, 3, min_left_turns=0, min_right_turns=0, motorway=True)
+
+#: The route requirements ``replay simulate --map NAME`` uses by default.
+DEFAULT_ROUTES: dict[str, RouteRequirements] = {
+    "helsinki": CITY_ROUTE,
+    "e18": HIGHWAY_ROUTE,
+    GENERATED_MOTORWAY: MOTORWAY_ROUTE,
+}
 
 
 @dataclass(frozen=True)
@@ -64,7 +70,7 @@ CORPUS_PLANS: dict[str, CorpusPlan] = {
     "train": CorpusPlan("train", city_seeds=(100, 101, 102, 103), interchange_seeds=(200, 201),
                         motorway_seeds=(300, 301, 302)),
     "heldout": CorpusPlan("heldout", city_seeds=(500, 501), interchange_seeds=(600,),
-                          motorway_seeds=(700, 701), city_egos=3, motorway_egos=5),
+                          motorway_seeds=(700, 701, 702, 703), city_egos=3, motorway_egos=5),
 }  # fmt: skip
 
 
@@ -73,10 +79,9 @@ def generate_corpus(
 ) -> list[DriveSummary]:
     """Run every scenario of *plan* and write ``corpus.json`` (drives, durations, label counts)."""
     summaries: list[DriveSummary] = []
-    cache = out_dir / ".sumo-cache"
-    for scenario in plan.scenarios(base_seed):
-        summaries.extend(simulate(scenario, out_dir, options, cache))
-    shutil.rmtree(cache, ignore_errors=True)
+    with tempfile.TemporaryDirectory(prefix="replay-sumo-") as cache:
+        for scenario in plan.scenarios(base_seed):
+            summaries.extend(simulate(scenario, out_dir, options, Path(cache)))
     write_manifest(out_dir / "corpus.json", plan.name, base_seed, summaries)
     return summaries
 
@@ -134,13 +139,14 @@ RECORDINGS: tuple[Recording, ...] = (
 )  # fmt: skip
 
 
-def make_recording(rec: Recording, out_dir: Path, options: DriveOptions, attempts: int = 40) -> DriveSummary:
+def make_recording(
+    rec: Recording, out_dir: Path, options: DriveOptions, cache: Path, attempts: int = 40
+) -> DriveSummary:
     """Simulate seeds rec.seed, rec.seed+1, ... until one drive shows what *rec* requires.
 
     Candidates are judged on a camera-less run (fast); the chosen seed is then simulated again
     with the camera, which gives the same drive because everything is seeded.
     """
-    cache = out_dir / ".sumo-cache"
     for k in range(attempts):
         scenario = replace(rec.scenario, seed=rec.scenario.seed + k)
         with tempfile.TemporaryDirectory(prefix="replay-rec-") as tmp:
@@ -163,8 +169,6 @@ def make_recording(rec: Recording, out_dir: Path, options: DriveOptions, attempt
                 old.unlink(missing_ok=True)
             shutil.move(summary.drive_path, drive)
             shutil.move(summary.labels_path, labels)
-        if drive.suffix == ".mcap":
-            compress_mcap(drive)
         logger.info(
             "%s: seed %d, %.0f s, %s", rec.stem, scenario.seed, summary.duration_s, dict(summary.maneuvers)
         )
@@ -183,8 +187,8 @@ def _suitable(rec: Recording, summary: DriveSummary) -> bool:
 
 def make_recordings(out_dir: Path, options: DriveOptions) -> list[DriveSummary]:
     out_dir.mkdir(parents=True, exist_ok=True)
-    summaries = [make_recording(rec, out_dir, options) for rec in RECORDINGS]
-    shutil.rmtree(out_dir / ".sumo-cache", ignore_errors=True)
+    with tempfile.TemporaryDirectory(prefix="replay-sumo-") as cache:
+        summaries = [make_recording(rec, out_dir, options, Path(cache)) for rec in RECORDINGS]
     (out_dir / "recordings.json").write_text(
         json.dumps(
             [

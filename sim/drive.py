@@ -17,11 +17,12 @@ from replay.drive_writer import DriveWriter
 from replay.labels import LabelInterval, write_labels
 from replay.records import CameraImage, GpsFix
 from sim.can_encoding import EncodedFrames
+from sim.compress import compress_mcap
 from sim.gps_model import GpsErrorModel, gps_fixes
 from sim.kinematics import Kinematics, kinematics_from_trace
 from sim.labels import drive_labels, intersections_passed, to_labels
 from sim.network import Network
-from sim.run import EgoTrace, LaneChangeEvent
+from sim.run import NO_SURROUNDINGS, EgoTrace, LaneChangeEvent, Surroundings
 from sim.vehicle_signals import can_frames
 
 logger = logging.getLogger(__name__)
@@ -68,6 +69,7 @@ def write_drive(
     rng: np.random.Generator,
     t_base_ns: int,
     options: DriveOptions,
+    surroundings: Surroundings = NO_SURROUNDINGS,
 ) -> DriveSummary:
     """Write ``<out_stem><suffix>`` and ``<out_stem>.labels.csv`` for one ego."""
     kin = kinematics_from_trace(trace)
@@ -81,11 +83,13 @@ def write_drive(
     if options.camera:
         from sim.camera import camera_images  # Pillow only when a camera is asked for
 
-        images = camera_images(network, kin, t_ns, CAMERA_RATE_HZ)
+        images = camera_images(network, kin, t_ns, CAMERA_RATE_HZ, surroundings, trace.vehicle_id)
 
     drive_path = out_stem.with_name(out_stem.name + SUFFIX[options.fmt])
     labels_path = out_stem.with_name(out_stem.name + ".labels.csv")
     _write_streams(drive_path, options.fmt, fixes, frames, images)
+    if options.fmt == "mcap":
+        compress_mcap(drive_path)  # CAN frames compress about 4:1
     write_labels(labels_path, labels)
     duration = float(trace.t_s[-1] - trace.t_s[0])
     counts = Counter(lab.maneuver for lab in labels)

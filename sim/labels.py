@@ -40,7 +40,7 @@ import sumolib
 from estimator.vocabulary import STRAIGHT, check_maneuver
 from replay.labels import LabelInterval
 from sim.kinematics import Kinematics
-from sim.run import STEP_S, EgoTrace, LaneChangeEvent
+from sim.run import LANE_CHANGE_DURATION_S, STEP_S, EgoTrace, LaneChangeEvent
 from sim.traffic import LEFT_DIRECTIONS, MOTORWAY, MOTORWAY_LINK, RIGHT_DIRECTIONS
 
 TURN_LEAD_S = 1.0
@@ -155,22 +155,25 @@ def junction_connection(net: sumolib.net.Net, from_lane: str, to_lane: str) -> t
     return conns[0].getDirection(), lane.getEdge().getToNode().getID()
 
 
-def lane_change_intervals(trace: EgoTrace, changes: Sequence[LaneChangeEvent]) -> list[StepInterval]:
-    """One interval per lane change: the lateral motion around the lane switch."""
+def lane_change_interval(trace: EgoTrace, change: LaneChangeEvent) -> StepInterval | None:
+    """The lateral motion around one lane switch, or None if SUMO logged no change of lane index."""
+    from_index = int(change.from_lane.rsplit("_", 1)[1])
+    to_index = int(change.to_lane.rsplit("_", 1)[1])
+    if to_index == from_index:
+        return None
     moving_sideways = np.abs(trace.pos_lat) > 1e-3
-    limit = round(2 * 3.0 / STEP_S)
-    out = []
-    for ch in changes:
-        i = int(np.clip(np.searchsorted(trace.t_s, ch.t_s - 1e-6), 0, len(trace.t_s) - 1))
-        start = _extend_while(moving_sideways, i, -1, limit)
-        end = _extend_while(moving_sideways, i, 1, limit)
-        from_index = int(ch.from_lane.rsplit("_", 1)[1])
-        to_index = int(ch.to_lane.rsplit("_", 1)[1])
-        if to_index == from_index:
-            continue
-        maneuver = "LeftLaneChange" if to_index > from_index else "RightLaneChange"
-        out.append(StepInterval(start, end, maneuver, f"lane change at {ch.t_s:.1f} s ({ch.reason})"))
-    return out
+    limit = round(2 * LANE_CHANGE_DURATION_S / STEP_S)
+    i = int(np.clip(np.searchsorted(trace.t_s, change.t_s - 1e-6), 0, len(trace.t_s) - 1))
+    start = _extend_while(moving_sideways, i, -1, limit)
+    end = _extend_while(moving_sideways, i, 1, limit)
+    maneuver = "LeftLaneChange" if to_index > from_index else "RightLaneChange"
+    return StepInterval(start, end, maneuver, f"lane change at {change.t_s:.1f} s ({change.reason})")
+
+
+def lane_change_intervals(trace: EgoTrace, changes: Sequence[LaneChangeEvent]) -> list[StepInterval]:
+    """One interval per lane change of SUMO's lane-change output."""
+    intervals = (lane_change_interval(trace, ch) for ch in changes)
+    return [iv for iv in intervals if iv is not None]
 
 
 def stop_intervals(kin: Kinematics) -> list[StepInterval]:
@@ -202,7 +205,7 @@ def highway_intervals(
         else:
             segments.append([kind[i], i, i])
     lc_steps = [(int(np.searchsorted(trace.t_s, ch.t_s - 1e-6)), ch) for ch in changes]
-    lc_intervals = {ch: iv for ch, iv in zip(changes, lane_change_intervals(trace, changes), strict=False)}
+    lc_intervals = {ch: iv for ch in changes if (iv := lane_change_interval(trace, ch)) is not None}
     for k in range(1, len(segments) - 1):
         before, ramp, after = segments[k - 1], segments[k], segments[k + 1]
         if ramp[0] != "l":

@@ -94,7 +94,8 @@ def resolve_map(name_or_path: str) -> Path:
     """A bundled map name (``helsinki``, ``e18``) or a path to an OSM file."""
     path = BUNDLED_MAPS.get(name_or_path, Path(name_or_path))
     if not path.exists():
-        raise SimError(f"{path}: map not found (bundled maps: {', '.join(BUNDLED_MAPS)})")
+        names = ", ".join([*BUNDLED_MAPS, "e18-motorway"])
+        raise SimError(f"{path}: map not found (not a file, nor one of the maps {names})")
     return path
 
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import sys
 from pathlib import Path
 
 import osmium
@@ -81,7 +82,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("src", type=Path, help="input OSM file (PBF or XML)")
     parser.add_argument("dst", type=Path, help="output OSM file; the suffix chooses the format")
     args = parser.parse_args(argv)
-    n_nodes, n_ways = extract_drivable(args.src, args.dst)
+    try:
+        n_nodes, n_ways = extract_drivable(args.src, args.dst)
+    except SimError as err:
+        print(f"osm_extract: {err}", file=sys.stderr)
+        return 2
     print(f"{args.dst}: {n_nodes} nodes, {n_ways} ways")
     return 0
 

@@ -60,12 +60,41 @@ class LaneChangeEvent:
 
 
 @dataclass(frozen=True)
+class Surroundings:
+    """Every vehicle SUMO recorded near an ego (``--device.fcd.radius``), as flat arrays sorted by time.
+
+    Used only to draw other vehicles in the camera view. ``x, y`` is the front bumper centre.
+    """
+
+    t_s: np.ndarray  # (N,)
+    vehicle_id: np.ndarray  # (N,) str
+    x: np.ndarray
+    y: np.ndarray
+    angle_deg: np.ndarray  # SUMO heading, clockwise from north
+    length_m: np.ndarray
+
+    def at(self, t_s: float) -> np.ndarray:
+        """Indices of the rows at simulation time *t_s*."""
+        lo = np.searchsorted(self.t_s, t_s - 1e-6)
+        hi = np.searchsorted(self.t_s, t_s + 1e-6)
+        return np.arange(lo, hi)
+
+
+NO_SURROUNDINGS = Surroundings(*(np.zeros(0) for _ in range(6)))
+
+#: Vehicle lengths by vType id (the background types of sim.simulate and the ego type).
+VTYPE_LENGTHS_M = {"bgtruck": 12.0, "ego": 4.9}
+DEFAULT_LENGTH_M = 5.0
+
+
+@dataclass(frozen=True)
 class SimulationRecord:
     """Everything read back from one SUMO run: per-ego traces and lane changes, and where it ran."""
 
     traces: dict[str, EgoTrace]
     lane_changes: dict[str, list[LaneChangeEvent]]
     teleported: frozenset[str]
+    surroundings: Surroundings = NO_SURROUNDINGS
 
 
 def run_simulation(
@@ -75,8 +104,13 @@ def run_simulation(
     work_dir: Path,
     seed: int,
     end_s: float,
+    surroundings_radius_m: float = 0.0,
 ) -> SimulationRecord:
-    """Simulate until *end_s* (or until the network is empty) and parse the egos' record."""
+    """Simulate until *end_s* (or until the network is empty) and parse the egos' record.
+
+    With *surroundings_radius_m* > 0 the FCD also holds every vehicle within that radius of an ego
+    (for the camera), at the cost of a larger FCD file.
+    """
     fcd = work_dir / "fcd.xml"
     lane_changes = work_dir / "lanechanges.xml"
     summary = work_dir / "teleports.xml"
@@ -86,36 +120,44 @@ def run_simulation(
         "--step-length", f"{STEP_S}", "--lanechange.duration", f"{LANE_CHANGE_DURATION_S}",
         "--seed", str(seed), "--end", f"{end_s:.1f}",
         "--fcd-output", str(fcd), "--device.fcd.explicit", ",".join(ego_ids),
-        "--fcd-output.attributes", "x,y,angle,speed,lane,posLat,acceleration,signals",
+        "--fcd-output.attributes", "x,y,angle,type,speed,lane,posLat,acceleration,signals",
         "--lanechange-output", str(lane_changes),
         "--statistic-output", str(summary),
         "--time-to-teleport", "240", "--collision.action", "warn", "--ignore-route-errors",
         "--no-step-log", "--no-warnings",
     ]  # fmt: skip
+    if surroundings_radius_m > 0:
+        cmd += ["--device.fcd.radius", f"{surroundings_radius_m:.0f}"]
     run_tool(cmd, f"sumo on {network.net_path.name}")
-    traces = read_fcd(fcd, set(ego_ids))
+    traces, surroundings = read_fcd(fcd, set(ego_ids))
     changes = read_lane_changes(lane_changes, set(ego_ids))
-    return SimulationRecord(traces, changes, frozenset(_teleported_egos(traces)))
+    return SimulationRecord(traces, changes, frozenset(_teleported_egos(traces)), surroundings)
 
 
-def read_fcd(path: Path, ego_ids: set[str]) -> dict[str, EgoTrace]:
-    """Parse an FCD file into one :class:`EgoTrace` per ego (streaming, memory flat)."""
+def read_fcd(path: Path, ego_ids: set[str]) -> tuple[dict[str, EgoTrace], Surroundings]:
+    """Parse an FCD file into one :class:`EgoTrace` per ego and the other vehicles (streaming)."""
     cols: dict[str, dict[str, list]] = defaultdict(lambda: defaultdict(list))
+    others: dict[str, list] = defaultdict(list)
     t = 0.0
     try:
-        for _event, el in ET.iterparse(path, events=("start",)):
+        for event, el in ET.iterparse(path, events=("start", "end")):
             if el.tag == "timestep":
-                t = float(el.get("time", "0"))
-            elif el.tag == "vehicle" and el.get("id") in ego_ids:
-                c = cols[el.get("id", "")]
-                c["t"].append(t)
-                for key in ("x", "y", "angle", "speed", "acceleration", "posLat"):
-                    c[key].append(float(el.get(key, "0")))
-                c["signals"].append(int(el.get("signals", "0")))
-                c["lane"].append(el.get("lane", ""))
+                if event == "start":
+                    t = float(el.get("time", "0"))
+                else:
+                    el.clear()  # keep memory flat: the vehicles of this step are consumed
+            elif el.tag == "vehicle" and event == "start":
+                vid = el.get("id", "")
+                if vid in ego_ids:
+                    _append_ego_row(cols[vid], t, el)
+                others["t"].append(t)
+                others["id"].append(vid)
+                for key in ("x", "y", "angle"):
+                    others[key].append(float(el.get(key, "0")))
+                others["length"].append(VTYPE_LENGTHS_M.get(el.get("type", ""), DEFAULT_LENGTH_M))
     except ET.ParseError as err:
         raise SumoError(f"{path}: unreadable FCD output ({err})") from err
-    return {
+    traces = {
         vid: EgoTrace(
             vehicle_id=vid,
             t_s=np.round(np.asarray(c["t"]), 3),
@@ -130,6 +172,23 @@ def read_fcd(path: Path, ego_ids: set[str]) -> dict[str, EgoTrace]:
         )
         for vid, c in cols.items()
     }
+    surroundings = Surroundings(
+        t_s=np.round(np.asarray(others["t"], dtype=float), 3),
+        vehicle_id=np.asarray(others["id"], dtype=str),
+        x=np.asarray(others["x"], dtype=float),
+        y=np.asarray(others["y"], dtype=float),
+        angle_deg=np.asarray(others["angle"], dtype=float),
+        length_m=np.asarray(others["length"], dtype=float),
+    )
+    return traces, surroundings
+
+
+def _append_ego_row(c: dict[str, list], t: float, el: ET.Element) -> None:
+    c["t"].append(t)
+    for key in ("x", "y", "angle", "speed", "acceleration", "posLat"):
+        c[key].append(float(el.get(key, "0")))
+    c["signals"].append(int(el.get("signals", "0")))
+    c["lane"].append(el.get("lane", ""))
 
 
 def read_lane_changes(path: Path, ego_ids: set[str]) -> dict[str, list[LaneChangeEvent]]:

@@ -15,9 +15,10 @@ import numpy as np
 from sim.can_encoding import load_dbc
 from sim.drive import DriveOptions, DriveSummary, clock_base_ns, write_drive
 from sim.errors import SimError
-from sim.network import network_for
-from sim.run import run_simulation
+from sim.network import Network, network_for
+from sim.run import SimulationRecord, run_simulation
 from sim.traffic import (
+    EgoRoute,
     RouteRequirements,
     choose_ego_routes,
     write_background_routes,
@@ -28,6 +29,7 @@ logger = logging.getLogger(__name__)
 
 WARMUP_S = 60.0  # background traffic fills the network before the first ego departs
 EGO_SPACING_S = 15.0
+CAMERA_RANGE_M = 80.0  # other vehicles within this distance of an ego are recorded for its camera
 MIN_SPEED_FOR_BUDGET = 4.0  # m/s: the slowest plausible average, to size the simulation end
 
 #: Background vehicles: cars with the usual spread of desired speeds, and slow trucks to overtake.
@@ -55,19 +57,31 @@ class Scenario:
 
 
 def simulate(
-    scenario: Scenario, out_dir: Path, options: DriveOptions, cache_dir: Path | None = None
+    scenario: Scenario, out_dir: Path, options: DriveOptions, cache_dir: Path
 ) -> list[DriveSummary]:
-    """Run *scenario* and write one drive (+ labels) per ego into *out_dir*."""
+    """Run *scenario* and write one drive (+ labels) per ego into *out_dir*.
+
+    *cache_dir* holds the built networks (reused across scenarios) and SUMO's scratch files.
+    """
     out_dir.mkdir(parents=True, exist_ok=True)
-    cache = cache_dir or out_dir / ".sumo-cache"
-    rng = random.Random(scenario.seed)
-    network = network_for(scenario.map_name, cache)
+    network = network_for(scenario.map_name, cache_dir)
     routes = choose_ego_routes(
-        network, scenario.egos, rng, scenario.requirements, WARMUP_S, EGO_SPACING_S, id_prefix="ego"
+        network, scenario.egos, random.Random(scenario.seed), scenario.requirements, WARMUP_S, EGO_SPACING_S
     )
+    record = _run_sumo(scenario, network, routes, cache_dir, with_surroundings=options.camera)
+    summaries = _write_drives(scenario, network, routes, record, out_dir, options)
+    if not summaries:
+        raise SimError(f"seed {scenario.seed} on {scenario.map_name}: no ego produced a drive")
+    return summaries
+
+
+def _run_sumo(
+    scenario: Scenario, network: Network, routes: Sequence[EgoRoute], cache_dir: Path, with_surroundings: bool
+) -> SimulationRecord:
+    """Background traffic + the egos through SUMO, in a scratch directory removed afterwards."""
     longest = max(sum(network.net.getEdge(e).getLength() for e in r.edges) for r in routes)
     end_s = min(scenario.max_duration_s, routes[-1].depart_s + longest / MIN_SPEED_FOR_BUDGET + 60.0)
-    work = Path(tempfile.mkdtemp(prefix="sumo-", dir=cache))
+    work = Path(tempfile.mkdtemp(prefix="sumo-", dir=cache_dir))
     try:
         types = work / "types.add.xml"
         types.write_text(BACKGROUND_TYPES)
@@ -75,11 +89,23 @@ def simulate(
             network, work / "background.rou.xml", scenario.seed, end_s, scenario.background_period_s, types
         )
         egos = write_ego_routes(routes, work / "egos.rou.xml")
-        record = run_simulation(
-            network, [background, egos], [r.vehicle_id for r in routes], work, scenario.seed, end_s
-        )
+        return run_simulation(
+            network, [background, egos], [r.vehicle_id for r in routes], work, scenario.seed, end_s,
+            surroundings_radius_m=CAMERA_RANGE_M if with_surroundings else 0.0,
+        )  # fmt: skip
     finally:
         shutil.rmtree(work, ignore_errors=True)
+
+
+def _write_drives(
+    scenario: Scenario,
+    network: Network,
+    routes: Sequence[EgoRoute],
+    record: SimulationRecord,
+    out_dir: Path,
+    options: DriveOptions,
+) -> list[DriveSummary]:
+    """One drive per ego that SUMO drove without teleporting it."""
     db = load_dbc()
     summaries = []
     for i, route in enumerate(routes):
@@ -88,25 +114,14 @@ def simulate(
             logger.warning("seed %d: %s gave no usable trace; skipped", scenario.seed, route.vehicle_id)
             continue
         if trace.edge[-1] != route.edges[-1]:
-            logger.warning(
-                "seed %d: %s did not finish its route by %.0f s", scenario.seed, route.vehicle_id, end_s
-            )
+            logger.warning("seed %d: %s did not finish its route in time", scenario.seed, route.vehicle_id)
         stem = out_dir / f"{scenario.name_prefix}_{scenario.map_name}_s{scenario.seed}_{route.vehicle_id}"
-        drive_rng = np.random.default_rng([scenario.seed, i])
+        changes = record.lane_changes.get(route.vehicle_id, [])
+        drive_rng = np.random.default_rng([scenario.seed, i])  # sensor noise and GPS error of this ego
+        base = clock_base_ns(scenario.seed)
         summaries.append(
-            write_drive(
-                network,
-                trace,
-                record.lane_changes.get(route.vehicle_id, []),
-                stem,
-                db,
-                drive_rng,
-                clock_base_ns(scenario.seed),
-                options,
-            )
+            write_drive(network, trace, changes, stem, db, drive_rng, base, options, record.surroundings)
         )
-    if not summaries:
-        raise SimError(f"seed {scenario.seed} on {scenario.map_name}: no ego produced a drive")
     return summaries
 
 

@@ -179,7 +179,12 @@ def choose_ego_routes(
                 "attempt %d: %s, %.0f m, %d junctions", attempt, route.vehicle_id, length, len(passages)
             )
     if len(chosen) < count:
-        raise RouteError(f"{network.net_path}: found only {len(chosen)} of {count} ego routes meeting {req}")
+        raise RouteError(
+            f"{network.net_path.name}: found only {len(chosen)} of {count} ego routes of "
+            f"{req.min_length_m:.0f}-{req.max_length_m:.0f} m with >= {req.min_junctions} junctions, "
+            f">= {req.min_left_turns} left and >= {req.min_right_turns} right turns"
+            + (", on and off a motorway" if req.motorway else "")
+        )
     return chosen
 
 

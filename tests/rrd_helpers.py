@@ -70,7 +70,8 @@ def read_recording(path: Path) -> dict[str, Entity]:
 
 
 def training_route(laps: int = 6) -> list[Segment]:
-    """Enough examples of every city maneuver (five apiece at least) for `replay train`."""
+    """Enough examples of every maneuver (five apiece at least) for `replay train`; the highway ones
+    are stood in for by hard acceleration and braking (see :func:`_frame_kinds`)."""
     route: list[Segment] = []
     for lap in range(laps):
         route += city_drive()
@@ -172,7 +173,7 @@ def write_labelled_drive(path: Path, segments: Sequence[Segment], *, seed: int, 
             ids = np.concatenate([np.full(hi - lo, can_id, np.uint32) for can_id, _, _ in can])
             data = np.concatenate([payload[lo:hi] for _, _, payload in can])
             writer.write_can_batch(cycle_t[order], ids[order], data[order])
-            fix = obs[lo].gps
+            fix = obs[hi - 1].gps  # where the car is at the end of the cycle
             stamp = int(t_ns[hi - 1]) + 9_000_000  # just after the cycle's last CAN frame
             late_enough = t_ns[lo] - t0_ns >= gps_from_s * 1e9
             if fix is not None and math.isfinite(fix.lat) and late_enough:

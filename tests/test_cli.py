@@ -12,6 +12,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import shutil
 import subprocess
 import sys
 from collections.abc import Iterator
@@ -22,6 +23,7 @@ from rrd_helpers import (
     T0_NS,
     assert_contract_report,
     labels_path,
+    read_recording,
     short_route,
     small_jpeg,
     trained_models,
@@ -29,6 +31,7 @@ from rrd_helpers import (
     write_labelled_drive,
 )
 
+from replay import entities as ep
 from replay.cli import main
 from replay.drive_writer import DriveWriter
 from replay.records import CameraImage
@@ -233,6 +236,25 @@ def test_replay_writes_the_recording_beside_the_drive(
     )
 
 
+def test_truncated_drive_is_replayed_as_far_as_it_can_be_read(
+    capsys: pytest.CaptureFixture[str], drive: Path, models: Path
+) -> None:
+    """Bad input never loses the good data around it: a cut-off drive is a warning, not a failure."""
+    whole = drive.read_bytes()
+    cut = drive.with_name("cut.mcap")
+    cut.write_bytes(whole[: len(whole) * 2 // 3])
+    code, _, err = run_cli(capsys, cut, "--models", models)
+    assert code == 0, err
+    warnings = [line for line in err.splitlines() if "WARNING" in line and str(cut) in line]
+    assert warnings and "truncated" in warnings[0], err
+    entities = read_recording(cut.with_suffix(".rrd"))
+    frames = {row["frame"] for row in entities[ep.loglik_path("Straight")].rows}
+    assert 100 < len(frames) < 330  # about two thirds of the drive's 343 frames
+    events = entities[ep.DSS_EVENTS].rows
+    logged = [row["TextLog:text"][0] for row in events if row["TextLog:level"] == ["WARN"]]
+    assert any("truncated" in text for text in logged), "the warning is logged into the recording too"
+
+
 def test_quiet_prints_nothing(
     capsys: pytest.CaptureFixture[str], drive: Path, models: Path, tmp_path: Path
 ) -> None:
@@ -250,20 +272,78 @@ def test_eval_json_shape(capsys: pytest.CaptureFixture[str], drive: Path, models
     assert_contract_report(report, drives=1)
 
 
+def test_eval_table_agrees_with_json(capsys: pytest.CaptureFixture[str], drive: Path, models: Path) -> None:
+    mismatches = drive.with_name("mismatches.csv")
+    code, table, err = run_cli(capsys, "eval", drive, "--models", models, "--mismatches", mismatches)
+    assert code == 0, err
+    _, out, _ = run_cli(capsys, "eval", drive, "--models", models, "--json")
+    report = json.loads(out)
+    assert f"frame accuracy {report['frame_accuracy']:.3f}" in table
+    assert f"macro F1 {report['macro_f1']:.3f}" in table
+    rows = mismatches.read_text().splitlines()
+    assert rows[0].startswith("start_ns,end_ns,") and "truth_in_dss" in rows[0]
+    assert len(rows) > 1 or report["frame_accuracy"] == 1.0
+
+
 # --- real processes -----------------------------------------------------------------------------
 
 
-def _subprocess(*argv: str | Path) -> subprocess.CompletedProcess[str]:
+def console_script() -> str | None:
+    """The installed ``replay`` console script of this interpreter's environment, if any."""
+    return shutil.which("replay", path=str(Path(sys.executable).parent))
+
+
+ENTRY_POINTS = {
+    "module": lambda: [sys.executable, "-m", "replay.cli"],
+    "console script": lambda: [script] if (script := console_script()) else None,
+}
+
+
+@pytest.mark.parametrize("entry", sorted(ENTRY_POINTS))
+def test_real_process_help_and_bad_input(tmp_path: Path, entry: str) -> None:
+    command = ENTRY_POINTS[entry]()
+    if command is None:
+        pytest.skip("the `replay` console script is not installed here (pip install -e .)")
     env = {**os.environ, "RERUN_ANALYTICS": "0", "PYTHONPATH": str(REPO)}
-    return subprocess.run([sys.executable, "-m", "replay.cli", *map(str, argv)], capture_output=True,
-                          text=True, timeout=60, env=env, cwd=REPO)
 
+    def run(*argv: str | Path) -> subprocess.CompletedProcess[str]:
+        return subprocess.run([*command, *map(str, argv)], capture_output=True, text=True, timeout=60,
+                              env=env, cwd=tmp_path)
 
-def test_module_entry_point_help_and_bad_input(tmp_path: Path) -> None:
-    helped = _subprocess("--help")
+    helped = run("--help")
     assert helped.returncode == 0 and helped.stdout.startswith("usage: replay")
     missing = tmp_path / "gone.mcap"
-    failed = _subprocess(missing)
+    failed = run(missing)
     assert failed.returncode == 2
     assert failed.stderr.strip().splitlines() == [failed.stderr.strip()], failed.stderr
     assert str(missing) in failed.stderr and "Traceback" not in failed.stderr
+
+
+# --- the held-out table script (benchmarks/eval_table.py) ------------------------------------------
+
+
+def test_eval_table_script(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch, drive: Path, models: Path
+) -> None:
+    """The held-out table script (run on the corpus by the lead): one markdown row per mode and window."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("eval_table", REPO / "benchmarks" / "eval_table.py")
+    assert spec is not None and spec.loader is not None
+    eval_table = importlib.util.module_from_spec(spec)
+    monkeypatch.setitem(sys.modules, "eval_table", eval_table)  # its dataclasses look themselves up there
+    spec.loader.exec_module(eval_table)
+    raw = drive.with_name("raw.json")
+    code = eval_table.main([str(drive.parent), "--modes", "reset,carry", "--windows", "0,3", "--workers", "1",
+                            "--models", str(models), "--json-out", str(raw)])
+    out = capsys.readouterr().out
+    assert code == 0
+    rows = [line for line in out.splitlines() if line.startswith("| ")]
+    assert rows[0].startswith("| mode | window | frame acc. | macro F1 | min recall |")
+    assert [r.split(" | ")[:2] for r in rows[1:]] == [["| reset", "since reset"], ["| reset", "3 s"],
+                                                       ["| carry", "since reset"], ["| carry", "3 s"]]
+    reports = json.loads(raw.read_text())
+    configs = [(r["mode"], r["window_s"]) for r in reports]
+    assert configs == [("reset", 0), ("reset", 3), ("carry", 0), ("carry", 3)]
+    for report in reports:
+        assert_contract_report({k: v for k, v in report.items() if k not in ("mode", "window_s")}, drives=1)

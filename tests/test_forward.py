@@ -9,7 +9,6 @@ from estimator.errors import EstimatorError
 from estimator.forward import ForwardBank
 from estimator.models import MetastateModels, MetastateParams
 
-SEED = 20261212
 N_FEATURES = 4
 
 
@@ -26,7 +25,7 @@ def random_params(rng: np.random.Generator, n_states: int, n_mix: int, n_feature
     )
 
 
-def random_models(seed: int = SEED) -> MetastateModels:
+def random_models(seed: int) -> MetastateModels:
     """Three metastates of different sizes, so the bank must pad states and mixtures."""
     rng = np.random.default_rng(seed)
     shapes = {"Straight": (3, 2), "Stop": (5, 2), "LeftTurn": (4, 1)}
@@ -35,7 +34,7 @@ def random_models(seed: int = SEED) -> MetastateModels:
                            rng.normal(size=N_FEATURES), rng.uniform(0.5, 2.0, size=N_FEATURES))
 
 
-def observations(models: MetastateModels, n: int, seed: int = SEED) -> np.ndarray:
+def observations(models: MetastateModels, n: int, seed: int) -> np.ndarray:
     rng = np.random.default_rng(seed + 1)
     return models.feature_mean + models.feature_std * rng.normal(scale=1.5, size=(n, N_FEATURES))
 
@@ -44,9 +43,9 @@ def hmmlearn_score(models: MetastateModels, maneuver: str, raw: np.ndarray) -> f
     return float(models.to_hmm(maneuver).score(models.normalise(raw)))
 
 
-def test_prefix_loglik_equals_hmmlearn_score() -> None:
-    models = random_models()
-    x = observations(models, 120)
+def test_prefix_loglik_equals_hmmlearn_score(seed: int) -> None:
+    models = random_models(seed)
+    x = observations(models, 120, seed)
     bank = ForwardBank(models)
     for t in range(len(x)):
         ll = bank.step(x[t])
@@ -57,9 +56,9 @@ def test_prefix_loglik_equals_hmmlearn_score() -> None:
 
 
 @pytest.mark.parametrize("window", [1, 5, 23])
-def test_window_loglik_equals_hmmlearn_score_of_last_w(window: int) -> None:
-    models = random_models()
-    x = observations(models, 80)
+def test_window_loglik_equals_hmmlearn_score_of_last_w(window: int, seed: int) -> None:
+    models = random_models(seed)
+    x = observations(models, 80, seed)
     bank = ForwardBank(models, window_frames=window)
     for t in range(len(x)):
         ll = bank.step(x[t]).copy()
@@ -71,9 +70,9 @@ def test_window_loglik_equals_hmmlearn_score_of_last_w(window: int) -> None:
 
 
 @pytest.mark.parametrize("window", [None, 9])
-def test_reset_of_one_metastate_restarts_only_its_sequence(window: int | None) -> None:
-    models = random_models()
-    x = observations(models, 60)
+def test_reset_of_one_metastate_restarts_only_its_sequence(window: int | None, seed: int) -> None:
+    models = random_models(seed)
+    x = observations(models, 60, seed)
     bank = ForwardBank(models, window_frames=window)
     reset_at = 31
     for t in range(len(x)):
@@ -88,9 +87,9 @@ def test_reset_of_one_metastate_restarts_only_its_sequence(window: int | None) -
                 hmmlearn_score(models, maneuver, x[start : t + 1]), abs=1e-6, rel=0)
 
 
-def test_increment_is_the_one_frame_predictive_of_the_window() -> None:
-    models = random_models()
-    x = observations(models, 40)
+def test_increment_is_the_one_frame_predictive_of_the_window(seed: int) -> None:
+    models = random_models(seed)
+    x = observations(models, 40, seed)
     window = 6
     bank = ForwardBank(models, window_frames=window)
     for t in range(len(x)):
@@ -103,9 +102,9 @@ def test_increment_is_the_one_frame_predictive_of_the_window() -> None:
             assert bank.increment[bank.index(maneuver)] == pytest.approx(expected, abs=1e-6, rel=0)
 
 
-def test_outlier_frames_stay_finite_and_raise_no_floating_point_errors() -> None:
-    models = random_models()
-    x = observations(models, 50)
+def test_outlier_frames_stay_finite_and_raise_no_floating_point_errors(seed: int) -> None:
+    models = random_models(seed)
+    x = observations(models, 50, seed)
     x[10] += 1e4 * models.feature_std  # a frame no state explains: ~1e8 nats below everything
     bank = ForwardBank(models, window_frames=8)
     with np.errstate(divide="raise", invalid="raise", over="raise"):
@@ -116,8 +115,8 @@ def test_outlier_frames_stay_finite_and_raise_no_floating_point_errors() -> None
         hmmlearn_score(models, "Straight", x[-8:]), abs=1e-6, rel=0)
 
 
-def test_bad_arguments_are_refused() -> None:
-    models = random_models()
+def test_bad_arguments_are_refused(seed: int) -> None:
+    models = random_models(seed)
     with pytest.raises(EstimatorError, match="window_frames"):
         ForwardBank(models, window_frames=0)
     with pytest.raises(EstimatorError, match="RightTurn"):

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from replay.labels import load_labels
+from replay.records import GpsFix
 from replay.sources import open_drive
 from sim.can_encoding import DEFAULT_DBC, load_dbc
 from sim.drive import DriveOptions, DriveSummary, clock_base_ns, write_drive
@@ -147,6 +148,33 @@ def test_labels_hold_every_stop_and_lane_change(simulated: SimulatedDrive) -> No
 
 
 @pytest.mark.sumo
+def test_drive_can_decodes_to_the_kinematics_within_sensor_noise(simulated: SimulatedDrive) -> None:
+    """Through the writer, the reader and the project's decoder: speed and yaw rate match the truth."""
+    from replay.can import CanDecoder
+    from replay.records import CanBatch
+
+    kin = kinematics_from_trace(simulated.trace)
+    t_truth = simulated.t_base_ns + np.round(kin.t_s * 1e9).astype(np.int64)
+    decoder = CanDecoder.from_files()
+    got: dict[str, list[np.ndarray]] = {"speed": [], "yaw_rate": [], "t_speed": [], "t_yaw_rate": []}
+    with open_drive(simulated.summary.drive_path) as drive:
+        for record in drive.records():
+            if isinstance(record, CanBatch):
+                for name, (t, v) in decoder.decode(record).items():
+                    if name in ("speed", "yaw_rate"):
+                        got[name].append(v)
+                        got[f"t_{name}"].append(t)
+    noise = SensorNoise()
+    for name, truth, bound in (
+        ("speed", kin.speed, 5 * noise.speed_kph / 3.6 + 0.01),
+        ("yaw_rate", kin.yaw_rate_dps, 5 * noise.yaw_rate_dps + 5 * noise.yaw_rate_bias_dps + 0.01),
+    ):
+        t, v = np.concatenate(got[f"t_{name}"]), np.concatenate(got[name])
+        assert len(v) > 40 * simulated.summary.duration_s  # 50 Hz and 100 Hz messages
+        assert np.max(np.abs(v - np.interp(t, t_truth, truth))) < bound, name
+
+
+@pytest.mark.sumo
 def test_can_frames_decode_back_to_the_kinematics(simulated: SimulatedDrive) -> None:
     """Noise-free frames decode (cantools) to the true kinematics within half the DBC resolution."""
     kin = kinematics_from_trace(simulated.trace)
@@ -238,3 +266,58 @@ def test_bundled_recordings_read_back(stem: str) -> None:
         assert {"LeftTurn", "RightTurn", "Stop"} <= names and names & {"LeftLaneChange", "RightLaneChange"}
     if stem == "short_highway":
         assert {"EnterHighway", "ExitHighway"} <= names
+
+
+@pytest.mark.sumo
+def test_motorway_drive_labels_each_ramp(tmp_path: Path) -> None:
+    """On the generated motorway every ramp the ego takes onto / off the motorway is labelled."""
+    from sim.highway import GENERATED_MOTORWAY
+    from sim.simulate import Scenario, simulate
+
+    req = RouteRequirements(800.0, 5000.0, 2, 0, 0, motorway=True, ramp_to_ramp=True)
+    scenario = Scenario(GENERATED_MOTORWAY, 4, 1, req, 3.0)
+    (summary,) = simulate(scenario, tmp_path / "drives", DriveOptions(), tmp_path / "cache")
+    names = [iv.maneuver for iv in load_labels(summary.labels_path).intervals]
+    assert names.count("EnterHighway") == 1 and names.count("ExitHighway") == 1
+    assert names.index("EnterHighway") < names.index("ExitHighway")
+    with open_drive(summary.drive_path) as drive:
+        assert all(drive.start_ns <= iv.start_ns < iv.end_ns <= drive.end_ns for iv in summary.labels)
+
+
+@pytest.mark.sumo
+def test_simulate_command(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    import argparse
+
+    from sim.cli import add_simulate_arguments, run_simulate
+
+    parser = argparse.ArgumentParser()
+    add_simulate_arguments(parser)
+    args = parser.parse_args(
+        ["--map", "helsinki", "--seed", "3", "--min-route-m", "300", "--max-route-m", "500",
+         "--no-camera", "--gps-sigma", "2.0", "--out-dir", str(tmp_path)]
+    )  # fmt: skip
+    assert run_simulate(args) == 0
+    drives = sorted(tmp_path.glob("*.mcap"))
+    assert len(drives) == 1
+    written = sorted(p.name for p in tmp_path.iterdir())
+    assert written == sorted([drives[0].name, f"{drives[0].stem}.labels.csv"])  # no scratch files left
+    with open_drive(drives[0]) as drive:
+        assert not drive.streams["camera"]
+        fix = next(r for r in drive.records() if isinstance(r, GpsFix))
+    assert fix.covariance is not None and fix.covariance[0] == pytest.approx(4.0)
+    assert "1 drives" in capsys.readouterr().out
+
+
+def test_osm_extract_keeps_drivable_ways_only(tmp_path: Path) -> None:
+    from sim.osm_extract import extract_drivable
+
+    src = tmp_path / "area.osm"
+    src.write_text(
+        "<?xml version='1.0' encoding='UTF-8'?>\n<osm version=\"0.6\">\n"
+        + "".join(f'<node id="{i}" version="1" lat="60.1{i}" lon="24.9{i}"/>\n' for i in range(1, 6))
+        + '<way id="10" version="1"><nd ref="1"/><nd ref="2"/><tag k="highway" v="residential"/></way>\n'
+        + '<way id="11" version="1"><nd ref="3"/><nd ref="4"/><tag k="highway" v="footway"/></way>\n'
+        + '<way id="12" version="1"><nd ref="2"/><nd ref="5"/><tag k="highway" v="motorway_link"/></way>\n'
+        + "</osm>\n"
+    )
+    assert extract_drivable(src, tmp_path / "out.osm.pbf") == (3, 2)  # nodes 1, 2, 5; ways 10, 12
