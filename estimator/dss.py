@@ -121,6 +121,7 @@ class Dss:
         self._buffer: deque[np.ndarray] = deque(maxlen=max(rescore_frames, 0) or None)
         self._rescore_frames = max(rescore_frames, 0)
         self._warned: set[str] = set()
+        self._warned_non_finite = False
         start = tuple(initial_members) if initial_members is not None else self._all
         unknown = [m for m in start if m not in self._k]
         if unknown:
@@ -203,6 +204,8 @@ class Dss:
     def step(self, features: np.ndarray) -> DssStep:
         """Score one raw feature vector (F,) and return the estimate."""
         x = np.asarray(features, dtype=np.float64)
+        if not math.isfinite(x.sum()):
+            return self._hold(x)
         if self._rescore_frames:
             self._buffer.append(x.copy())
         loglik = self._bank.step(x)
@@ -232,6 +235,17 @@ class Dss:
             predicted_next=self._next_of[self._estimate],
             posterior={m: w / total for m, w in zip(members, weights, strict=True)},
         )
+
+    def _hold(self, x: np.ndarray) -> DssStep:
+        """A frame with a non-finite feature is not scored (it would poison every recursion)."""
+        if not self._warned_non_finite:
+            self._warned_non_finite = True
+            bad = [i for i, v in enumerate(x.tolist()) if not math.isfinite(v)]
+            names = [self.models.feature_names[i] for i in bad if i < len(self.models.feature_names)]
+            _log.warning("non-finite feature(s) %s: such frames are skipped (warned once)", names or bad)
+        members = self._members
+        return DssStep(members, self.loglik(), self._estimate, self._next_of[self._estimate],
+                       {m: math.exp(v) for m, v in self.log_posterior().items()})
 
     # -- internals ----------------------------------------------------------------------------
     @staticmethod

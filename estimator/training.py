@@ -47,7 +47,7 @@ class SegmentConfig:
     min_len: int = 5  #: runs shorter than this are dropped (label noise)
     window_frames: int = 50  #: windowed maneuvers are cut into windows of this many frames
     windowed: tuple[str, ...] = (STRAIGHT, "Stop")  #: long, stationary maneuvers
-    context_frames: int = 10  #: frames before a maneuver's start prepended to its segment
+    context_frames: int = 0  #: frames before a maneuver's start prepended (measured: 0 is best)
     max_frames: int = 600  #: any longer run is also cut into windows of ``window_frames``
 
 

@@ -21,12 +21,20 @@ from sim.gps_model import GpsErrorModel
 logger = logging.getLogger(__name__)
 
 
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
+
+
 def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
     """Add the options of ``replay simulate`` to *parser*."""
     parser.add_argument(
         "--map",
         default="helsinki",
-        help="bundled map (helsinki, e18) or an OSM file (.osm.pbf / .osm); default helsinki",
+        help="bundled map (helsinki, e18), the generated motorway (e18-motorway) or an OSM file "
+        "(.osm.pbf / .osm); default helsinki",
     )
     parser.add_argument(
         "--seed", type=int, default=1, help="seed of routes, traffic and sensor noise (default 1)"
@@ -37,7 +45,9 @@ def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
         default=1200.0,
         help="longest simulated time in seconds; egos still driving then are cut (default 1200)",
     )
-    parser.add_argument("--egos", type=int, default=1, help="ego vehicles, one drive each (default 1)")
+    parser.add_argument(
+        "--egos", type=_positive_int, default=1, help="ego vehicles, one drive each (default 1)"
+    )
     parser.add_argument("--out-dir", type=Path, default=Path("."), help="where drives and labels are written")
     parser.add_argument(
         "--camera",

@@ -123,6 +123,7 @@ def build_generated_motorway(work_dir: Path) -> Network:
                 "--junctions.corner-detail", "5", "-o", str(tmp), "--no-warnings",
             ],
             "netconvert of the generated motorway",
+            work_dir,
         )  # fmt: skip
         tmp.rename(net_path)
         logger.info("built %s", net_path)

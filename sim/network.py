@@ -68,13 +68,16 @@ def sumo_binary(name: str) -> Path:
     return path
 
 
-def run_tool(cmd: list[str], what: str) -> None:
-    """Run a SUMO tool; on failure raise :class:`SumoError` quoting the last line of its stderr."""
+def run_tool(cmd: list[str], what: str, cwd: Path) -> None:
+    """Run a SUMO tool in *cwd*; on failure raise :class:`SumoError` quoting its first error line.
+
+    The working directory matters: some tools (randomTrips) write default-named files into it.
+    """
     home = sumo_home()
     # the wheel carries its own proj.db; without it SUMO cannot convert to lat/lon
     env = dict(os.environ, SUMO_HOME=str(home), PROJ_DATA=str(home / "data" / "proj"))
     logger.debug("running %s", " ".join(cmd))
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=cwd, check=False)
     if proc.returncode != 0:
         lines = [ln for ln in (proc.stderr or proc.stdout).splitlines() if ln.strip()]
         errors = [ln for ln in lines if ln.startswith("Error")] or lines[-1:] or ["no output"]
@@ -122,7 +125,7 @@ def build_network(osm_path: Path, work_dir: Path) -> Network:
         osm_xml = to_osm_xml(osm_path, work_dir / f"{stem}-{digest}.osm.xml")
         tmp = net_path.with_suffix(".tmp.xml")
         cmd = [str(sumo_binary("netconvert")), "--osm-files", str(osm_xml), "-o", str(tmp), "--no-warnings"]
-        run_tool([*cmd, *NETCONVERT_OPTIONS], f"netconvert of {osm_path}")
+        run_tool([*cmd, *NETCONVERT_OPTIONS], f"netconvert of {osm_path}", work_dir)
         tmp.rename(net_path)
         osm_xml.unlink()
         logger.info("built %s from %s", net_path, osm_path)

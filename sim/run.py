@@ -128,7 +128,7 @@ def run_simulation(
     ]  # fmt: skip
     if surroundings_radius_m > 0:
         cmd += ["--device.fcd.radius", f"{surroundings_radius_m:.0f}"]
-    run_tool(cmd, f"sumo on {network.net_path.name}")
+    run_tool(cmd, f"sumo on {network.net_path.name}", work_dir)
     traces, surroundings = read_fcd(fcd, set(ego_ids))
     changes = read_lane_changes(lane_changes, set(ego_ids))
     return SimulationRecord(traces, changes, frozenset(_teleported_egos(traces)), surroundings)

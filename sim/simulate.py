@@ -56,9 +56,7 @@ class Scenario:
     name_prefix: str = "drive"
 
 
-def simulate(
-    scenario: Scenario, out_dir: Path, options: DriveOptions, cache_dir: Path
-) -> list[DriveSummary]:
+def simulate(scenario: Scenario, out_dir: Path, options: DriveOptions, cache_dir: Path) -> list[DriveSummary]:
     """Run *scenario* and write one drive (+ labels) per ego into *out_dir*.
 
     *cache_dir* holds the built networks (reused across scenarios) and SUMO's scratch files.
@@ -132,4 +130,3 @@ def maneuver_totals(summaries: Sequence[DriveSummary]) -> dict[str, int]:
         for name, n in s.maneuvers.items():
             total[name] = total.get(name, 0) + n
     return total
-

@@ -215,8 +215,10 @@ def write_background_routes(
             "--seed", str(seed), "--begin", "0", "--end", f"{end_s:.0f}", "--period", f"{period_s}",
             "--fringe-factor", "5", "--min-distance", "300", "--prefix", "bg", "--vclass", "passenger",
             "--speed-exponent", "2", "--trip-attributes", 'type="bgmix"',
+            "--no-validate",  # duarouter below routes (and drops unroutable trips) once
         ],
         "randomTrips",
+        path.parent,
     )  # fmt: skip
     run_tool(
         [
@@ -225,6 +227,7 @@ def write_background_routes(
             "--ignore-errors", "--no-warnings", "--no-step-log",
         ],
         "duarouter",
+        path.parent,
     )  # fmt: skip
     trips.unlink(missing_ok=True)
     path.with_suffix("").with_suffix(".rou.alt.xml").unlink(missing_ok=True)

@@ -186,3 +186,31 @@ def test_the_dss_names_the_maneuver_that_generated_the_data(mode: str) -> None:
     accuracy = {m: float(np.mean(v)) for m, v in hits.items()}
     print(mode, {m: round(a, 2) for m, a in accuracy.items()})
     assert min(accuracy.values()) > 0.8
+
+
+def test_reset_mode_rescores_the_last_k_frames_after_a_graft() -> None:
+    """rescore_frames=k: after the reset the scored sequence is the last k frames (hmmlearn check)."""
+    k = 6
+    dss = Dss(MODELS, mode="reset", initial_members=("Straight", "Stop"), rescore_frames=k)
+    z = MODELS.to_hmm("Stop").sample(20, random_state=SEED)[0]
+    for x in z:
+        dss.step(x)
+    events = dss.configure(("Straight", "Stop", "LeftTurn"), 5, 20, {"rc": "Road"}, {"rc": "Intersection"})
+    assert [e.kind for e in events] == ["graft", "reset"] and f"last {k} frames" in events[-1].detail
+    for maneuver, ll in dss.loglik().items():
+        assert ll == pytest.approx(float(MODELS.to_hmm(maneuver).score(z[-k:])), abs=1e-6)
+
+
+@pytest.mark.parametrize("mode", ["reset", "carry"])
+def test_a_non_finite_frame_is_skipped_without_poisoning_the_recursions(mode: str) -> None:
+    z = MODELS.to_hmm("Stop").sample(12, random_state=SEED)[0]
+    clean = Dss(MODELS, mode=mode, window_frames=5)  # type: ignore[arg-type]
+    dirty = Dss(MODELS, mode=mode, window_frames=5)  # type: ignore[arg-type]
+    for t, x in enumerate(z):
+        expected = clean.step(x)
+        if t == 6:
+            bad = x.copy()
+            bad[1] = np.nan
+            held = dirty.step(bad)
+            assert all(math.isfinite(v) for v in held.loglik.values())
+        assert dirty.step(x) == expected
