@@ -321,3 +321,21 @@ def test_osm_extract_keeps_drivable_ways_only(tmp_path: Path) -> None:
         + "</osm>\n"
     )
     assert extract_drivable(src, tmp_path / "out.osm.pbf") == (3, 2)  # nodes 1, 2, 5; ways 10, 12
+
+
+@pytest.mark.sumo
+def test_generated_motorway_is_placed_beside_the_e18(tmp_path: Path) -> None:
+    from sim.highway import build_generated_motorway
+    from sim.traffic import MOTORWAY, MOTORWAY_LINK
+
+    network = build_generated_motorway(tmp_path)
+    (x0, y0), (x1, y1) = network.net.getBBoxXY()
+    for x, y in ((x0, y0), (x1, y1)):
+        lon, lat = network.net.convertXY2LonLat(x, y)
+        assert 60.45 < lat < 60.56 and 26.70 < lon < 26.95  # between Loviisa and Kotka
+    edges = network.net.getEdges(withInternal=False)
+    ramps = [e for e in edges if e.getType() == MOTORWAY_LINK]
+    assert len(ramps) == 16  # four diamond interchanges, four ramps each
+    for ramp in ramps:  # every ramp joins or leaves a motorway carriageway
+        neighbours = [*ramp.getIncoming(), *ramp.getOutgoing()]
+        assert any(e.getType() == MOTORWAY for e in neighbours)
