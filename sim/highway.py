@@ -16,6 +16,7 @@ from __future__ import annotations
 import hashlib
 import itertools
 import logging
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -35,16 +36,60 @@ CARRIAGEWAY_OFFSET_M = 12.0  # half the distance between the two carriageways
 RAMP_END_Y_M = 120.0  # where the ramps meet the crossing road, beside the motorway
 SERVICE_ROAD_Y_M = 500.0
 MOTORWAY_SPEED = 33.33  # 120 km/h
+RAMP_SPEED = 22.2  # 80 km/h
 LOCAL_SPEED = 16.67  # 60 km/h
+#: The motorway's ``ref`` in the OSM export: marked as generated, so it is never taken for the real E18.
+MOTORWAY_REF = "E18 (generated)"
 
 
 Edge = tuple[str, str, str, str, int, float]  # id, from node, to node, type, lanes, speed
 
 
-def _layout() -> tuple[dict[str, tuple[float, float]], list[Edge]]:
-    """Nodes (id -> local x along the motorway, y to its left) and the edges between them."""
+@dataclass(frozen=True)
+class Road:
+    """One road of the layout: an OSM way, and the SUMO edge(s) along each pair of its nodes.
+
+    ``edge_ids`` names the forward SUMO edge of each consecutive node pair; a two-way road also
+    gets the reverse edge ``{b}_{a}`` right after each forward one. ``lanes`` is per direction.
+    """
+
+    highway: str  # the OSM highway type (SUMO edge type ``highway.<type>``)
+    name: str
+    ref: str
+    lanes: int
+    speed: float  # m/s
+    nodes: tuple[str, ...]
+    edge_ids: tuple[str, ...]
+    oneway: bool
+    bridge: bool = False
+
+    def edges(self) -> list[Edge]:
+        sumo_type = f"highway.{self.highway}"
+        out: list[Edge] = []
+        for edge_id, (a, b) in zip(self.edge_ids, itertools.pairwise(self.nodes), strict=True):
+            out.append((edge_id, a, b, sumo_type, self.lanes, self.speed))
+            if not self.oneway:
+                out.append((f"{b}_{a}", b, a, sumo_type, self.lanes, self.speed))
+        return out
+
+
+def _two_way(highway: str, name: str, nodes: list[str], bridge: bool = False) -> Road:
+    ids = tuple(f"{a}_{b}" for a, b in itertools.pairwise(nodes))
+    return Road(highway, name, "", 1, LOCAL_SPEED, tuple(nodes), ids, oneway=False, bridge=bridge)
+
+
+def _ramp(edge_id: str, a: str, b: str) -> Road:
+    return Road("motorway_link", "", "", 1, RAMP_SPEED, (a, b), (edge_id,), oneway=True)
+
+
+def _layout() -> tuple[dict[str, tuple[float, float]], list[Road]]:
+    """Nodes (id -> local x along the motorway, y to its left) and the roads between them.
+
+    The one definition of the network: the SUMO edges (:func:`_plain_xml`) and the OpenStreetMap
+    export (:func:`write_osm`) are both made from it, so they cannot disagree.
+    """
     nodes: dict[str, tuple[float, float]] = {}
-    edges: list[Edge] = []
+    roads: list[Road] = []
     crossings = np.arange(INTERCHANGE_SPACING_M, LENGTH_M - 500.0, INTERCHANGE_SPACING_M)
     east_chain, west_chain = ["E_start"], ["W_start"]
     nodes["E_start"], nodes["W_start"] = (0.0, -CARRIAGEWAY_OFFSET_M), (LENGTH_M, CARRIAGEWAY_OFFSET_M)
@@ -57,35 +102,37 @@ def _layout() -> tuple[dict[str, tuple[float, float]], list[Edge]]:
         nodes[f"S{k}"], nodes[f"N{k}"] = (xk, -RAMP_END_Y_M), (xk, RAMP_END_Y_M)
         nodes[f"SS{k}"], nodes[f"NN{k}"] = (xk, -SERVICE_ROAD_Y_M), (xk, SERVICE_ROAD_Y_M)
         east_chain += [f"E_off{k}", f"E_on{k}"]
-        edges += [
-            (f"ramp_E_off{k}", f"E_off{k}", f"S{k}", "highway.motorway_link", 1, 22.2),
-            (f"ramp_E_on{k}", f"S{k}", f"E_on{k}", "highway.motorway_link", 1, 22.2),
-            (f"ramp_W_off{k}", f"W_off{k}", f"N{k}", "highway.motorway_link", 1, 22.2),
-            (f"ramp_W_on{k}", f"N{k}", f"W_on{k}", "highway.motorway_link", 1, 22.2),
+        roads += [
+            _ramp(f"ramp_E_off{k}", f"E_off{k}", f"S{k}"),
+            _ramp(f"ramp_E_on{k}", f"S{k}", f"E_on{k}"),
+            _ramp(f"ramp_W_off{k}", f"W_off{k}", f"N{k}"),
+            _ramp(f"ramp_W_on{k}", f"N{k}", f"W_on{k}"),
         ]
-        # the crossing road (a bridge over the motorway: no junction with it) and its ends
-        for a, b in ((f"SS{k}", f"S{k}"), (f"S{k}", f"N{k}"), (f"N{k}", f"NN{k}")):
-            edges += [(f"{a}_{b}", a, b, "highway.secondary", 1, LOCAL_SPEED),
-                      (f"{b}_{a}", b, a, "highway.secondary", 1, LOCAL_SPEED)]  # fmt: skip
+        # the crossing road: a bridge over the motorway (no junction with it) between the ramp ends
+        crossing = f"Interchange {k + 1} road"
+        roads += [
+            _two_way("secondary", crossing, [f"SS{k}", f"S{k}"]),
+            _two_way("secondary", crossing, [f"S{k}", f"N{k}"], bridge=True),
+            _two_way("secondary", crossing, [f"N{k}", f"NN{k}"]),
+        ]
     west_chain += [n for k in reversed(range(len(crossings))) for n in (f"W_off{k}", f"W_on{k}")]
     nodes["E_end"], nodes["W_end"] = (LENGTH_M, -CARRIAGEWAY_OFFSET_M), (0.0, CARRIAGEWAY_OFFSET_M)
     east_chain.append("E_end")
     west_chain.append("W_end")
-    for chain in (east_chain, west_chain):
-        for a, b in itertools.pairwise(chain):
-            edges.append((f"mw_{a}_{b}", a, b, "highway.motorway", 2, MOTORWAY_SPEED))
+    for chain, direction in ((east_chain, "eastbound"), (west_chain, "westbound")):
+        ids = tuple(f"mw_{a}_{b}" for a, b in itertools.pairwise(chain))
+        name = f"Generated motorway ({direction})"
+        roads.append(Road("motorway", name, MOTORWAY_REF, 2, MOTORWAY_SPEED, tuple(chain), ids, True))
     # service roads linking the crossings on both sides, with fringe ends for local traffic
-    for side, y in (("SS", -SERVICE_ROAD_Y_M), ("NN", SERVICE_ROAD_Y_M)):
+    for side, y, name in (("SS", -SERVICE_ROAD_Y_M, "South"), ("NN", SERVICE_ROAD_Y_M, "North")):
         nodes[f"{side}_w"], nodes[f"{side}_e"] = (crossings[0] - 900.0, y), (crossings[-1] + 900.0, y)
         chain = [f"{side}_w", *(f"{side}{k}" for k in range(len(crossings))), f"{side}_e"]
-        for a, b in itertools.pairwise(chain):
-            edges += [(f"{a}_{b}", a, b, "highway.tertiary", 1, LOCAL_SPEED),
-                      (f"{b}_{a}", b, a, "highway.tertiary", 1, LOCAL_SPEED)]  # fmt: skip
-    return nodes, edges
+        roads.append(_two_way("tertiary", f"{name} service road", chain))
+    return nodes, roads
 
 
-def _plain_xml(work_dir: Path) -> tuple[Path, Path]:
-    nodes, edges = _layout()
+def _geodetic(nodes: dict[str, tuple[float, float]]) -> dict[str, tuple[float, float]]:
+    """Node id -> (lat, lon) in degrees, rounded to 1e-7 (OSM's resolution, ~1 cm) for both outputs."""
     proj = LocalProjection(ORIGIN_LAT, ORIGIN_LON)
     theta = np.radians(90.0 - BEARING_DEG)  # the motorway x axis, CCW from east
     ids = list(nodes)
@@ -93,12 +140,16 @@ def _plain_xml(work_dir: Path) -> tuple[Path, Path]:
     east = local[:, 0] * np.cos(theta) - local[:, 1] * np.sin(theta)
     north = local[:, 0] * np.sin(theta) + local[:, 1] * np.cos(theta)
     lat, lon = proj.to_geodetic(east, north)
+    return {i: (round(float(la), 7), round(float(lo), 7)) for i, la, lo in zip(ids, lat, lon, strict=True)}
+
+
+def _plain_xml(work_dir: Path) -> tuple[Path, Path]:
+    nodes, roads = _layout()
     nod = work_dir / "motorway.nod.xml"
     edg = work_dir / "motorway.edg.xml"
-    node_lines = [
-        f'    <node id="{i}" x="{lo:.7f}" y="{la:.7f}"/>' for i, la, lo in zip(ids, lat, lon, strict=True)
-    ]
+    node_lines = [f'    <node id="{i}" x="{lo:.7f}" y="{la:.7f}"/>' for i, (la, lo) in _geodetic(nodes).items()]
     nod.write_text("<nodes>\n" + "\n".join(node_lines) + "\n</nodes>\n")
+    edges = [e for road in roads for e in road.edges()]
     edge_lines = [
         f'    <edge id="{e}" from="{a}" to="{b}" type="{t}" numLanes="{n}" speed="{v}" '
         f'priority="{9 if t == "highway.motorway" else 5}"/>'
