@@ -45,6 +45,7 @@ diverged and re-acquires the pose from the fixes (also counted in ``stats.resets
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
 from collections.abc import Callable
@@ -52,6 +53,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 from filterpy.kalman import ExtendedKalmanFilter
+from scipy import linalg
 
 from estimator.observation import CssState, GpsMeasurement, Observation
 from geo.projection import LocalProjection
@@ -63,8 +65,8 @@ IX, IY, IHEAD, ISPEED, IACCEL, IYAW = range(6)
 STATE_NAMES: tuple[str, ...] = ("x", "y", "heading", "speed", "accel", "yaw_rate")
 _DIM_X = 6
 _TWO_PI = 2.0 * math.pi
-_ROW_SPEED = np.eye(_DIM_X)[ISPEED]  # H row of a CAN speed measurement
-_ROW_YAW = np.eye(_DIM_X)[IYAW]  # H row of a CAN yaw-rate measurement
+_IDENTITY = np.eye(_DIM_X)
+_IDENTITY.flags.writeable = False
 
 
 def wrap_angle(angle: float) -> float:
@@ -131,7 +133,14 @@ class _Acquisition:
 
 
 class _CtraEkf(ExtendedKalmanFilter):
-    """filterpy's EKF with the nonlinear CTRA transition as its state prediction."""
+    """filterpy's EKF with the nonlinear CTRA transition as its state prediction, and a lean step.
+
+    :meth:`predict` and :meth:`update_linearised` are filterpy's ``predict`` and ``update`` equations
+    term for term (the same products in the same order, the Joseph-form covariance update), minus
+    what the CSS filter never reads and which costs more than the algebra on a 6-state filter at
+    10 Hz: the prior/posterior copies, the deep copy of ``z``, the callbacks for H and h(x) (the
+    caller has them as arrays) and scipy's argument checks around the inverse.
+    """
 
     x: np.ndarray
     P: np.ndarray
@@ -140,13 +149,34 @@ class _CtraEkf(ExtendedKalmanFilter):
     def predict_x(self, u: object = 0) -> None:
         self.x = ctra_transition(self.x, self.dt)  # x = f(x, dt)
 
+    def predict(self, u: object = 0) -> None:
+        """x = f(x); P = F P F' + Q (``x_prior``/``P_prior`` are not kept)."""
+        self.predict_x(u)
+        self.P = np.dot(self.F, self.P).dot(self.F.T) + self.Q
+
+    def update_linearised(self, z: np.ndarray, H: np.ndarray, hx: np.ndarray, R: np.ndarray) -> None:
+        """filterpy's EKF update with the Jacobian ``H`` and the prediction ``hx = h(x)`` given.
+
+        K = P H' S^-1 with S = H P H' + R; x = x + K (z - h(x)); P = (I - K H) P (I - K H)' + K R K'.
+        ``x_post``/``P_post`` are not kept.
+        """
+        PHT = np.dot(self.P, H.T)
+        self.S = np.dot(H, PHT) + R
+        self.SI = linalg.inv(self.S, check_finite=False)  # filterpy inverts with scipy too
+        self.K = PHT.dot(self.SI)
+        self.y = z - hx
+        self.x = self.x + np.dot(self.K, self.y)
+        I_KH = _IDENTITY - np.dot(self.K, H)
+        self.P = np.dot(I_KH, self.P).dot(I_KH.T) + np.dot(self.K, R).dot(self.K.T)
+        self.z = z
+
 
 def ctra_transition(state: np.ndarray, dt: float) -> np.ndarray:
     """Constant turn rate and acceleration over ``dt``; the exact integral, with the straight limit.
 
     ``state`` has shape (6, 1); returns a new (6, 1) array with the heading wrapped.
     """
-    px, py, h, v, a, w = (float(s) for s in state[:, 0])
+    px, py, h, v, a, w = state[:, 0].tolist()
     h1 = h + w * dt  # h' = h + w dt
     v1 = v + a * dt  # v' = v + a dt
     if abs(w) > 1e-4:
@@ -169,11 +199,11 @@ def ctra_jacobian(state: np.ndarray, dt: float) -> np.ndarray:
     Uses the small-turn (midpoint heading) form for every w: exact enough at 10 Hz (w dt < 0.1 rad)
     and free of the 1/w^2 cancellation of the exact derivative near w = 0.
     """
-    h, v, a, w = (float(s) for s in state[2:, 0])
+    h, v, a, w = state[2:, 0].tolist()
     s = v * dt + 0.5 * a * dt * dt  # s = v dt + a dt^2 / 2
     hm = h + 0.5 * w * dt  # hm = h + w dt / 2
     c, sn = math.cos(hm), math.sin(hm)
-    F = np.eye(_DIM_X)
+    F = _IDENTITY.copy()
     F[IX, IHEAD] = -s * sn  # dx'/dh = -s sin hm
     F[IX, ISPEED] = dt * c  # dx'/dv = dt cos hm
     F[IX, IACCEL] = 0.5 * dt * dt * c  # dx'/da = dt^2/2 cos hm
@@ -200,6 +230,22 @@ def ctra_process_noise(heading: float, dt: float, config: CssConfig) -> np.ndarr
     return Q
 
 
+@functools.lru_cache(maxsize=64)  # a drive's fixes mostly share one covariance: checked once
+def gps_covariance(
+    covariance: tuple[tuple[float, float], tuple[float, float]] | None, sigma_m: float
+) -> np.ndarray:
+    """R (2x2, read-only) of a fix: its covariance when finite and positive definite, else sigma^2 I."""
+    R = None
+    if covariance is not None:
+        R = np.array(covariance, dtype=float)
+        if not (np.all(np.isfinite(R)) and R[0, 0] > 0.0 and np.linalg.det(R) > 0.0):
+            R = None
+    if R is None:
+        R = np.diag([sigma_m * sigma_m, sigma_m * sigma_m])
+    R.flags.writeable = False
+    return R
+
+
 ProjectionProvider = Callable[[], LocalProjection | None]
 
 
@@ -220,6 +266,8 @@ class CssFilter:
         self._projection_provider = projection_provider
         self._stats = CssStats()
         self._ekf = _CtraEkf(dim_x=_DIM_X, dim_z=2)
+        self._speed_variance = self.config.can_speed_sigma**2  # R of a CAN speed (m/s)^2
+        self._yaw_rate_variance = math.radians(self.config.can_yaw_rate_sigma_deg) ** 2  # (rad/s)^2
         self._initialised = False
         self._relative = False  # dead reckoning without any GPS: x/y relative to the start
         self._acquisition: _Acquisition | None = None
@@ -349,13 +397,10 @@ class CssFilter:
     def _update(self, obs: Observation, speed: float, yaw_rate: float) -> tuple[bool, bool]:
         """Gate the fix, then fuse the accepted measurements in one stacked EKF update."""
         ekf = self._ekf
-        rows: list[np.ndarray] = []  # rows of H; GPS first (its 2x2 R block), then CAN (diagonal R)
-        z: list[float] = []
-        hx: list[float] = []
-        r_gps: np.ndarray | None = None
-        r_can: list[float] = []
         gps_used = gps_rejected = False
         fix = obs.gps
+        gps: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # H, h(x), R of an accepted fix
+        z: list[float] = []  # the measurements, in the order of H's rows
         if fix is not None and not self._relative:
             H_g, hx_g, R_g = self._gps_model(fix, obs.t_ns)
             y0, y1 = fix.x - hx_g[0], fix.y - hx_g[1]  # y = z - h(x)
@@ -363,10 +408,8 @@ class CssFilter:
             a, b, d = float(S_g[0, 0]), float(S_g[0, 1]), float(S_g[1, 1])
             d2 = (d * y0 * y0 - 2.0 * b * y0 * y1 + a * y1 * y1) / (a * d - b * b)  # d^2 = y' S^-1 y
             if d2 <= self.config.gps_gate:
-                rows.extend(H_g)
-                z.extend((fix.x, fix.y))
-                hx.extend(hx_g)
-                r_gps = R_g
+                gps = H_g, hx_g, R_g
+                z += (fix.x, fix.y)
                 gps_used = True
                 self._rejections_in_row = 0
                 self._acquisition = None  # a fix agrees with the filter again: no re-acquisition
@@ -378,26 +421,31 @@ class CssFilter:
                 logger.debug("GPS fix at t=%d ns gated: d^2=%.1f", fix.t_ns, d2)
         elif fix is not None and self._acquisition is None:  # first fix after dead reckoning: anchor
             self._acquisition = _Acquisition(fix.x, fix.y, fix.t_ns)
-        if math.isfinite(speed):
-            rows.append(_ROW_SPEED)  # h(x) = speed
-            z.append(speed)
-            hx.append(float(ekf.x[ISPEED, 0]))
-            r_can.append(self.config.can_speed_sigma**2)
-            self._stats.can_speed_used += 1
-        if math.isfinite(yaw_rate):
-            rows.append(_ROW_YAW)  # h(x) = yaw_rate
-            z.append(yaw_rate)
-            hx.append(float(ekf.x[IYAW, 0]))
-            r_can.append(math.radians(self.config.can_yaw_rate_sigma_deg) ** 2)
-            self._stats.can_yaw_rate_used += 1
+        fuse_speed, fuse_yaw = math.isfinite(speed), math.isfinite(yaw_rate)
+        self._stats.can_speed_used += fuse_speed
+        self._stats.can_yaw_rate_used += fuse_yaw
+        rows = (2 if gps is not None else 0) + fuse_speed + fuse_yaw
         if rows:
-            H = np.vstack(rows)
-            R = np.diag([0.0, 0.0, *r_can] if r_gps is not None else r_can)
-            if r_gps is not None:
-                R[:2, :2] = r_gps  # R = diag(R_gps, r_speed, r_yaw)
-            hx_arr = np.array(hx).reshape(-1, 1)
+            # Stacked rows: GPS first (its 2x2 R block), then CAN speed and yaw rate (h(x) = that state).
+            H = np.zeros((rows, _DIM_X))
+            R = np.zeros((rows, rows))
+            hx: list[float] = []
+            if gps is not None:
+                H[:2], R[:2, :2] = gps[0], gps[2]  # R = diag(R_gps, r_speed, r_yaw)
+                hx += gps[1].tolist()
+            state = ekf.x[:, 0].tolist()
+            for fused, value, column, variance in (
+                (fuse_speed, speed, ISPEED, self._speed_variance),
+                (fuse_yaw, yaw_rate, IYAW, self._yaw_rate_variance),
+            ):
+                if fused:
+                    row = len(z)
+                    H[row, column] = 1.0
+                    R[row, row] = variance
+                    z.append(value)
+                    hx.append(state[column])
             # K = P H' S^-1; x = x + K (z - h(x)); P = (I - K H) P (I - K H)' + K R K'
-            ekf.update(np.array(z).reshape(-1, 1), lambda _x: H, lambda _x: hx_arr, R=R)
+            ekf.update_linearised(np.array(z).reshape(-1, 1), H, np.array(hx).reshape(-1, 1), R)
             ekf.x[IHEAD, 0] = wrap_angle(float(ekf.x[IHEAD, 0]))  # keep the state's heading in (-pi, pi]
         self._check_lockout(fix)
         return gps_used, gps_rejected
@@ -429,12 +477,7 @@ class CssFilter:
 
     def _gps_covariance(self, fix: GpsMeasurement) -> np.ndarray:
         """R from the fix's covariance when it is finite and positive definite, else sigma^2 I."""
-        if fix.covariance is not None:
-            R = np.array(fix.covariance, dtype=float)
-            if np.all(np.isfinite(R)) and R[0, 0] > 0.0 and np.linalg.det(R) > 0.0:
-                return R
-        sigma = self.config.gps_sigma_m
-        return np.diag([sigma * sigma, sigma * sigma])
+        return gps_covariance(fix.covariance, self.config.gps_sigma_m)
 
     def _gps_sigma(self, fix: GpsMeasurement) -> float:
         return math.sqrt(0.5 * float(np.trace(self._gps_covariance(fix))))
@@ -462,21 +505,21 @@ class CssFilter:
         self._last_fix_t_ns = obs.gps.t_ns
 
     def _state(self, t_ns: int, gps_used: bool, gps_rejected: bool) -> CssState:
-        x = self._ekf.x[:, 0]
-        variances = dict(zip(STATE_NAMES, np.diag(self._ekf.P).tolist(), strict=True))
+        x = self._ekf.x[:, 0].tolist()
+        variances = dict(zip(STATE_NAMES, self._ekf.P.diagonal().tolist(), strict=True))
         lat = lon = math.nan
         if self.projection is not None and not self._relative:
-            lat, lon = self.projection.point_to_geodetic(float(x[IX]), float(x[IY]))
+            lat, lon = self.projection.point_to_geodetic(x[IX], x[IY])
         return CssState(
             t_ns=t_ns,
-            x=float(x[IX]),
-            y=float(x[IY]),
+            x=x[IX],
+            y=x[IY],
             lat=lat,
             lon=lon,
-            heading=float(x[IHEAD]),
-            speed=float(x[ISPEED]),
-            accel=float(x[IACCEL]),
-            yaw_rate=float(x[IYAW]),
+            heading=x[IHEAD],
+            speed=x[ISPEED],
+            accel=x[IACCEL],
+            yaw_rate=x[IYAW],
             variances=variances,
             gps_used=gps_used,
             gps_rejected=gps_rejected,

@@ -105,9 +105,20 @@ class Dss:
         initial_members: Iterable[str] | None = None,
         *,
         rescore_frames: int = 0,
+        duration_scale: float = 1.0,
+        evidence_scale: float = 1.0,
+        switch_margin: float = 0.0,
     ) -> None:
         if mode not in ("reset", "carry"):
             raise EstimatorError(f"DSS mode must be 'reset' or 'carry', got {mode!r}")
+        if not (duration_scale > 0 and evidence_scale > 0 and switch_margin >= 0):
+            raise EstimatorError(
+                f"carry-mode parameters out of range: duration_scale={duration_scale!r} (> 0), "
+                f"evidence_scale={evidence_scale!r} (> 0), switch_margin={switch_margin!r} (>= 0)"
+            )
+        self.duration_scale = duration_scale
+        self.evidence_scale = evidence_scale
+        self.switch_margin = switch_margin
         self.mode: Mode = mode
         self.models = models
         self.fsm = fsm or models.fsm or MetastateFsm.uniform(models.maneuvers)
@@ -217,7 +228,7 @@ class Dss:
             prob = np.exp(self._member_log_post)
             # log P(m_t | o_1..t) = log sum_m' P(m' | o_1..t-1) T[m', m] + log P(o_t | window, m)
             log_post = np.log(np.maximum(prob @ self._member_trans, _TINY))
-            log_post += self._bank.increment[self._member_idx]
+            log_post += self.evidence_scale * self._bank.increment[self._member_idx]
             scores = log_post.tolist()
         # Softmax in plain Python: for <= 8 members it is cheaper than a chain of numpy calls.
         peak = max(scores)
@@ -227,7 +238,11 @@ class Dss:
             log_total = peak + math.log(total)
             self._member_log_post = log_post - log_total  # finite even where P underflows
         best = scores.index(peak)
-        self._estimate = members[best]
+        if self.mode == "reset" or self._estimate not in members:
+            self._estimate = members[best]
+        elif peak - scores[members.index(self._estimate)] > self.switch_margin:
+            # hysteresis: leave the current estimate only when another member is clearly better
+            self._estimate = members[best]
         return DssStep(
             members=members,
             loglik=dict(zip(members, member_ll, strict=True)),
@@ -262,7 +277,7 @@ class Dss:
     def _on_members_changed(self) -> None:
         self._member_idx = self._idx()
         # T restricted to the members, rows renormalised over them (the DSS configuration's FSM)
-        self._member_trans = self.fsm.frame_transition_matrix(self._members)
+        self._member_trans = self.fsm.frame_transition_matrix(self._members, self.duration_scale)
         self._next_of = {m: self.fsm.predict_next(m, self._members) for m in self._members}
 
     def _event(self, kind: Literal["graft", "prune", "reset"], maneuver: str, t_ns: int, frame: int,

@@ -88,15 +88,18 @@ class MetastateFsm:
         """Per-frame self-transition probability of each maneuver, shape (K,)."""
         return 1.0 - 1.0 / self.mean_duration_frames
 
-    def frame_transition_matrix(self, members: Sequence[str]) -> np.ndarray:
+    def frame_transition_matrix(self, members: Sequence[str], duration_scale: float = 1.0) -> np.ndarray:
         """Per-frame transition matrix over *members* (rows sum to 1), shape (n, n).
 
         ``T[i, i] = stay_i``; the leaving mass ``1 - stay_i`` is spread over the other members in
         proportion to ``next_prob`` restricted to them (renormalised). A member with nowhere to go
-        among the members (the DSS holds only it) stays with probability 1.
+        among the members (the DSS holds only it) stays with probability 1. ``duration_scale``
+        multiplies every mean duration (a stronger prior on staying; 1 = the learned durations).
         """
+        if not duration_scale > 0:
+            raise EstimatorError(f"duration_scale must be > 0, got {duration_scale!r}")
         idx = np.array([self.index(m) for m in members], dtype=np.intp)
-        stay = self.stay_probability()[idx]
+        stay = 1.0 - 1.0 / (self.mean_duration_frames[idx] * duration_scale)
         sub = self.next_prob[np.ix_(idx, idx)]
         leave_mass = sub.sum(axis=1)
         trans = np.zeros((len(idx), len(idx)))

@@ -62,6 +62,9 @@ class RcsConfig:
     match_stickiness_m: float = 2.0  # bonus of the previously matched way in update()
     max_match_distance_m: float = 50.0
     include_minor_intersections: bool = True  # driveway / car-park entrances count as junctions
+    # On a motorway/trunk link, Ramp wins over Intersection at the link's terminal junction: the
+    # first and last ramp steps (where EnterHighway starts and ExitHighway ends) lie there.
+    link_beats_intersection: bool = True
     densify_m: float = 10.0
     candidates: int = 12
 
@@ -288,7 +291,10 @@ class RoadwayClassifier:
         state = np.full(len(batch.way), ROAD, dtype=object)
         state[matched & self._way_highway[safe]] = HIGHWAY
         state[matched & (self._way_link[safe] | (batch.ramp_node >= 0))] = self.config.ramp_state
-        state[matched & (batch.inter >= 0)] = INTERSECTION
+        at_junction = matched & (batch.inter >= 0)
+        if self.config.link_beats_intersection:
+            at_junction &= ~self._way_link[safe]
+        state[at_junction] = INTERSECTION
         state[~matched] = UNKNOWN
         return state
 

@@ -85,8 +85,10 @@ class Aligner:
                 yield from self._finalise(state, complete)
         if state is None:
             return
-        final = -(-(last_time - state.t0_ns) // self.period_ns)  # first tick at or after the last record
-        yield from self._finalise(state, max(final, state.next_tick))
+        # The last tick at or before the last record: a drive of D seconds gives floor(D * rate) + 1
+        # frames. Records of the partial interval after it (under one period) join the final frame.
+        final = (last_time - state.t0_ns) // self.period_ns
+        yield from self._finalise(state, max(final, state.next_tick), closing=True)
 
     # --- collecting ---
 
@@ -99,14 +101,14 @@ class Aligner:
 
     # --- emitting ---
 
-    def _finalise(self, state: _Pending, last_tick: int) -> Iterator[FrameBundle]:
-        """Emit ticks ``state.next_tick .. last_tick``."""
+    def _finalise(self, state: _Pending, last_tick: int, closing: bool = False) -> Iterator[FrameBundle]:
+        """Emit ticks ``state.next_tick .. last_tick`` (``closing``: the drive's last ones)."""
         first = state.next_tick
         if last_tick < first:
             return
         ticks = state.t0_ns + np.arange(first, last_tick + 1, dtype=np.int64) * self.period_ns
         values, ages = self._signal_table(state, ticks)
-        per_tick = self._distribute(state, first, last_tick)
+        per_tick = self._distribute(state, first, last_tick, closing)
         for row, tick_index in enumerate(range(first, last_tick + 1)):
             raw = per_tick[row]
             fixes = [r for r in raw if isinstance(r, GpsFix)]
@@ -151,16 +153,20 @@ class Aligner:
             state.samples[name] = [(t[done:], v[done:])] if done < len(t) else []
         return values.tolist(), ages.tolist()
 
-    def _distribute(self, state: _Pending, first: int, last: int) -> list[list[DriveRecord]]:
-        """Assign pending non-CAN records to the ticks ``first..last`` (the rest stay pending)."""
+    def _distribute(self, state: _Pending, first: int, last: int, closing: bool = False) -> list[list[DriveRecord]]:
+        """Assign pending non-CAN records to the ticks ``first..last`` (the rest stay pending).
+
+        ``closing``: no tick follows, so records after ``last`` go to the final tick, not lost.
+        """
         buckets: list[list[DriveRecord]] = [[] for _ in range(last - first + 1)]
         keep: list[DriveRecord] = []
         for record in state.others:
             assert not isinstance(record, CanBatch)
             tick = -(-(record.t_ns - state.t0_ns) // self.period_ns)  # first tick at or after it
-            if tick > last:
+            if tick > last and not closing:
                 keep.append(record)
                 continue
+            tick = min(tick, last)
             if tick < first:
                 self.stats.late_records += 1
                 tick = first

@@ -2,8 +2,12 @@
 
 ``DriveWriter(path, fmt)`` writes a bare MCAP file (``fmt="mcap"``: a rosbag2 MCAP bag written to a
 temporary directory whose ``.mcap`` file is then moved to ``path``), a rosbag2 directory
-(``fmt="rosbag2"``, MCAP storage unless ``storage="sqlite3"``) or a ROS 1 bag (``fmt="ros1"``);
-``compress=True`` compresses MCAP chunks with zstd.
+(``fmt="rosbag2"``, MCAP storage unless ``storage="sqlite3"``) or a ROS 1 bag (``fmt="ros1"``).
+``compression="zstd"`` compresses the MCAP chunks (rosbags' ``CompressionMode.STORAGE``; CAN frames
+shrink about 4:1, JPEG frames not at all); readers decompress chunk by chunk. rosbags' writer offers
+zstd only (its ``CompressionFormat`` has no lz4, though its reader reads lz4 chunks); ROS 1 bags
+and sqlite3 storage have no chunks to compress (rosbag2's per-message / whole-file modes would
+take the reader off its chunk fast path), so those combinations are refused.
 Header stamps and log times are the record's ``t_ns``. Callers write in time order.
 
 CAN frames are the bulk of a drive (2.16 M per hour), so their bytes are packed here with numpy /
@@ -33,6 +37,8 @@ logger = logging.getLogger(__name__)
 
 DEFAULT_TOPICS: dict[str, str] = {"gps": "/gps/fix", "can": "/can/rx", "ecs": "/ecs", "tcs": "/tcs"}
 COMPRESSED_FORMATS = ("jpeg", "jpg", "png")
+Compression = Literal["none", "zstd"]
+COMPRESSIONS: tuple[str, ...] = ("none", "zstd")
 
 
 def default_camera_topic(camera: str, compressed: bool) -> str:
@@ -48,15 +54,20 @@ class DriveWriter:
         fmt: Literal["mcap", "rosbag2", "ros1"] = "mcap",
         topics: Mapping[str, str] | None = None,
         storage: Literal["mcap", "sqlite3"] = "mcap",
-        compress: bool = False,
+        compression: Compression = "none",
     ) -> None:
         if fmt not in ("mcap", "rosbag2", "ros1"):
             raise DriveError(f"{path}: unknown drive format {fmt!r} (expected mcap, rosbag2 or ros1)")
+        if compression not in COMPRESSIONS:
+            raise DriveError(f"{path}: unknown compression {compression!r} (rosbags writes none or zstd)")
         self.path = Path(path)
         self.fmt = fmt
         self.storage = "mcap" if fmt == "mcap" else storage
-        #: zstd chunk compression (MCAP storage only; ROS 1 and sqlite3 bags are written plain)
-        self.compress = compress and self.storage == "mcap" and fmt != "ros1"
+        if compression != "none" and (fmt == "ros1" or self.storage != "mcap"):
+            container = "a ROS 1 bag" if fmt == "ros1" else "sqlite3 storage"
+            raise DriveError(f"{path}: {compression} compression is for MCAP storage only, not {container}")
+        #: MCAP chunk compression ("none" or "zstd")
+        self.compression: Compression = compression
         self.topics = {**DEFAULT_TOPICS, **(topics or {})}
         self._ros1 = fmt == "ros1"
         self._store = typestore_for(1 if self._ros1 else 2)
@@ -81,13 +92,17 @@ class DriveWriter:
             plugin = StoragePlugin.SQLITE3 if self.storage == "sqlite3" else StoragePlugin.MCAP
             # A bare .mcap is the MCAP file of a rosbag2 written next to it, moved into place on close.
             bare = self.fmt == "mcap"
-            self._bag_dir = self.path.with_name(f".{self.path.name}.partial") if bare else self.path
+            # The scratch bag's name is recorded in the file's rosbag2 metadata. zstd drives use the
+            # name of the zstd rewrite that made the earlier drives, so a re-made drive is byte-identical.
+            scratch = "partial" if self.compression == "none" else f"{self.compression}-partial"
+            self._bag_dir = self.path.with_name(f".{self.path.name}.{scratch}") if bare else self.path
             if bare and self._bag_dir.is_dir():  # left by a writer that died: ours to replace
                 shutil.rmtree(self._bag_dir)
             self._writer = Ros2Writer(self._bag_dir, version=9, storage_plugin=plugin)
-            if self.compress:
+            if self.compression == "zstd":
                 from rosbags.rosbag2 import CompressionFormat, CompressionMode
 
+                # STORAGE mode: the MCAP chunks are compressed, the file stays one readable MCAP
                 self._writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
         try:
             self._writer.open()
@@ -114,6 +129,21 @@ class DriveWriter:
         self.close()
 
     # --- writing ---
+
+    def declare(self, record: GpsFix | CameraImage | TextMessage | Literal["can"]) -> None:
+        """Add the topic *record* (or ``"can"``, the CAN topic) is written to, before its first message.
+
+        Topics are otherwise added at their first message; declaring every stream up front puts
+        all schemas and channels at the start of the file's first chunk, in the declared order.
+        """
+        if record == "can":
+            self._connection(self.topics["can"], CAN_TYPE)
+        elif isinstance(record, CameraImage):
+            self._connection(*self._image_topic(record))
+        elif isinstance(record, GpsFix):
+            self._connection(record.topic or self.topics["gps"], GPS_TYPE)
+        else:
+            self._connection(record.topic or self.topics[record.role], STRING_TYPE)
 
     def write_gps(self, fix: GpsFix) -> None:
         t = self._types
@@ -172,13 +202,11 @@ class DriveWriter:
 
     def write_image(self, image: CameraImage) -> None:
         t = self._types
-        compressed = image.format.lower() in COMPRESSED_FORMATS
+        topic, msgtype = self._image_topic(image)
         pixels = np.frombuffer(image.data, dtype=np.uint8)
-        if compressed:
-            msgtype = COMPRESSED_IMAGE_TYPE
+        if msgtype == COMPRESSED_IMAGE_TYPE:
             msg = t[msgtype](header=self._header(image.t_ns), format=image.format, data=pixels)
         else:
-            msgtype = IMAGE_TYPE
             msg = t[msgtype](
                 header=self._header(image.t_ns),
                 height=image.height,
@@ -188,7 +216,6 @@ class DriveWriter:
                 step=image.step,
                 data=pixels,
             )
-        topic = image.topic or default_camera_topic(image.camera, compressed)
         self._write(topic, msgtype, image.t_ns, msg)
 
     def write_text(self, text: TextMessage) -> None:
@@ -196,6 +223,13 @@ class DriveWriter:
         self._write(text.topic or self.topics[text.role], STRING_TYPE, text.t_ns, msg)
 
     # --- internals ---
+
+    @staticmethod
+    def _image_topic(image: CameraImage) -> tuple[str, str]:
+        """(topic, message type) of a camera image: compressed (JPEG, PNG) or raw."""
+        compressed = image.format.lower() in COMPRESSED_FORMATS
+        msgtype = COMPRESSED_IMAGE_TYPE if compressed else IMAGE_TYPE
+        return image.topic or default_camera_topic(image.camera, compressed), msgtype
 
     def _header(self, t_ns: int) -> Any:
         sec, nanosec = divmod(int(t_ns), 1_000_000_000)

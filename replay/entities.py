@@ -6,6 +6,7 @@ table) uses these names instead of repeating strings.
 
 from __future__ import annotations
 
+import functools
 import re
 from typing import Final
 
@@ -60,21 +61,25 @@ def _parts(name: str) -> str:
     return "/".join(_part(level) for level in name.split("/") if level.strip()) or "_"
 
 
+@functools.lru_cache(maxsize=1024)  # called per frame with a few dozen names
 def css_path(signal: str) -> str:
     """``/css/<signal>``: a filtered continuous-state signal (``/`` in the name makes sub-levels)."""
     return f"{CSS_ROOT}/{_parts(signal)}"
 
 
+@functools.lru_cache(maxsize=1024)  # called per frame with a few dozen names
 def feature_path(feature: str) -> str:
     """``/css/features/<feature>``: one HMM input feature (``/`` in the name makes sub-levels)."""
     return f"{CSS_FEATURES_ROOT}/{_parts(feature)}"
 
 
+@functools.lru_cache(maxsize=1024)  # called per frame with a few dozen names
 def loglik_path(maneuver: str) -> str:
     """``/dss/loglik/<Maneuver>``: a metastate's log-likelihood while it is in the DSS."""
     return f"{DSS_LOGLIK_ROOT}/{_part(maneuver)}"
 
 
+@functools.lru_cache(maxsize=1024)  # called per frame with a few dozen names
 def camera_path(camera: str) -> str:
     """``/camera/<name>``: one camera's images."""
     return f"{CAMERA_ROOT}/{_part(camera)}"

@@ -121,8 +121,13 @@ class DrivePipeline:
             settings.models.fsm,
             mode=settings.mode,
             window_frames=settings.window_frames,
-            initial_members=settings.dss_config.members_for(
-                RC_UNKNOWN, self.externals.at(0)["ecs"], self.externals.at(0)["tcs"]
+            # Only metastates the model file has: a user's models may lack some maneuvers.
+            initial_members=tuple(
+                m
+                for m in settings.dss_config.members_for(
+                    RC_UNKNOWN, self.externals.at(0)["ecs"], self.externals.at(0)["tcs"]
+                )
+                if m in settings.models.maneuvers
             ),
         )
         self._map_source = road_map

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import logging
 import math
 import os
@@ -23,7 +24,7 @@ from replay.errors import DriveError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.pipeline import DrivePipeline, EstimatorSettings, FrameResult
 from replay.setup import load_settings, map_source, output_path, truth_for
-from replay.sink import FrameLog, NullSink, RcBasis, RerunSink
+from replay.sink import FrameLog, NamedValues, NullSink, RcBasis, RerunSink
 from replay.sources import Drive, camera_name, open_drive
 
 log = logging.getLogger(__name__)
@@ -67,19 +68,22 @@ class Progress:
             print(file=sys.stderr)
 
 
+#: The filtered CSS signals logged per frame, before the raw CAN signals (``can/<name>``).
+CSS_LOGGED: tuple[str, ...] = ("x", "y", "heading_deg", "speed", "accel", "yaw_rate_deg_s")
+
+
+@functools.lru_cache(maxsize=8)
+def css_logged_names(can_signals: tuple[str, ...]) -> tuple[str, ...]:
+    """The names of :func:`frame_log`'s CSS values for a drive's CAN signals (built once per drive)."""
+    return (*CSS_LOGGED, *(f"can/{name}" for name in can_signals))
+
+
 def frame_log(result: FrameResult) -> FrameLog:
     """The sink's view of one frame."""
     css = result.css
-    values = {
-        "x": css.x,
-        "y": css.y,
-        "heading_deg": math.degrees(css.heading),
-        "speed": css.speed,
-        "accel": css.accel,
-        "yaw_rate_deg_s": math.degrees(css.yaw_rate),
-    }
-    for name, value in result.observation.signals.items():
-        values[f"can/{name}"] = value
+    signals = result.observation.signals
+    values = [css.x, css.y, math.degrees(css.heading), css.speed, css.accel, math.degrees(css.yaw_rate),
+              *signals.values()]
     return FrameLog(
         frame=result.frame,
         t_ns=result.t_ns,
@@ -87,8 +91,8 @@ def frame_log(result: FrameResult) -> FrameLog:
         members=tuple(result.dss.members),
         loglik=dict(result.dss.loglik),
         predicted_next=result.dss.predicted_next,
-        css=values,
-        features={n: float(v) for n, v in zip(result.feature_names, result.features, strict=True)},
+        css=NamedValues(css_logged_names(tuple(signals)), values),
+        features=NamedValues(result.feature_names, result.features),
         gps_fixes=tuple((fix.lat, fix.lon) for fix in result.bundle.fixes if fix.status >= 0),
         track_lat=css.lat if css.initialised and math.isfinite(css.lat) else None,
         track_lon=css.lon if css.initialised and math.isfinite(css.lon) else None,

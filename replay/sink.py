@@ -16,13 +16,15 @@ state timelines, the likelihood plot and the map track.
 
 from __future__ import annotations
 
+import functools
 import logging
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal, Protocol
 
 import numpy as np
+import pyarrow as pa
 import rerun as rr
 
 from estimator.vocabulary import DEFAULT_ECS, DEFAULT_TCS, MANEUVER_COLORS, MANEUVERS, RC_COLORS, RC_UNKNOWN
@@ -65,6 +67,10 @@ RAW_ENCODINGS: dict[str, tuple[ColorModel, str, int]] = {
     "16uc1": ("L", "u16", 1),
 }
 COMPRESSED_MEDIA_TYPES: dict[str, str] = {"jpeg": "image/jpeg", "jpg": "image/jpeg", "png": "image/png"}
+#: Encoded images buffered per camera before they are sent early (bounds memory for big images).
+IMAGE_BLOCK_BYTES = 16 * 1024 * 1024
+#: Arrow type of rerun's ``Blob`` component (a column of this type is taken as is).
+_BLOB_TYPE = pa.list_(pa.field("item", pa.uint8(), nullable=False))
 
 
 @dataclass(frozen=True, slots=True)
@@ -263,6 +269,177 @@ class _Columns:
         self.payloads.clear()
 
 
+def _time_columns(frames: np.ndarray, times: np.ndarray) -> list[rr.TimeColumn]:
+    """The index columns of one block, copied: Arrow keeps numpy's memory (zero-copy) until the
+    stream has written the chunk, and the sink's buffers are reused for the next block."""
+    # Timestamps go in as datetime64[ns]: plain numbers would be read as seconds.
+    return [
+        rr.TimeColumn(ep.TIMELINE_FRAME, sequence=frames.copy()),
+        rr.TimeColumn(ep.TIMELINE_TIME, timestamp=times.astype("datetime64[ns]")),
+    ]
+
+
+@dataclass(frozen=True, slots=True)
+class NamedValues(Mapping[str, float]):
+    """A read-only ``{name: value}`` view of one vector and its names (names shared by every frame).
+
+    Lets the pipeline hand the sink a frame's CSS signals or features without building a dict per
+    frame; :class:`RerunSink` copies ``values`` into its column buffer in one numpy assignment.
+    """
+
+    names: tuple[str, ...]
+    values: Sequence[float] | np.ndarray
+
+    def __getitem__(self, name: str) -> float:
+        try:
+            return float(self.values[self.names.index(name)])
+        except ValueError:
+            raise KeyError(name) from None
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.names)
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+
+class _ScalarBlock:
+    """One row per frame of a fixed group of scalar series (one entity each), in preallocated arrays.
+
+    A non-finite value is no row on its entity (as if never logged); :meth:`send` sends each
+    entity's finite values as one ``send_columns`` block.
+    """
+
+    __slots__ = ("count", "frames", "paths", "times", "values")
+
+    def __init__(self, paths: tuple[str, ...], capacity: int) -> None:
+        self.paths = paths
+        self.frames = np.empty(capacity, np.int64)
+        self.times = np.empty(capacity, np.int64)
+        self.values = np.empty((capacity, len(paths)), np.float64)
+        self.count = 0
+
+    @property
+    def full(self) -> bool:
+        return self.count == len(self.frames)
+
+    def add(self, frame: int, t_ns: int, values: Sequence[float] | np.ndarray) -> None:
+        i = self.count
+        self.frames[i] = frame
+        self.times[i] = t_ns
+        self.values[i] = values
+        self.count = i + 1
+
+    def buffered_rows(self) -> int:
+        return int(np.count_nonzero(np.isfinite(self.values[: self.count])))
+
+    def send(self, stream: rr.RecordingStream) -> None:
+        n = self.count
+        frames, times = self.frames[:n], self.times[:n]
+        for column, path in enumerate(self.paths):
+            values = self.values[:n, column]
+            finite = np.isfinite(values)
+            if finite.all():
+                indexes = _time_columns(frames, times)
+            elif finite.any():
+                indexes, values = _time_columns(frames[finite], times[finite]), values[finite]
+            else:
+                continue
+            # copied, as the indexes are: the buffer is reused for the next block
+            columns = rr.Scalars.columns(scalars=values.copy())
+            stream.send_columns(path, indexes=indexes, columns=columns)
+        self.count = 0
+
+
+#: Cells of :class:`_LoglikBlock`: no row, a row with a value, an empty row (a gap in the plot).
+_NO_ROW, _VALUE, _GAP = 0, 1, 2
+
+
+class _LoglikBlock:
+    """The log-likelihood series of every metastate, one row slot per frame and metastate."""
+
+    __slots__ = ("count", "frames", "kinds", "paths", "times", "values")
+
+    def __init__(self, paths: tuple[str, ...], capacity: int) -> None:
+        self.paths = paths
+        self.frames = np.empty(capacity, np.int64)
+        self.times = np.empty(capacity, np.int64)
+        self.values = np.zeros((capacity, len(paths)), np.float64)
+        self.kinds = np.zeros((capacity, len(paths)), np.int8)
+        self.count = 0
+
+    @property
+    def full(self) -> bool:
+        return self.count == len(self.frames)
+
+    def start_row(self, frame: int, t_ns: int) -> int:
+        i = self.count
+        self.frames[i] = frame
+        self.times[i] = t_ns
+        self.kinds[i] = _NO_ROW
+        self.count = i + 1
+        return i
+
+    def buffered_rows(self) -> int:
+        return int(np.count_nonzero(self.kinds[: self.count]))
+
+    def send(self, stream: rr.RecordingStream) -> None:
+        n = self.count
+        for column, path in enumerate(self.paths):
+            kinds = self.kinds[:n, column]
+            rows = kinds != _NO_ROW
+            if not rows.any():
+                continue
+            has_value = kinds[rows] == _VALUE
+            columns = rr.Scalars.columns(scalars=self.values[:n, column][kinds == _VALUE])
+            if not has_value.all():
+                columns = columns.partition(has_value.astype(np.int64))
+            stream.send_columns(
+                path, indexes=_time_columns(self.frames[:n][rows], self.times[:n][rows]), columns=columns
+            )
+        self.count = 0
+
+
+class _ImageBlock:
+    """Encoded images of one camera, sent as one ``EncodedImage`` column block."""
+
+    __slots__ = ("blobs", "frames", "media_types", "nbytes", "times")
+
+    def __init__(self) -> None:
+        self.frames: list[int] = []
+        self.times: list[int] = []
+        self.blobs: list[bytes] = []
+        self.media_types: list[str] = []
+        self.nbytes = 0
+
+    def add(self, frame: int, t_ns: int, data: bytes, media_type: str) -> None:
+        self.frames.append(frame)
+        self.times.append(t_ns)
+        self.blobs.append(data)
+        self.media_types.append(media_type)
+        self.nbytes += len(data)
+
+    def send(self, stream: rr.RecordingStream, path: str) -> None:
+        if not self.blobs:
+            return
+        # The blob column straight as an Arrow list<uint8> array: one copy of the bytes, no
+        # per-image conversion (rerun's own path makes one numpy and one Arrow array per image).
+        lengths = np.fromiter((len(b) for b in self.blobs), np.int32, len(self.blobs))
+        offsets = np.concatenate([np.zeros(1, np.int32), np.cumsum(lengths, dtype=np.int32)])
+        content = pa.array(np.frombuffer(b"".join(self.blobs), np.uint8))
+        blob = pa.ListArray.from_arrays(pa.array(offsets), content, type=_BLOB_TYPE)
+        stream.send_columns(
+            path,
+            indexes=_time_columns(np.asarray(self.frames, np.int64), np.asarray(self.times, np.int64)),
+            columns=rr.EncodedImage.columns(blob=blob, media_type=self.media_types),
+        )
+        self.frames.clear()
+        self.times.clear()
+        self.blobs.clear()
+        self.media_types.clear()
+        self.nbytes = 0
+
+
 def _rgb_array(colors: Sequence[Rgb]) -> np.ndarray:
     return np.asarray(colors, dtype=np.uint8).reshape(-1, 3)
 
@@ -294,6 +471,11 @@ class RerunSink:
         self._maneuvers = tuple(maneuvers)
         self._flush_every = flush_every_frames
         self._columns: dict[str, _Columns] = {}
+        # Per-frame scalars in preallocated blocks: CSS signals and features, keyed by their names.
+        self._scalar_blocks: dict[tuple[str, tuple[str, ...]], _ScalarBlock] = {}
+        self._loglik = _LoglikBlock(tuple(ep.loglik_path(m) for m in self._maneuvers), flush_every_frames)
+        self._images: dict[str, _ImageBlock] = {}
+        self._last_members: tuple[str, ...] | None = None
         self._last_state: dict[str, Any] = {}  # state lanes are logged only when they change
         self._was_member: dict[str, bool] = dict.fromkeys(self._maneuvers, False)
         self._last_rc: str | None = None
@@ -316,7 +498,12 @@ class RerunSink:
     @property
     def buffered_rows(self) -> int:
         """Rows waiting for the next flush (bounded by ``flush_every_frames`` per entity)."""
-        return sum(len(rows.frames) for rows in self._columns.values())
+        return (
+            sum(len(rows.frames) for rows in self._columns.values())
+            + sum(block.buffered_rows() for block in self._scalar_blocks.values())
+            + self._loglik.buffered_rows()
+            + sum(len(images.frames) for images in self._images.values())
+        )
 
     # ---- static content -------------------------------------------------------------------------
 
@@ -389,19 +576,17 @@ class RerunSink:
     def log_frame(self, frame: FrameLog) -> None:
         """Buffer one frame's values; every ``flush_every_frames`` frames the block is sent."""
         f, t = frame.frame, frame.t_ns
-        for name, value in frame.css.items():
-            if math.isfinite(value):
-                self._rows(ep.css_path(name)).add(f, t, value)
-        for name, value in frame.features.items():
-            if math.isfinite(value):
-                self._rows(ep.feature_path(name)).add(f, t, value)
+        self._log_scalars("css", frame.css, f, t)
+        self._log_scalars("features", frame.features, f, t)
         self._log_loglik(frame)
         self._state(ep.DSS_ESTIMATE, frame, frame.estimate)
         if frame.predicted_next is not None:
             self._state(ep.DSS_PREDICTED, frame, frame.predicted_next)
-        member_set = set(frame.members)
-        # One lane per maneuver: its name while it is a member, "" (a gap) while it is not.
-        self._state(ep.DSS_MEMBERS, frame, tuple(m if m in member_set else "" for m in self._maneuvers))
+        if frame.members != self._last_members:  # the same members give the same lanes
+            self._last_members = frame.members
+            member_set = set(frame.members)
+            # One lane per maneuver: its name while it is a member, "" (a gap) while it is not.
+            self._state(ep.DSS_MEMBERS, frame, tuple(m if m in member_set else "" for m in self._maneuvers))
         self._state(ep.RCS_STATE, frame, frame.rc)
         self._state(ep.ECS_STATE, frame, frame.ecs)
         self._state(ep.TCS_STATE, frame, frame.tcs)
@@ -417,20 +602,41 @@ class RerunSink:
         if self._frames_since_flush >= self._flush_every:
             self.flush()
 
+    def _log_scalars(self, group: str, values: Mapping[str, float], f: int, t: int) -> None:
+        """Buffer one frame of a group of scalar series (``css`` or ``features``), one entity each."""
+        if isinstance(values, NamedValues):
+            names, vector = values.names, values.values
+        else:
+            names, vector = tuple(values), list(values.values())
+        block = self._scalar_blocks.get((group, names))
+        if block is None:
+            path = ep.css_path if group == "css" else ep.feature_path
+            block = _ScalarBlock(tuple(path(name) for name in names), self._flush_every)
+            self._scalar_blocks[(group, names)] = block
+        elif block.full:
+            block.send(self._stream)
+        block.add(f, t, vector)
+
     def _log_loglik(self, frame: FrameLog) -> None:
-        members = set(frame.members)
-        for maneuver in self._maneuvers:
-            value = frame.loglik.get(maneuver) if maneuver in members else None
+        block = self._loglik
+        if block.full:
+            block.send(self._stream)
+        row = block.start_row(frame.frame, frame.t_ns)
+        members, loglik, was_member = frame.members, frame.loglik, self._was_member
+        for column, maneuver in enumerate(self._maneuvers):
+            value = loglik.get(maneuver) if maneuver in members else None
             if value is not None:
                 # -inf (an impossible sequence) cannot be drawn: an empty row leaves a gap instead.
-                self._rows(ep.loglik_path(maneuver)).add(
-                    frame.frame, frame.t_ns, value if math.isfinite(value) else None
-                )
-            elif self._was_member[maneuver]:
+                if math.isfinite(value):
+                    block.values[row, column] = value
+                    block.kinds[row, column] = _VALUE
+                else:
+                    block.kinds[row, column] = _GAP
+            elif was_member[maneuver]:
                 # One empty row at the prune frame: the viewer's time series treats an empty scalar
                 # batch as a clear and splits the line there, instead of joining it across the gap.
-                self._rows(ep.loglik_path(maneuver)).add(frame.frame, frame.t_ns, None)
-            self._was_member[maneuver] = value is not None
+                block.kinds[row, column] = _GAP
+            was_member[maneuver] = value is not None
 
     def _log_rc_basis(self, frame: FrameLog) -> None:
         basis = frame.rc_basis
@@ -466,10 +672,17 @@ class RerunSink:
         """Log one camera image: JPEG/PNG bytes pass through untouched, raw images by encoding."""
         path = ep.camera_path(camera)
         encoding = format.strip().lower()
-        compressed = next((mt for key, mt in COMPRESSED_MEDIA_TYPES.items() if key in encoding), None)
+        compressed = _compressed_media_type(encoding)
         if compressed is not None:
-            archetype: Any = rr.EncodedImage(contents=data, media_type=compressed)
-        elif encoding in RAW_ENCODINGS and width > 0 and height > 0:
+            # Buffered and sent with the frame block (or when IMAGE_BLOCK_BYTES are waiting).
+            images = self._images.get(path)
+            if images is None:
+                images = self._images[path] = _ImageBlock()
+            images.add(frame, t_ns, data, compressed)
+            if images.nbytes >= IMAGE_BLOCK_BYTES:
+                images.send(self._stream, path)
+            return
+        if encoding in RAW_ENCODINGS and width > 0 and height > 0:
             archetype = _raw_image(data, encoding, width, height, step)
         else:
             if encoding not in self._warned_encodings:
@@ -535,6 +748,11 @@ class RerunSink:
                 if path == ep.VEHICLE_TRACK:
                     self._log_trail(rows)
                 rows.clear()
+        for block in self._scalar_blocks.values():
+            block.send(self._stream)
+        self._loglik.send(self._stream)
+        for path, images in self._images.items():
+            images.send(self._stream, path)
         self._frames_since_flush = 0
 
     def close(self) -> None:
@@ -590,6 +808,12 @@ class RerunSink:
                 static=True,
             )
             self._trail_blocks += 1
+
+
+@functools.lru_cache(maxsize=64)
+def _compressed_media_type(encoding: str) -> str | None:
+    """The media type of a ``CompressedImage.format`` such as ``jpeg`` or ``rgb8; jpeg compressed``."""
+    return next((mt for key, mt in COMPRESSED_MEDIA_TYPES.items() if key in encoding), None)
 
 
 def _raw_image(data: bytes, encoding: str, width: int, height: int, step: int) -> rr.Image:

@@ -48,7 +48,12 @@ def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--egos", type=_positive_int, default=1, help="ego vehicles, one drive each (default 1)"
     )
-    parser.add_argument("--out-dir", type=Path, default=Path("."), help="where drives and labels are written")
+    parser.add_argument(
+        "--out-dir",
+        type=Path,
+        default=Path("."),
+        help="where drives, labels and the map file they use (for replay's roadway condition) are written",
+    )
     parser.add_argument(
         "--camera",
         action=argparse.BooleanOptionalAction,

@@ -1,9 +1,10 @@
 """Seeded plans of simulations: the training corpus, the held-out set and the bundled recordings.
 
 The corpora are generated, never committed: ``replay simulate --corpus train --out-dir corpus/train``.
-Both use the two bundled maps; city drives come from the Helsinki extract, highway drives (ramps,
-motorway lane changes) from the E18 interchange. The held-out set uses disjoint seeds, so its
-routes, traffic, sensor noise and GPS error differ from training.
+Both use the same three maps: city drives from the Helsinki extract, highway drives from the real
+E18 interchange and from the generated motorway (ramps, motorway lane changes); each map's OSM file
+is put beside the drives. The held-out set uses disjoint seeds, so its routes, traffic, sensor
+noise and GPS error differ from training.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from pathlib import Path
 from sim.drive import DriveOptions, DriveSummary
 from sim.errors import SimError
 from sim.highway import GENERATED_MOTORWAY
-from sim.simulate import Scenario, maneuver_totals, simulate
+from sim.simulate import Scenario, copy_map_beside, maneuver_totals, simulate
 from sim.traffic import RouteRequirements
 
 logger = logging.getLogger(__name__)
@@ -77,13 +78,24 @@ CORPUS_PLANS: dict[str, CorpusPlan] = {
 def generate_corpus(
     plan: CorpusPlan, base_seed: int, out_dir: Path, options: DriveOptions
 ) -> list[DriveSummary]:
-    """Run every scenario of *plan* and write ``corpus.json`` (drives, durations, label counts)."""
+    """Run every scenario of *plan* and write ``corpus.json`` (drives, durations, label counts).
+
+    The maps of all its scenarios are put into *out_dir* first, so a clash fails before hours of
+    simulation and ``replay`` finds each drive's map beside it.
+    """
+    scenarios = plan.scenarios(base_seed)
+    copy_maps([s.map_name for s in scenarios], out_dir)
     summaries: list[DriveSummary] = []
     with tempfile.TemporaryDirectory(prefix="replay-sumo-") as cache:
-        for scenario in plan.scenarios(base_seed):
-            summaries.extend(simulate(scenario, out_dir, options, Path(cache)))
+        for scenario in scenarios:
+            summaries.extend(simulate(scenario, out_dir, options, Path(cache), copy_map=False))
     write_manifest(out_dir / "corpus.json", plan.name, base_seed, summaries)
     return summaries
+
+
+def copy_maps(map_names: Sequence[str], out_dir: Path) -> list[Path]:
+    """The OSM file of each distinct map in *map_names*, put into *out_dir* (see copy_map_beside)."""
+    return [copy_map_beside(name, out_dir) for name in dict.fromkeys(map_names)]
 
 
 def write_manifest(path: Path, name: str, seed: int, summaries: Sequence[DriveSummary]) -> None:
@@ -151,7 +163,7 @@ def make_recording(
         scenario = replace(rec.scenario, seed=rec.scenario.seed + k)
         with tempfile.TemporaryDirectory(prefix="replay-rec-") as tmp:
             try:
-                (summary,) = simulate(scenario, Path(tmp), replace(options, camera=False), cache)
+                (summary,) = simulate(scenario, Path(tmp), replace(options, camera=False), cache, False)
             except SimError as err:
                 logger.info("%s seed %d: %s", rec.stem, scenario.seed, err)
                 continue
@@ -160,7 +172,7 @@ def make_recording(
                         summary.duration_s, summary.intersections, dict(summary.maneuvers))  # fmt: skip
             continue
         with tempfile.TemporaryDirectory(prefix="replay-rec-") as tmp:
-            (summary,) = simulate(scenario, Path(tmp), replace(options, camera=rec.camera), cache)
+            (summary,) = simulate(scenario, Path(tmp), replace(options, camera=rec.camera), cache, False)
             drive = out_dir / (rec.stem + summary.drive_path.name[len(summary.drive_path.stem) :])
             labels = out_dir / f"{rec.stem}.labels.csv"
             for old in (drive, labels):
@@ -186,7 +198,9 @@ def _suitable(rec: Recording, summary: DriveSummary) -> bool:
 
 
 def make_recordings(out_dir: Path, options: DriveOptions) -> list[DriveSummary]:
+    """Make every drive of ``RECORDINGS`` in *out_dir*, their maps beside them, and recordings.json."""
     out_dir.mkdir(parents=True, exist_ok=True)
+    copy_maps([rec.scenario.map_name for rec in RECORDINGS], out_dir)  # recordings/ has them already
     with tempfile.TemporaryDirectory(prefix="replay-sumo-") as cache:
         summaries = [make_recording(rec, out_dir, options, Path(cache)) for rec in RECORDINGS]
     (out_dir / "recordings.json").write_text(

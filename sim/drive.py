@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import heapq
+import itertools
 import logging
 from collections import Counter
 from collections.abc import Iterator, Sequence
@@ -17,7 +18,6 @@ from replay.drive_writer import DriveWriter
 from replay.labels import LabelInterval, write_labels
 from replay.records import CameraImage, GpsFix
 from sim.can_encoding import EncodedFrames
-from sim.compress import compress_mcap
 from sim.gps_model import GpsErrorModel, gps_fixes
 from sim.kinematics import Kinematics, kinematics_from_trace
 from sim.labels import drive_labels, intersections_passed, to_labels
@@ -87,9 +87,7 @@ def write_drive(
 
     drive_path = out_stem.with_name(out_stem.name + SUFFIX[options.fmt])
     labels_path = out_stem.with_name(out_stem.name + ".labels.csv")
-    _write_streams(drive_path, options.fmt, fixes, frames, images)
-    if options.fmt == "mcap":
-        compress_mcap(drive_path)  # CAN frames compress about 4:1
+    _write_streams(drive_path, options.fmt, fixes, frames, images, streams=3 if options.camera else 2)
     write_labels(labels_path, labels)
     duration = float(trace.t_s[-1] - trace.t_s[0])
     counts = Counter(lab.maneuver for lab in labels)
@@ -109,32 +107,68 @@ def _gps(
     return gps_fixes(t_ns[idx], np.asarray(lat), np.asarray(lon), east, north, up, model)
 
 
+@dataclass(frozen=True)
+class _CanRun:
+    """Consecutive CAN frames (time order) written as one batch."""
+
+    t_ns: np.ndarray
+    can_id: np.ndarray
+    data: np.ndarray
+
+
+def _timeline(
+    fixes: Sequence[GpsFix], frames: Sequence[EncodedFrames], images: Iterator[CameraImage]
+) -> Iterator[_CanRun | GpsFix | CameraImage]:
+    """Every record in time order: CAN frames in runs between the GPS fixes and images."""
+    t_can = np.concatenate([f.t_ns for f in frames])
+    order = np.argsort(t_can, kind="stable")
+    t_can = t_can[order]
+    ids = np.concatenate([np.full(len(f.t_ns), f.can_id, np.uint32) for f in frames])[order]
+    data = np.concatenate([f.data for f in frames])[order]
+    others: Iterator[tuple[int, int, GpsFix | CameraImage]] = heapq.merge(
+        ((fix.t_ns, 0, fix) for fix in fixes), ((img.t_ns, 1, img) for img in images), key=lambda r: r[:2]
+    )
+    written = 0
+    for t, _kind, record in others:
+        upto = int(np.searchsorted(t_can, t, side="right"))
+        if upto > written:
+            yield _CanRun(t_can[written:upto], ids[written:upto], data[written:upto])
+            written = upto
+        yield record
+    if written < len(t_can):
+        yield _CanRun(t_can[written:], ids[written:], data[written:])
+
+
 def _write_streams(
     path: Path,
     fmt: DriveFormat,
     fixes: Sequence[GpsFix],
     frames: Sequence[EncodedFrames],
     images: Iterator[CameraImage],
+    streams: int,
 ) -> None:
-    """Write every record in time order: CAN frames in batches between the GPS fixes and images."""
-    t_can = np.concatenate([f.t_ns for f in frames])
-    order = np.argsort(t_can, kind="stable")
-    t_can = t_can[order]
-    ids = np.concatenate([np.full(len(f.t_ns), f.can_id, np.uint32) for f in frames])[order]
-    data = np.concatenate([f.data for f in frames])[order]
-    others = heapq.merge(
-        ((fix.t_ns, 0, fix) for fix in fixes), ((img.t_ns, 1, img) for img in images), key=lambda r: r[:2]
-    )
-    written = 0
-    with DriveWriter(path, fmt=fmt) as writer:
-        for t, _kind, record in others:
-            upto = int(np.searchsorted(t_can, t, side="right"))
-            if upto > written:
-                writer.write_can_batch(t_can[written:upto], ids[written:upto], data[written:upto])
-                written = upto
-            if isinstance(record, GpsFix):
-                writer.write_gps(record)
-            elif isinstance(record, CameraImage):
-                writer.write_image(record)
-        if written < len(t_can):
-            writer.write_can_batch(t_can[written:], ids[written:], data[written:])
+    """Write the :func:`_timeline`, every one of its *streams* (2 or 3) declared before the first message.
+
+    Declaring all topics up front puts their channels at the head of the first chunk, which is
+    also the layout of the drives made before the writer compressed (they were rewritten with
+    every channel first): the same seed still gives the same file, byte for byte.
+    """
+    timeline = _timeline(fixes, frames, images)
+    head: list[_CanRun | GpsFix | CameraImage] = []
+    first_of_stream: dict[type, _CanRun | GpsFix | CameraImage] = {}
+    for item in timeline:  # the records up to the first of the last stream to start
+        head.append(item)
+        first_of_stream.setdefault(type(item), item)
+        if len(first_of_stream) == streams:
+            break
+    # zstd MCAP chunks: CAN frames compress about 4:1 (ROS 1 bags have no chunk compression here)
+    with DriveWriter(path, fmt=fmt, compression="none" if fmt == "ros1" else "zstd") as writer:
+        for first in first_of_stream.values():
+            writer.declare("can" if isinstance(first, _CanRun) else first)
+        for item in itertools.chain(head, timeline):
+            if isinstance(item, _CanRun):
+                writer.write_can_batch(item.t_ns, item.can_id, item.data)
+            elif isinstance(item, GpsFix):
+                writer.write_gps(item)
+            else:
+                writer.write_image(item)

@@ -15,7 +15,8 @@ import numpy as np
 from sim.can_encoding import load_dbc
 from sim.drive import DriveOptions, DriveSummary, clock_base_ns, write_drive
 from sim.errors import SimError
-from sim.network import Network, network_for
+from sim.highway import GENERATED_MOTORWAY, GENERATED_MOTORWAY_OSM, osm_xml
+from sim.network import Network, network_for, resolve_map
 from sim.run import SimulationRecord, run_simulation
 from sim.traffic import (
     EgoRoute,
@@ -31,6 +32,8 @@ WARMUP_S = 60.0  # background traffic fills the network before the first ego dep
 EGO_SPACING_S = 15.0
 CAMERA_RANGE_M = 80.0  # other vehicles within this distance of an ego are recorded for its camera
 MIN_SPEED_FOR_BUDGET = 4.0  # m/s: the slowest plausible average, to size the simulation end
+#: File names replay.setup.map_source looks for beside a drive (its MAP_SUFFIXES).
+REPLAY_MAP_SUFFIXES = (".osm.pbf", ".osm", ".pbf", ".osm.xml")
 
 #: Background vehicles: cars with the usual spread of desired speeds, and slow trucks to overtake.
 BACKGROUND_TYPES = """<additional>
@@ -56,12 +59,18 @@ class Scenario:
     name_prefix: str = "drive"
 
 
-def simulate(scenario: Scenario, out_dir: Path, options: DriveOptions, cache_dir: Path) -> list[DriveSummary]:
+def simulate(
+    scenario: Scenario, out_dir: Path, options: DriveOptions, cache_dir: Path, copy_map: bool = True
+) -> list[DriveSummary]:
     """Run *scenario* and write one drive (+ labels) per ego into *out_dir*.
 
-    *cache_dir* holds the built networks (reused across scenarios) and SUMO's scratch files.
+    *cache_dir* holds the built networks (reused across scenarios) and SUMO's scratch files. With
+    *copy_map* the scenario's OpenStreetMap file is put beside the drives first (see
+    :func:`copy_map_beside`), so ``replay`` finds the map that gives their roadway condition.
     """
     out_dir.mkdir(parents=True, exist_ok=True)
+    if copy_map:
+        copy_map_beside(scenario.map_name, out_dir)
     network = network_for(scenario.map_name, cache_dir)
     routes = choose_ego_routes(
         network, scenario.egos, random.Random(scenario.seed), scenario.requirements, WARMUP_S, EGO_SPACING_S
@@ -121,6 +130,37 @@ def _write_drives(
             write_drive(network, trace, changes, stem, db, drive_rng, base, options, record.surroundings)
         )
     return summaries
+
+
+def map_file_for(map_name: str) -> Path:
+    """The OpenStreetMap file of a ``--map`` value: the extract itself, or the generated
+    motorway's export (``recordings/e18_motorway.osm``)."""
+    return GENERATED_MOTORWAY_OSM if map_name == GENERATED_MOTORWAY else resolve_map(map_name)
+
+
+def copy_map_beside(map_name: str, out_dir: Path) -> Path:
+    """Put the OSM file of *map_name* into *out_dir* unless it is already there; return its path there.
+
+    The generated motorway's file is written from its definition (:func:`sim.highway.osm_xml`), so
+    it is never stale. A different file of the same name in *out_dir* is an error (it would give
+    the drives the wrong map), raised before anything is simulated.
+    """
+    source = map_file_for(map_name)
+    content = osm_xml().encode() if map_name == GENERATED_MOTORWAY else source.read_bytes()
+    target = out_dir / source.name
+    if target.exists():
+        if target.read_bytes() != content:
+            raise SimError(f"{target}: exists and is not the map {source} the drives use; move it away")
+        return target
+    out_dir.mkdir(parents=True, exist_ok=True)
+    partial = target.with_name(f".{target.name}.partial")
+    partial.write_bytes(content)
+    partial.replace(target)
+    if not target.name.endswith(REPLAY_MAP_SUFFIXES):
+        logger.warning("%s: replay only finds maps named *.osm.pbf / *.osm beside a drive; pass it "
+                       "with --map", target)  # fmt: skip
+    logger.info("map %s beside the drives", target)
+    return target
 
 
 def maneuver_totals(summaries: Sequence[DriveSummary]) -> dict[str, int]:

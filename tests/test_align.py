@@ -57,9 +57,9 @@ def run(records: Sequence[DriveRecord], rate_hz: float = 10.0) -> tuple[Aligner,
 
 
 def test_latest_value_and_age_at_each_tick() -> None:
-    # speed frames at 0, 30, 250 ms; ticks every 100 ms from t0 = 0
+    # speed frames at 0, 30, 250 ms, a fix at 300 ms ends the drive; ticks every 100 ms from t0 = 0
     batch = can_batch([T0_NS, T0_NS + 30 * MS, T0_NS + 250 * MS], [speed_frame(v) for v in (36, 72, 108)])
-    _, frames = run([batch])
+    _, frames = run([batch, fix(T0_NS + 300 * MS, 60.17, 24.94)])
     assert [f.observation.t_ns - T0_NS for f in frames] == [0, 100 * MS, 200 * MS, 300 * MS]
     speeds = [f.observation.signals["speed"] for f in frames]
     np.testing.assert_allclose(speeds, np.array([36, 72, 72, 108]) * 0.2777778)
@@ -87,7 +87,8 @@ def test_matches_brute_force_over_many_blocks(rng: np.random.Generator) -> None:
         last = seen[-1]
         assert frame.observation.signals["speed"] == pytest.approx(kmh[last] * 0.2777778)
         assert frame.observation.ages_s["speed"] == pytest.approx((tick - times[last]) / 1e9)
-    assert frames[-1].observation.t_ns >= times[-1]  # the final partial interval is closed
+    # the last tick is the last one at or before the last record (floor(D * rate) + 1 frames)
+    assert frames[-1].observation.t_ns <= times[-1] < frames[-1].observation.t_ns + 100 * MS
 
 
 def test_gps_newest_valid_fix_per_interval_and_projection_origin() -> None:
@@ -99,6 +100,7 @@ def test_gps_newest_valid_fix_per_interval_and_projection_origin() -> None:
         fix(T0_NS + 90 * MS, 50.0, 12.0, status=-1),
         fix(T0_NS + 150 * MS, 48.0002, 11.0, status=-1),  # the only fix of (100, 200]: invalid
         fix(T0_NS + 210 * MS, 48.0, 11.0001),
+        TextMessage(T0_NS + 300 * MS, "/ecs", "ecs", "Dry"),  # the drive lasts to the 300 ms tick
     ]
     aligner, frames = run(records)
     assert aligner.projection is not None
@@ -119,6 +121,7 @@ def test_external_holds_latest_strings() -> None:
         TextMessage(T0_NS, "/ecs", "ecs", "Wet"),
         TextMessage(T0_NS + 150 * MS, "/tcs", "tcs", "Congested"),
         TextMessage(T0_NS + 250 * MS, "/ecs", "ecs", "Snow"),
+        can_batch([T0_NS + 300 * MS], [speed_frame(0)]),  # the drive lasts to the 300 ms tick
     ]
     _, frames = run(records)
     assert [dict(f.observation.external) for f in frames] == [
@@ -140,14 +143,17 @@ def test_every_raw_message_lands_in_exactly_one_frame(tmp_path: Path, small_driv
     previous = t0 - 1
     for frame in frames:
         raw: list[GpsFix | CameraImage | TextMessage] = [*frame.fixes, *frame.images, *frame.texts]
+        # a record belongs to the first tick at or after it; the final frame also takes the
+        # records of the partial interval after the last tick (under one period)
+        closing = 100 * MS if frame is frames[-1] else 0
         for record in raw:
-            assert previous < record.t_ns <= frame.observation.t_ns
+            assert previous < record.t_ns <= frame.observation.t_ns + closing
         previous = frame.observation.t_ns
     assert [g for f in frames for g in f.fixes] == small_drive.gps
     assert [i for f in frames for i in f.images] == small_drive.images
     assert [t for f in frames for t in f.texts] == sorted(small_drive.texts, key=lambda t: t.t_ns)
     last = max(small_drive.images[-1].t_ns, small_drive.can[-1][0])
-    assert ticks[-1] >= last > ticks[-2]
+    assert ticks[-1] <= last < ticks[-1] + 100 * MS
     # all valid fixes used: one per frame whose interval has a valid fix
     assert sum(f.observation.gps is not None for f in frames) == sum(
         any(g.status >= 0 for g in f.fixes) for f in frames
@@ -157,7 +163,8 @@ def test_every_raw_message_lands_in_exactly_one_frame(tmp_path: Path, small_driv
 def test_rate_changes_tick_spacing() -> None:
     batch = can_batch([T0_NS, T0_NS + 990 * MS], [speed_frame(10), speed_frame(20)])
     _, frames = run([batch], rate_hz=4.0)
-    assert [f.observation.t_ns - T0_NS for f in frames] == [0, 250 * MS, 500 * MS, 750 * MS, 1000 * MS]
+    # the drive lasts 990 ms: ticks 0 .. 750 ms, floor(0.99 * 4) + 1 = 4 frames
+    assert [f.observation.t_ns - T0_NS for f in frames] == [0, 250 * MS, 500 * MS, 750 * MS]
 
 
 def test_empty_drive_gives_no_frames() -> None:
@@ -183,4 +190,13 @@ def test_frames_lag_records_by_a_bounded_amount() -> None:
     for frame in aligner.frames(records()):
         assert consumed[-1] - frame.observation.t_ns <= bound
         count += 1
-    assert count == 601  # ticks 0 .. 60 s: the last record (59.99 s) falls in the final tick
+    assert count == 600  # ticks 0 .. 59.9 s; the records after 59.9 s join the final frame
+
+
+def test_frame_count_follows_the_drive_duration() -> None:
+    # A drive of 0.45 s at 10 Hz: ticks 0..400 ms (floor(4.5) + 1 = 5 frames); the fix in the
+    # final partial interval (after the 400 ms tick) is delivered with the final frame, not lost.
+    batch = can_batch([T0_NS + k * 50 * MS for k in range(9)], [speed_frame(36)] * 9)
+    _, frames = run([batch, fix(T0_NS + 450 * MS, 60.17, 24.94)])
+    assert [f.observation.t_ns - T0_NS for f in frames] == [k * 100 * MS for k in range(5)]
+    assert [len(f.fixes) for f in frames] == [0, 0, 0, 0, 1]

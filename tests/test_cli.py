@@ -19,6 +19,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from kinematics import lane_change, left_turn, right_turn, stop, straight
 from rrd_helpers import (
     T0_NS,
     assert_contract_report,
@@ -31,6 +32,7 @@ from rrd_helpers import (
     write_labelled_drive,
 )
 
+from estimator.models import MetastateModels
 from replay import entities as ep
 from replay.cli import main
 from replay.drive_writer import DriveWriter
@@ -253,6 +255,28 @@ def test_truncated_drive_is_replayed_as_far_as_it_can_be_read(
     events = entities[ep.DSS_EVENTS].rows
     logged = [row["TextLog:text"][0] for row in events if row["TextLog:level"] == ["WARN"]]
     assert any("truncated" in text for text in logged), "the warning is logged into the recording too"
+
+
+def test_models_without_some_maneuvers_still_replay(
+    capsys: pytest.CaptureFixture[str], drive: Path, tmp_path: Path
+) -> None:
+    """A user's own city drives have no highway ramps: `replay train` then leaves EnterHighway and
+    ExitHighway out, and `replay` must run on such models (the DSS skips what has no model)."""
+    route = []
+    for lap in range(5):  # no hard acceleration or braking on straights: no highway stand-ins
+        route += [straight(5.0), left_turn(85 + 4 * lap), straight(3.0), lane_change(+1), straight(3.0),
+                  right_turn(95 - 3 * lap), stop(2.0 + lap / 2), lane_change(-1), straight(3.0)]
+    city = write_labelled_drive(tmp_path / "city.mcap", route, seed=31)
+    city_models = tmp_path / "city.npz"
+    code, _, err = run_cli(capsys, "train", city, "-o", city_models, "-q")
+    assert code == 0, err
+    trained = MetastateModels.load(city_models).maneuvers
+    assert "EnterHighway" not in trained and "LeftTurn" in trained
+    out = tmp_path / "city_models_replay.rrd"
+    code, _, err = run_cli(capsys, drive, "--models", city_models, "-o", out, "-q")
+    assert code == 0, err
+    logged = {p for p in read_recording(out) if p.startswith(ep.DSS_LOGLIK_ROOT + "/")}
+    assert logged == {ep.loglik_path(m) for m in trained}
 
 
 def test_quiet_prints_nothing(

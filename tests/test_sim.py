@@ -282,6 +282,13 @@ def test_motorway_drive_labels_each_ramp(tmp_path: Path) -> None:
     assert names.index("EnterHighway") < names.index("ExitHighway")
     with open_drive(summary.drive_path) as drive:
         assert all(drive.start_ns <= iv.start_ns < iv.end_ns <= drive.end_ns for iv in summary.labels)
+        first = next(r for r in drive.records() if isinstance(r, GpsFix))
+    from replay.setup import map_source
+
+    resolve = map_source(None, summary.drive_path)  # the replay finds the motorway's map beside it
+    assert callable(resolve)
+    road_map = resolve(first.lat, first.lon)
+    assert road_map is not None and road_map.path.name == "e18_motorway.osm"
 
 
 @pytest.mark.sumo
@@ -300,12 +307,32 @@ def test_simulate_command(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     drives = sorted(tmp_path.glob("*.mcap"))
     assert len(drives) == 1
     written = sorted(p.name for p in tmp_path.iterdir())
-    assert written == sorted([drives[0].name, f"{drives[0].stem}.labels.csv"])  # no scratch files left
+    map_name = resolve_map("helsinki").name  # the map goes beside the drive, for replay's map_source
+    assert written == sorted([drives[0].name, f"{drives[0].stem}.labels.csv", map_name])  # no scratch left
+    assert (tmp_path / map_name).read_bytes() == resolve_map("helsinki").read_bytes()
     with open_drive(drives[0]) as drive:
         assert not drive.streams["camera"]
         fix = next(r for r in drive.records() if isinstance(r, GpsFix))
     assert fix.covariance is not None and fix.covariance[0] == pytest.approx(4.0)
     assert "1 drives" in capsys.readouterr().out
+
+
+def test_map_is_copied_beside_the_drives_once(tmp_path: Path) -> None:
+    from sim.errors import SimError
+    from sim.highway import GENERATED_MOTORWAY, GENERATED_MOTORWAY_OSM
+    from sim.simulate import copy_map_beside
+
+    own_map = tmp_path / "area.osm"
+    own_map.write_text(GENERATED_MOTORWAY_OSM.read_text())
+    out = tmp_path / "drives"
+    copied = copy_map_beside(str(own_map), out)
+    assert copied == out / "area.osm" and copied.read_bytes() == own_map.read_bytes()
+    assert copy_map_beside(str(own_map), out) == copied  # already there: left alone
+    assert copy_map_beside(str(own_map), tmp_path) == own_map  # a drive beside its own map
+    assert copy_map_beside(GENERATED_MOTORWAY, out).read_bytes() == GENERATED_MOTORWAY_OSM.read_bytes()
+    own_map.write_text(own_map.read_text().replace("Generated motorway", "Another road"))
+    with pytest.raises(SimError, match=r"area\.osm: exists and is not the map"):
+        copy_map_beside(str(own_map), out)  # a different map of that name: the drives would get it
 
 
 def test_osm_extract_keeps_drivable_ways_only(tmp_path: Path) -> None:
@@ -339,3 +366,116 @@ def test_generated_motorway_is_placed_beside_the_e18(tmp_path: Path) -> None:
     for ramp in ramps:  # every ramp joins or leaves a motorway carriageway
         neighbours = [*ramp.getIncoming(), *ramp.getOutgoing()]
         assert any(e.getType() == MOTORWAY for e in neighbours)
+
+
+# --- the OpenStreetMap export of the generated motorway (recordings/e18_motorway.osm) -----------
+
+
+def _osm_nodes_and_links(path: Path) -> tuple[dict[str, tuple[float, float]], dict[tuple[str, str], str]]:
+    """The export's nodes by SUMO id (lat, lon) and its drivable node-to-node links -> highway type."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(path).getroot()
+    by_osm_id = {n.get("id", ""): n for n in root.iter("node")}
+    sumo_id = {i: n.findall("tag[@k='sumo:id']")[0].get("v", "") for i, n in by_osm_id.items()}
+    nodes = {
+        sumo_id[i]: (float(n.get("lat", "nan")), float(n.get("lon", "nan"))) for i, n in by_osm_id.items()
+    }
+    links: dict[tuple[str, str], str] = {}
+    for way in root.iter("way"):
+        tags = {t.get("k"): t.get("v") for t in way.iter("tag")}
+        refs = [sumo_id[nd.get("ref", "")] for nd in way.iter("nd")]
+        for a, b in itertools.pairwise(refs):
+            links[(a, b)] = str(tags["highway"])
+            if tags["oneway"] == "no":
+                links[(b, a)] = str(tags["highway"])
+    return nodes, links
+
+
+def test_generated_motorway_osm_is_the_committed_file() -> None:
+    """recordings/e18_motorway.osm is exactly what sim.highway makes now (regenerate if this fails)."""
+    from sim.highway import GENERATED_MOTORWAY_OSM, osm_xml
+
+    text = GENERATED_MOTORWAY_OSM.read_text(encoding="utf-8")
+    assert text == osm_xml(), "python -m sim.highway recordings/e18_motorway.osm"
+    assert "NOT OpenStreetMap data" in text and 'upload="never"' in text
+    assert GENERATED_MOTORWAY_OSM.stat().st_size < 1_000_000
+
+
+def test_generated_motorway_osm_gives_highway_ramp_and_intersection() -> None:
+    """RoadMap reads the export; the RCS sees the motorway, its ramps and the ramp terminals."""
+    from geo.osm_map import RoadMap
+    from geo.projection import LocalProjection
+    from geo.rcs import RoadwayClassifier
+    from sim.highway import BEARING_DEG, GENERATED_MOTORWAY_OSM, ORIGIN_LAT, ORIGIN_LON, _layout
+
+    road_map = RoadMap.load(GENERATED_MOTORWAY_OSM)
+    kinds = [(i.kind, i.degree) for i in road_map.intersections]
+    assert kinds.count(("merge", 3)) == 16  # every ramp meets its carriageway at a shared node
+    assert sum(k == "urban" for k, _ in kinds) == 16  # 8 ramp terminals (degree 4), 8 T junctions
+    layout, _roads = _layout()
+    theta = np.radians(90.0 - BEARING_DEG)  # layout x axis, CCW from east
+    rotate = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
+
+    def at(a: str, b: str, along_m: float, right_m: float = 0.0) -> tuple[float, float, float]:
+        """A point *along_m* from node a towards b, *right_m* to the right, heading a -> b."""
+        pa, pb = np.array(layout[a]), np.array(layout[b])
+        unit = (pb - pa) / np.linalg.norm(pb - pa)
+        local = pa + along_m * unit + right_m * np.array([unit[1], -unit[0]])
+        east, north = rotate @ local
+        heading = np.arctan2(*(rotate @ unit)[::-1])
+        return float(east), float(north), float(heading)
+
+    cases = {
+        "Highway": [at("E_start", "E_off0", 800.0, 3.0), at("W_off0", "W_on1", 900.0, 3.0),
+                    at("E_on1", "E_off2", 650.0, 1.5)],
+        "Ramp": [at("E_off0", "S0", 180.0, 1.0), at("N2", "W_on2", 100.0, 1.0),
+                 at("E_start", "E_off0", 1550.0, 3.0), at("E_on1", "E_off2", 120.0, 3.0)],
+        # on the local roads at the ramp terminals (S0, S1, N3) and at a service-road T junction
+        "Intersection": [at("S0", "N0", 12.0, 2.0), at("S1", "SS1", 15.0, 2.0), at("NN3", "N3", 365.0, 2.0),
+                         at("SS2", "SS3", 12.0, 2.0)],
+        "Road": [at("S0", "N0", 120.0, 2.0), at("SS0", "SS1", 1000.0, 2.0), at("N3", "NN3", 200.0, 2.0)],
+    }  # fmt: skip
+    projection = LocalProjection(ORIGIN_LAT, ORIGIN_LON)  # the layout's own origin: x east, y north
+    classifier = RoadwayClassifier(road_map, projection)
+    for expected, points in cases.items():
+        x, y, heading = np.array(points).T
+        assert list(classifier.classify_many(x, y, heading)["state"]) == [expected] * len(points), expected
+
+
+def test_bundled_map_areas_do_not_overlap() -> None:
+    """replay's map_source takes the first map beside a drive whose area holds its first fix."""
+    from geo.osm_map import RoadMap
+    from sim.highway import GENERATED_MOTORWAY_OSM
+    from sim.network import BUNDLED_MAPS
+
+    bounds = [RoadMap.load(p).bounds for p in [*BUNDLED_MAPS.values(), GENERATED_MOTORWAY_OSM]]
+    margin = 0.002  # replay.setup.map_source's
+    for a, b in itertools.combinations(bounds, 2):
+        apart_lat = a.max_lat + margin < b.min_lat - margin or b.max_lat + margin < a.min_lat - margin
+        apart_lon = a.max_lon + margin < b.min_lon - margin or b.max_lon + margin < a.min_lon - margin
+        assert apart_lat or apart_lon
+
+
+@pytest.mark.sumo
+def test_generated_motorway_osm_matches_the_sumo_network(tmp_path: Path) -> None:
+    """Same nodes at the same places, same directed links with the same road types."""
+    from sim.highway import GENERATED_MOTORWAY_OSM, build_generated_motorway
+
+    net = build_generated_motorway(tmp_path).net
+    osm_nodes, osm_links = _osm_nodes_and_links(GENERATED_MOTORWAY_OSM)
+    added = "-Added"  # netconvert's acceleration / deceleration lane starts (--ramps.guess)
+    sumo_nodes = [n for n in net.getNodes() if added not in n.getID()]
+    assert {n.getID() for n in sumo_nodes} == set(osm_nodes)
+    for node in sumo_nodes:
+        lon, lat = net.convertXY2LonLat(*node.getCoord())
+        assert (lat, lon) == pytest.approx(osm_nodes[node.getID()], abs=2e-7)  # ~2 cm
+    sumo_links: dict[tuple[str, str], str] = {}
+    for edge in net.getEdges(withInternal=False):
+        if added in edge.getFromNode().getID():
+            continue
+        last = edge
+        while added in last.getToNode().getID():  # follow the split carriageway to the next real node
+            (last,) = [e for e in last.getToNode().getOutgoing() if not e.getID().startswith(":")]
+        sumo_links[(edge.getFromNode().getID(), last.getToNode().getID())] = edge.getType()
+    assert sumo_links == {link: f"highway.{kind}" for link, kind in osm_links.items()}

@@ -14,7 +14,8 @@ from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, TextMessa
 from replay.sources import camera_name, open_drive, typestore_for
 
 FORMATS = [
-    ("mcap", "zstd.mcap", {"compress": True}),
+    ("mcap", "zstd.mcap", {"compression": "zstd"}),
+    ("rosbag2", "zstd_bag", {"compression": "zstd"}),
     ("mcap", "drive.mcap", {}),
     ("rosbag2", "drive_bag", {}),
     ("rosbag2", "drive_sqlite", {"storage": "sqlite3"}),
@@ -68,8 +69,9 @@ def test_round_trip_same_values_and_order(
             "ecs": ["/ecs"],
             "tcs": ["/tcs"],
         }
-        if kwargs.get("compress"):  # read through the chunk index, zstd-decompressed
-            assert drive._chunks and all(c.compression == "zstd" for c in drive._chunks)
+        if fmt == "mcap":  # read through the chunk index, zstd-decompressed when compressed
+            chunk_compression = "zstd" if kwargs.get("compression") == "zstd" else ""
+            assert drive._chunks and all(c.compression == chunk_compression for c in drive._chunks)
         assert drive.start_ns == small_drive.gps[0].t_ns
         assert drive.end_ns == max(t for t, _, _ in small_drive.can)
 
@@ -344,3 +346,47 @@ def test_writer_refuses_to_overwrite_and_reports_unwritable_paths(tmp_path: Path
     assert existing.read_bytes() == b"keep me"
     with pytest.raises(DriveError, match=r"no_dir/d\.bag: cannot write"):
         DriveWriter(tmp_path / "no_dir" / "d.bag", "ros1").open()
+
+
+def test_writer_refuses_compression_it_cannot_write(tmp_path: Path) -> None:
+    """rosbags compresses MCAP chunks with zstd only: lz4, ROS 1 and sqlite3 are refused up front."""
+    from replay.drive_writer import DriveWriter
+
+    with pytest.raises(DriveError, match=r"d\.mcap: unknown compression 'lz4'"):
+        DriveWriter(tmp_path / "d.mcap", compression="lz4")  # type: ignore[arg-type]
+    with pytest.raises(DriveError, match=r"d\.bag: zstd compression is for MCAP storage only, not a ROS 1"):
+        DriveWriter(tmp_path / "d.bag", "ros1", compression="zstd")
+    with pytest.raises(DriveError, match=r"bag: zstd compression is for MCAP storage only, not sqlite3"):
+        DriveWriter(tmp_path / "bag", "rosbag2", storage="sqlite3", compression="zstd")
+    assert list(tmp_path.iterdir()) == []  # nothing written
+
+
+def test_zstd_drive_is_smaller_and_reads_back_the_same(tmp_path: Path, small_drive: SmallDrive) -> None:
+    plain = small_drive.write(tmp_path / "plain.mcap", "mcap")
+    packed = small_drive.write(tmp_path / "packed.mcap", "mcap", compression="zstd")
+    assert packed.stat().st_size < plain.stat().st_size
+    (plain_records, _), (packed_records, warnings) = read_all(plain), read_all(packed)
+    assert warnings == []
+    assert split(packed_records) == split(plain_records)
+
+
+def test_declared_topics_come_first_in_declared_order(tmp_path: Path, small_drive: SmallDrive) -> None:
+    """declare() adds a stream before its first message, so the file lists it in that order."""
+    from rosbags.highlevel import AnyReader
+
+    from replay.drive_writer import DriveWriter
+
+    path = tmp_path / "declared.mcap"
+    with DriveWriter(path, compression="zstd") as writer:
+        writer.declare(small_drive.images[0])
+        writer.declare("can")
+        writer.declare(small_drive.gps[0])
+        for fix in small_drive.gps:  # GPS written first, yet listed last
+            writer.write_gps(fix)
+        for t, can_id, data in small_drive.can:
+            writer.write_can(t, can_id, data)
+    with AnyReader([path]) as reader:
+        topics = [c.topic for c in reader.connections]
+    assert topics == ["/camera/front/image/compressed", "/can/rx", "/gps/fix"]
+    gps, can, images, _ = split(read_all(path)[0])
+    assert gps == small_drive.gps and can == small_drive.can and images == []
