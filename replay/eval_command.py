@@ -33,6 +33,7 @@ def eval_command(args: argparse.Namespace) -> int:
     settings = load_settings(args)
     counts: list[DriveCounts] = []
     segments: list[MismatchSegment] = []
+    segment_drives: list[str] = []
     shared_map = map_source(args.map, args.drives[0]) if args.map is not None else None
     for path in args.drives:
         truth = truth_for(None, path, required=True)
@@ -45,11 +46,12 @@ def eval_command(args: argparse.Namespace) -> int:
         assert run.evaluation is not None
         counts.append(run.evaluation.counts)
         segments.extend(run.evaluation.segments)
+        segment_drives.extend([str(path)] * len(run.evaluation.segments))
         for warning in run.warnings:
             log.warning("%s", warning)
     rep = report(combine(counts))
     if args.mismatches is not None:
-        write_mismatch_csv(args.mismatches, segments)
+        write_mismatch_csv(args.mismatches, segments, segment_drives)
     if args.json:
         json.dump(rep, sys.stdout)
         sys.stdout.write("\n")

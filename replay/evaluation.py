@@ -373,6 +373,7 @@ def report(counts: DriveCounts, *, digits: int = 6) -> dict[str, Any]:
 
 
 MISMATCH_CSV_HEADER = (
+    "drive",
     "start_ns",
     "end_ns",
     "start_frame",
@@ -386,14 +387,24 @@ MISMATCH_CSV_HEADER = (
 )
 
 
-def write_mismatch_csv(path: str | Path, segments: Sequence[MismatchSegment]) -> None:
-    """Write the mismatch stretches as CSV (members joined by ``;``, truth_in_dss ``true``/``false``)."""
+def write_mismatch_csv(
+    path: str | Path,
+    segments: Sequence[MismatchSegment],
+    drives: Sequence[str] | None = None,
+) -> None:
+    """Write the mismatch stretches as CSV (members joined by ``;``, truth_in_dss ``true``/``false``).
+
+    ``drives`` names the drive of each segment (the ``drive`` column; empty when not given).
+    """
+    if drives is not None and len(drives) != len(segments):
+        raise ValueError(f"{len(drives)} drive names for {len(segments)} segments")
     with Path(path).open("w", newline="", encoding="utf-8") as handle:
         writer = csv.writer(handle)
         writer.writerow(MISMATCH_CSV_HEADER)
-        for s in segments:
+        for i, s in enumerate(segments):
             writer.writerow(
                 (
+                    drives[i] if drives is not None else "",
                     s.start_ns,
                     s.end_ns,
                     s.start_frame,

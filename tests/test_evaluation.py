@@ -137,10 +137,11 @@ def test_a_stretch_running_to_the_end_closes_one_period_after_the_last_frame() -
 def test_mismatch_csv_round_trips(tmp_path) -> None:
     segments = mismatch_segments(TIMES, TRUTH, ESTIMATE, rc=RC, members=MEMBERS)
     path = tmp_path / "mismatch.csv"
-    write_mismatch_csv(path, segments)
+    write_mismatch_csv(path, segments, ["d.mcap"] * len(segments))
     with path.open() as handle:
         rows = list(csv.DictReader(handle))
     assert len(rows) == len(segments)
+    assert {row["drive"] for row in rows} == {"d.mcap"}
     assert rows[0]["truth"] == LT and rows[0]["estimate"] == S
     assert rows[0]["truth_in_dss"] == "false" and rows[0]["members"] == "Straight;Stop"
     assert int(rows[2]["start_ns"]) == TIMES[10]

@@ -330,6 +330,16 @@ def test_map_is_copied_beside_the_drives_once(tmp_path: Path) -> None:
     assert copy_map_beside(str(own_map), out) == copied  # already there: left alone
     assert copy_map_beside(str(own_map), tmp_path) == own_map  # a drive beside its own map
     assert copy_map_beside(GENERATED_MOTORWAY, out).read_bytes() == GENERATED_MOTORWAY_OSM.read_bytes()
+    from sim.corpus import CORPUS_PLANS, copy_maps
+    from sim.corpus import RECORDINGS as RECORDING_PLANS
+
+    corpus_maps = copy_maps([s.map_name for s in CORPUS_PLANS["heldout"].scenarios(1)], tmp_path / "c")
+    assert sorted(p.name for p in corpus_maps) == [
+        "e18_interchange.osm.pbf", "e18_motorway.osm", "helsinki_centre.osm.pbf"
+    ]  # fmt: skip
+    # recordings/ holds its maps already: nothing is written there
+    recording_maps = copy_maps([r.scenario.map_name for r in RECORDING_PLANS], RECORDINGS)
+    assert recording_maps == [RECORDINGS / "helsinki_centre.osm.pbf", RECORDINGS / "e18_interchange.osm.pbf"]
     own_map.write_text(own_map.read_text().replace("Generated motorway", "Another road"))
     with pytest.raises(SimError, match=r"area\.osm: exists and is not the map"):
         copy_map_beside(str(own_map), out)  # a different map of that name: the drives would get it
