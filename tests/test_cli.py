@@ -305,7 +305,7 @@ def test_eval_table_agrees_with_json(capsys: pytest.CaptureFixture[str], drive: 
     assert f"frame accuracy {report['frame_accuracy']:.3f}" in table
     assert f"macro F1 {report['macro_f1']:.3f}" in table
     rows = mismatches.read_text().splitlines()
-    assert rows[0].startswith("start_ns,end_ns,") and "truth_in_dss" in rows[0]
+    assert rows[0].startswith("drive,start_ns,end_ns,") and "truth_in_dss" in rows[0]
     assert len(rows) > 1 or report["frame_accuracy"] == 1.0
 
 
