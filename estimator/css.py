@@ -231,7 +231,7 @@ def ctra_process_noise(heading: float, dt: float, config: CssConfig) -> np.ndarr
 
 
 @functools.lru_cache(maxsize=64)  # a drive's fixes mostly share one covariance: checked once
-def gps_covariance(
+def _fix_covariance(
     covariance: tuple[tuple[float, float], tuple[float, float]] | None, sigma_m: float
 ) -> np.ndarray:
     """R (2x2, read-only) of a fix: its covariance when finite and positive definite, else sigma^2 I."""
@@ -477,7 +477,7 @@ class CssFilter:
 
     def _gps_covariance(self, fix: GpsMeasurement) -> np.ndarray:
         """R from the fix's covariance when it is finite and positive definite, else sigma^2 I."""
-        return gps_covariance(fix.covariance, self.config.gps_sigma_m)
+        return _fix_covariance(fix.covariance, self.config.gps_sigma_m)
 
     def _gps_sigma(self, fix: GpsMeasurement) -> float:
         return math.sqrt(0.5 * float(np.trace(self._gps_covariance(fix))))

@@ -42,6 +42,13 @@ Mode = Literal["reset", "carry"]
 _MIN_ENTRY = 1e-12
 #: Floor of the top-level prior in carry mode: log(0) would make a member unreachable for ever.
 _TINY = 1e-300
+#: Carry mode: weight of each frame's windowed evidence against the FSM prior (< 1 tempers the
+#: evidence: consecutive frames of one window are far from independent). Tuned on the validation
+#: corpus (docs/ESTIMATOR.md, tuning log): 0.6.
+CARRY_EVIDENCE_SCALE = 0.6
+#: Carry mode: the estimate moves to another member only when its log posterior exceeds the current
+#: estimate's by this many nats (hysteresis against one-frame flickers; causal). Tuned: 6.
+CARRY_SWITCH_MARGIN = 6.0
 
 
 @dataclass(frozen=True)
@@ -94,6 +101,11 @@ class Dss:
     rescore_frames : int
         ``reset`` mode: how many of the latest observations are re-scored after a reset (0, the
         default, restarts the scored sequence at the reset as the paper does).
+    duration_scale, evidence_scale, switch_margin : float
+        ``carry`` mode only (``reset`` stays the paper's eq. 1): mean metastate durations of the
+        FSM's per-frame matrix multiplied by ``duration_scale``; each frame's evidence weighted by
+        ``evidence_scale``; the estimate changes only when another member's log posterior exceeds
+        the current estimate's by ``switch_margin`` nats (a pruned estimate moves at once).
     """
 
     def __init__(
@@ -106,8 +118,8 @@ class Dss:
         *,
         rescore_frames: int = 0,
         duration_scale: float = 1.0,
-        evidence_scale: float = 1.0,
-        switch_margin: float = 0.0,
+        evidence_scale: float = CARRY_EVIDENCE_SCALE,
+        switch_margin: float = CARRY_SWITCH_MARGIN,
     ) -> None:
         if mode not in ("reset", "carry"):
             raise EstimatorError(f"DSS mode must be 'reset' or 'carry', got {mode!r}")

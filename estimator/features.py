@@ -67,7 +67,6 @@ _COMPONENTS: tuple[tuple[str, str], ...] = (
     ("blinker_right_time", "1"),
     ("yaw_rate_log", "1"),
     ("steering_log", "1"),
-    ("lateral_offset_chord", "m"),
 )
 
 #: A frame-to-frame jump of the CSS position larger than this (m) is a re-acquisition, not motion.
@@ -177,7 +176,7 @@ class FeatureExtractor:
         lat_accel = _first_finite(_signal(sig, "lat_accel"), speed * math.radians(yaw_rate))
         turn_left = _first_finite(_signal(sig, "turn_left"))
         turn_right = _first_finite(_signal(sig, "turn_right"))
-        heading_change, lateral_offset, chord_offset = self._context(css)
+        heading_change, lateral_offset = self._context(css)
         left_s = self._left.step(turn_left)
         right_s = self._right.step(turn_right)
         vector = np.array(
@@ -196,14 +195,13 @@ class FeatureExtractor:
                 math.tanh(right_s / self.blinker_tau_s),
                 signed_log(yaw_rate, YAW_RATE_LOG_SCALE_DEG_S),
                 signed_log(steering, STEERING_LOG_SCALE_DEG),
-                chord_offset,
             ]
         )
         # a CAN value of +-inf would survive the fills above; the contract is a finite vector
         return np.where(np.isfinite(vector), vector, 0.0)
 
-    def _context(self, css: CssState) -> tuple[float, float, float]:
-        """Heading change (deg), lateral offset and chord offset (m) over their windows, 0 while unknown."""
+    def _context(self, css: CssState) -> tuple[float, float]:
+        """Heading change (deg) and lateral offset (m) over their windows, 0 while unknown."""
         known = css.initialised and math.isfinite(css.heading)
         nan = math.nan
         if known and self._history.count:
@@ -213,23 +211,18 @@ class FeatureExtractor:
                 self._history = _History(len(self._history.data))
         self._history.push(css.heading if known else nan, css.x if known else nan, css.y if known else nan)
         if not known:
-            return 0.0, 0.0, 0.0
+            return 0.0, 0.0
         h_then = self._history.back(self._heading_frames)[0]
         heading_change = 0.0
         if math.isfinite(h_then):
             # wrap(h - h_then) to (-pi, pi], in degrees
             heading_change = math.degrees(math.pi - ((math.pi - (css.heading - h_then)) % (2.0 * math.pi)))
         h0, x0, y0 = self._history.back(self._lateral_frames)
-        lateral_offset = chord_offset = 0.0
+        lateral_offset = 0.0
         if math.isfinite(h0):
             # offset = n0 . (p - p0), n0 = (-sin h0, cos h0) the left normal of the heading then
             lateral_offset = -math.sin(h0) * (css.x - x0) + math.cos(h0) * (css.y - y0)
-            # the same across the mean heading of the window: on an arc of constant curvature the
-            # chord p - p0 points along the mean heading (offset 0); a lane change, whose heading
-            # comes back, keeps its ~3.5 m. Separates lane changes from road curvature.
-            h_mid = h0 + (math.pi - ((math.pi - (css.heading - h0)) % (2.0 * math.pi))) / 2.0
-            chord_offset = -math.sin(h_mid) * (css.x - x0) + math.cos(h_mid) * (css.y - y0)
-        return heading_change, lateral_offset, chord_offset
+        return heading_change, lateral_offset
 
     def extract_batch(
         self, observations: Sequence[Observation], css_states: Sequence[CssState]

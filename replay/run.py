@@ -229,8 +229,8 @@ def print_summary(out: Path, run: DriveRun, pipeline: DrivePipeline) -> None:
 
 
 def _serve_forever() -> None:
-    print("serving the recording over gRPC; connect a viewer with `rerun --connect`; Ctrl-C to stop",
-          file=sys.stderr)
+    print("serving the recording over gRPC; open it with `rerun rerun+http://127.0.0.1:9876/proxy`; "
+          "Ctrl-C to stop", file=sys.stderr)
     with contextlib.suppress(KeyboardInterrupt):
         while True:
             time.sleep(1.0)

@@ -4,7 +4,11 @@ The pipeline calls the same methods on either sink, so the whole loop runs headl
 KISS-ICP's ``StubVisualizer`` lets its pipeline do). The Rerun sink streams: per-frame values are
 buffered in columns for ``flush_every_frames`` frames and sent with ``send_columns`` in one block
 per entity, so memory stays flat in the drive's length and the per-row logging cost is paid once
-per block. Images and events, which are rare or large, are logged as they come.
+per block. The scalar series (CSS signals, features, log-likelihoods) go into preallocated numpy
+blocks, one row per frame, so a frame costs one array assignment per group, not one Python call
+per value. Encoded (JPEG/PNG) images are buffered the same way, as one ``EncodedImage`` column
+per camera and block (sent early past ``IMAGE_BLOCK_BYTES``); raw images and events, which are
+rare, are logged as they come.
 
 Everything is logged on the contract's two timelines (``time``: the drive's clock, ``frame``: the
 estimator's observation index); the stream's automatic ``log_time``/``log_tick`` timelines are
@@ -279,20 +283,20 @@ def _time_columns(frames: np.ndarray, times: np.ndarray) -> list[rr.TimeColumn]:
     ]
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True, eq=False)  # eq=False: compares as a Mapping (equal to a dict)
 class NamedValues(Mapping[str, float]):
     """A read-only ``{name: value}`` view of one vector and its names (names shared by every frame).
 
     Lets the pipeline hand the sink a frame's CSS signals or features without building a dict per
-    frame; :class:`RerunSink` copies ``values`` into its column buffer in one numpy assignment.
+    frame; :class:`RerunSink` copies ``vector`` into its column buffer in one numpy assignment.
     """
 
     names: tuple[str, ...]
-    values: Sequence[float] | np.ndarray
+    vector: Sequence[float] | np.ndarray
 
     def __getitem__(self, name: str) -> float:
         try:
-            return float(self.values[self.names.index(name)])
+            return float(self.vector[self.names.index(name)])
         except ValueError:
             raise KeyError(name) from None
 
@@ -605,7 +609,7 @@ class RerunSink:
     def _log_scalars(self, group: str, values: Mapping[str, float], f: int, t: int) -> None:
         """Buffer one frame of a group of scalar series (``css`` or ``features``), one entity each."""
         if isinstance(values, NamedValues):
-            names, vector = values.names, values.values
+            names, vector = values.names, values.vector
         else:
             names, vector = tuple(values), list(values.values())
         block = self._scalar_blocks.get((group, names))

@@ -522,6 +522,11 @@ class Drive:
 
     def _decode(self, topic: str, role: str, log_time: int, raw: bytes) -> DriveRecord | None:
         msgtype = self._types[topic]
+        if self._ros_version == 2:  # the two per-frame message types straight from their CDR bytes
+            fast = _FAST_CDR.get(msgtype)
+            record = fast(raw, topic, log_time) if fast is not None else None
+            if record is not None:
+                return record
         try:
             msg = self._deserialize(raw, msgtype)
         except _READ_ERRORS as err:
@@ -569,6 +574,86 @@ class Drive:
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
         self.close()
+
+
+# --- CDR fast paths ------------------------------------------------------------------------------
+# NavSatFix and CompressedImage come at the frame rate and more; rosbags' generic deserializer
+# costs about 20 us a message. These read the little-endian CDR layout directly (alignment is
+# relative to the payload after the 4-byte encapsulation header) and return None for anything
+# unexpected (big-endian, lengths that do not fit), which then goes through rosbags as before.
+
+_CDR_LE = b"\x00\x01"
+_STAMP = struct.Struct("<iI")
+_U32 = struct.Struct("<I")
+_NAVSAT_TAIL = struct.Struct("<12dB")  # latitude, longitude, altitude, covariance[9], covariance type
+
+
+def _cdr_align(pos: int, size: int) -> int:
+    """*pos* (an offset into the message) moved up to a multiple of *size* within the payload."""
+    return 4 + (-(-(pos - 4) // size)) * size
+
+
+def _cdr_header(raw: bytes) -> tuple[int, int] | None:
+    """(stamp in ns, offset after frame_id) of a little-endian CDR message starting with a Header."""
+    if len(raw) < 16 or raw[:2] != _CDR_LE:
+        return None
+    sec, nanosec = _STAMP.unpack_from(raw, 4)
+    (length,) = _U32.unpack_from(raw, 12)
+    end = 16 + length
+    if end > len(raw):
+        return None
+    return sec * 1_000_000_000 + nanosec, end
+
+
+def _cdr_string(raw: bytes, pos: int) -> tuple[str, int] | None:
+    """A CDR string (uint32 length with its NUL, bytes) at *pos*: (text, offset after it)."""
+    pos = _cdr_align(pos, 4)
+    if pos + 4 > len(raw):
+        return None
+    (length,) = _U32.unpack_from(raw, pos)
+    end = pos + 4 + length
+    if end > len(raw):
+        return None
+    return raw[pos + 4 : end - 1 if length else end].decode(), end
+
+
+def _fast_navsatfix(raw: bytes, topic: str, log_time: int) -> GpsFix | None:
+    header = _cdr_header(raw)
+    if header is None:
+        return None
+    stamp, pos = header
+    status = int.from_bytes(raw[pos : pos + 1], "little", signed=True)  # NavSatStatus.status: int8
+    pos = _cdr_align(_cdr_align(pos + 1, 2) + 2, 8)  # past NavSatStatus.service (uint16)
+    if pos + _NAVSAT_TAIL.size > len(raw):
+        return None
+    lat, lon, alt, *covariance, covariance_type = _NAVSAT_TAIL.unpack_from(raw, pos)
+    cov = tuple(covariance) if covariance_type != 0 else None
+    return GpsFix(stamp or log_time, topic, lat, lon, alt, status, cov)
+
+
+def _fast_compressed_image(raw: bytes, topic: str, log_time: int) -> CameraImage | None:
+    header = _cdr_header(raw)
+    if header is None:
+        return None
+    stamp, pos = header
+    fmt = _cdr_string(raw, pos)
+    if fmt is None:
+        return None
+    image_format, pos = fmt
+    pos = _cdr_align(pos, 4)
+    if pos + 4 > len(raw):
+        return None
+    (size,) = _U32.unpack_from(raw, pos)
+    if pos + 4 + size > len(raw):
+        return None
+    data = raw[pos + 4 : pos + 4 + size]
+    return CameraImage(stamp or log_time, topic, camera_name(topic), data, image_format)
+
+
+_FAST_CDR: dict[str, Callable[[bytes, str, int], DriveRecord | None]] = {
+    GPS_TYPE: _fast_navsatfix,
+    COMPRESSED_IMAGE_TYPE: _fast_compressed_image,
+}
 
 
 def _message_bytes(data: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> Callable[[int], bytes]:

@@ -214,3 +214,67 @@ def test_a_non_finite_frame_is_skipped_without_poisoning_the_recursions(mode: st
             held = dirty.step(bad)
             assert all(math.isfinite(v) for v in held.loglik.values())
         assert dirty.step(x) == expected
+
+
+def _maneuver_sequence(frames_each: int = 40) -> np.ndarray:
+    order = ["Straight", "Stop", "Straight", "LeftTurn", "Straight", "LeftLaneChange", "Straight"]
+    return np.vstack([MODELS.to_hmm(m).sample(frames_each, random_state=SEED + i)[0]
+                      for i, m in enumerate(order)])
+
+
+@pytest.mark.parametrize("margin", [0.0, 2.0, 6.0])
+def test_carry_estimate_switches_only_past_the_margin(margin: float) -> None:
+    dss = Dss(MODELS, mode="carry", window_frames=10, switch_margin=margin)
+    estimate = dss.estimate
+    switches = 0
+    for x in _maneuver_sequence():
+        step = dss.step(x)
+        log_post = dss.log_posterior()
+        best = max(log_post, key=log_post.get)  # type: ignore[arg-type]
+        if step.estimate != estimate:
+            switches += 1
+            assert step.estimate == best
+            assert log_post[best] - log_post[estimate] > margin
+        else:
+            assert log_post[best] - log_post[estimate] <= margin + 1e-9
+        estimate = step.estimate
+    assert switches >= 6  # it still follows the maneuvers
+
+
+def test_margin_zero_and_unit_evidence_give_the_posterior_argmax_and_fewer_switches_with_margin() -> None:
+    z = _maneuver_sequence()
+    plain = Dss(MODELS, mode="carry", window_frames=10, evidence_scale=1.0, switch_margin=0.0)
+    damped = Dss(MODELS, mode="carry", window_frames=10, evidence_scale=1.0, switch_margin=4.0)
+    changes = {"plain": 0, "damped": 0}
+    last = {"plain": STRAIGHT, "damped": STRAIGHT}
+    for x in z:
+        for name, dss in (("plain", plain), ("damped", damped)):
+            step = dss.step(x)
+            changes[name] += step.estimate != last[name]
+            last[name] = step.estimate
+        log_post = plain.log_posterior()
+        assert last["plain"] == max(log_post, key=log_post.get)  # type: ignore[arg-type]
+    assert changes["damped"] <= changes["plain"]
+
+
+def test_evidence_scale_weights_the_one_frame_evidence() -> None:
+    """One carry step by hand: log P(m_t) = log(P(m_t-1) T) + scale * increment - norm."""
+    scale = 0.37
+    dss = Dss(MODELS, mode="carry", window_frames=5, evidence_scale=scale, switch_margin=0.0)
+    z = MODELS.to_hmm("LeftTurn").sample(12, random_state=SEED)[0]
+    for x in z[:-1]:
+        dss.step(x)
+    prior = np.exp(np.array(list(dss.log_posterior().values())))
+    dss.step(z[-1])
+    members = dss.members
+    trans = MODELS.fsm.frame_transition_matrix(members)  # type: ignore[union-attr]
+    increment = dss._bank.increment[[dss._bank.maneuvers.index(m) for m in members]]
+    expected = np.log(prior @ trans) + scale * increment
+    expected -= np.logaddexp.reduce(expected)
+    assert np.allclose(list(dss.log_posterior().values()), expected, atol=1e-9)
+
+
+def test_carry_parameters_are_validated() -> None:
+    for kwargs in ({"duration_scale": 0.0}, {"evidence_scale": -1.0}, {"switch_margin": -0.5}):
+        with pytest.raises(EstimatorError, match="carry-mode parameters"):
+            Dss(MODELS, mode="carry", **kwargs)  # type: ignore[arg-type]

@@ -62,3 +62,18 @@ def test_invalid_fsms_are_refused() -> None:
         MetastateFsm(MANEUVERS, np.zeros((4, 4)), np.full(4, 10.0))
     with pytest.raises(EstimatorError, match="not in the FSM"):
         MetastateFsm.uniform(MANEUVERS).index("ExitHighway")
+
+
+def test_duration_scale_lengthens_every_stay() -> None:
+    fsm = learn_fsm([drive(("Straight", 50), ("LeftTurn", 20), ("Straight", 30), ("Stop", 10))],
+                    ("Straight", "Stop", "LeftTurn"))
+    members = ("Straight", "Stop", "LeftTurn")
+    base = fsm.frame_transition_matrix(members)
+    scaled = fsm.frame_transition_matrix(members, duration_scale=3.0)
+    assert np.allclose(scaled.sum(axis=1), 1.0)
+    assert np.allclose(1.0 - np.diag(scaled), (1.0 - np.diag(base)) / 3.0)
+    off = ~np.eye(3, dtype=bool)  # leaving mass is spread in the same proportions
+    leave_scaled, leave_base = (1 - np.diag(scaled)).repeat(2), (1 - np.diag(base)).repeat(2)
+    assert np.allclose(scaled[off] / leave_scaled, base[off] / leave_base)
+    with pytest.raises(EstimatorError):
+        fsm.frame_transition_matrix(members, duration_scale=0.0)

@@ -237,3 +237,23 @@ def test_config_validation() -> None:
         RcsConfig(intersection_radius_m=0)
     with pytest.raises(ValueError, match="hysteresis_band_m"):
         RcsConfig(hysteresis_band_m=-1)
+
+
+def test_a_link_at_its_terminal_junction_is_ramp(e18: RoadwayClassifier) -> None:
+    """EnterHighway starts / ExitHighway ends on the link at its terminal: Ramp wins there."""
+    node = e18.road_map.intersection_by_id(477826225)  # a link meeting Hiidenkirnuntie
+    link = next(w for w in e18.road_map.ways if w.id in node.way_ids and w.highway == "motorway_link")
+    wx, wy = e18.projection.to_local(link.lat, link.lon)
+    nx, ny = local(e18, node.lat, node.lon)
+    i = int(np.argmin(np.hypot(wx - nx, wy - ny)))
+    j = i + 1 if i + 1 < len(wx) else i - 1  # the neighbouring vertex along the link
+    ux, uy = (wx[j] - wx[i], wy[j] - wy[i]) / np.hypot(wx[j] - wx[i], wy[j] - wy[i])
+    x, y = nx + 12.0 * ux, ny + 12.0 * uy  # on the link, 12 m from the terminal node
+    heading = math.atan2(uy, ux) if j > i else math.atan2(-uy, -ux)  # direction of travel
+    decision = e18.update(0, x, y, heading)
+    e18.reset()
+    assert RcsConfig().link_beats_intersection
+    assert (decision.state, decision.way_id) == ("Ramp", link.id)
+    assert decision.intersection_distance_m < 30.5  # within the radius: the rule is what decides
+    plain = RoadwayClassifier(e18.road_map, e18.projection, RcsConfig(link_beats_intersection=False))
+    assert plain.update(0, x, y, heading).state == "Intersection"

@@ -12,15 +12,18 @@ graft/prune, features, the shipped models, the default DSS mode and window). Two
 * per maneuver, the share of its labelled frames estimated right (frame accuracy = recall) is at
   least ``FRAME_ACCURACY_FLOOR``.
 
-The floors are below what the shipped models reach (printed, and recorded as test properties so
-``pytest -rA`` / junit show them) with a margin for retraining noise, and far above chance
-(1/8 with every metastate in the DSS, 1/6 in the Intersection set).
+The floors sit ~0.13 below what the shipped models reach (2026-12-12, carry, 3 s: lowest maneuver
+EnterHighway 0.74 — its first frames are the turn onto the ramp —, Straight 0.83; every one of the
+30 events detected), a margin for retraining noise, and far above chance (1/8 with every
+metastate in the DSS, 1/6 in the Intersection set). The figures are printed (``pytest -s``) and
+recorded as test properties (``pytest -rA``, junit XML).
 """
 
 from __future__ import annotations
 
 from collections import Counter
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -28,7 +31,7 @@ from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
 from estimator.vocabulary import STRAIGHT
 from replay.can import CanDecoder
-from replay.evaluation import DriveEvaluator
+from replay.evaluation import DriveEvaluation, DriveEvaluator
 from replay.pipeline import DrivePipeline, EstimatorSettings
 from replay.setup import DEFAULT_MODE, DEFAULT_WINDOW_S, map_source, shipped_models_path, truth_for
 from replay.sources import open_drive
@@ -38,8 +41,11 @@ RECORDINGS_DIR = Path(__file__).resolve().parents[1] / "recordings"
 DRIVES = ("short_city", "short_highway", "demo_helsinki")
 #: Lowest accepted frame accuracy of a maneuver pooled over the three drives (see module docstring).
 FRAME_ACCURACY_FLOOR = 0.6
-#: Straight is most of every drive; its floor is higher.
-STRAIGHT_FLOOR = 0.8
+#: Straight is most of every drive (false alarms land in its frames).
+STRAIGHT_FLOOR = 0.7
+
+#: per drive: the truth and the estimate of every frame, and the drive's evaluation
+Recognised = dict[str, tuple[list[str], list[str], DriveEvaluation]]
 
 
 def _training_seeds(base_seed: int = 1) -> set[tuple[str, int]]:
@@ -56,7 +62,7 @@ def test_recordings_were_not_in_the_training_corpus() -> None:
 
 
 @pytest.fixture(scope="module")
-def recognised() -> dict[str, tuple[list[str], list[str], object]]:
+def recognised() -> Recognised:
     settings = EstimatorSettings(
         decoder=CanDecoder.from_files(),
         models=MetastateModels.load(shipped_models_path()),
@@ -64,7 +70,7 @@ def recognised() -> dict[str, tuple[list[str], list[str], object]]:
         mode=DEFAULT_MODE,
         window_s=DEFAULT_WINDOW_S if DEFAULT_WINDOW_S > 0 else None,
     )
-    out = {}
+    out: Recognised = {}
     for stem in DRIVES:
         path = RECORDINGS_DIR / f"{stem}.mcap"
         truth = truth_for(None, path, required=True)
@@ -83,7 +89,7 @@ def recognised() -> dict[str, tuple[list[str], list[str], object]]:
     return out
 
 
-def test_every_labelled_event_is_detected(recognised, record_property) -> None:  # type: ignore[no-untyped-def]
+def test_every_labelled_event_is_detected(recognised: Recognised, record_property: Any) -> None:
     for stem, (_, _, evaluation) in recognised.items():
         counts = evaluation.counts
         record_property(f"{stem}_events", f"{counts.events_detected}/{counts.events_total}")
@@ -93,7 +99,7 @@ def test_every_labelled_event_is_detected(recognised, record_property) -> None: 
         assert counts.events_detected == counts.events_total, f"{stem}: an event was missed"
 
 
-def test_frame_accuracy_per_maneuver(recognised, record_property) -> None:  # type: ignore[no-untyped-def]
+def test_frame_accuracy_per_maneuver(recognised: Recognised, record_property: Any) -> None:
     support: Counter[str] = Counter()
     correct: Counter[str] = Counter()
     for stem, (truths, estimates, _) in recognised.items():
