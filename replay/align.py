@@ -153,7 +153,9 @@ class Aligner:
             state.samples[name] = [(t[done:], v[done:])] if done < len(t) else []
         return values.tolist(), ages.tolist()
 
-    def _distribute(self, state: _Pending, first: int, last: int, closing: bool = False) -> list[list[DriveRecord]]:
+    def _distribute(
+        self, state: _Pending, first: int, last: int, closing: bool = False
+    ) -> list[list[DriveRecord]]:
         """Assign pending non-CAN records to the ticks ``first..last`` (the rest stay pending).
 
         ``closing``: no tick follows, so records after ``last`` go to the final tick, not lost.
