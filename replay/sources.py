@@ -102,6 +102,8 @@ REORDER_WINDOW_NS = 500_000_000
 REORDER_MAX_RECORDS = 20_000
 #: CAN frames of one topic are gathered into batches of at most this many frames / this long.
 CAN_BATCH_FRAMES = 4096
+#: Undecodable messages warned about per topic; more are only counted (Drive.undecodable).
+UNDECODABLE_WARNINGS = 5
 CAN_BATCH_SPAN_NS = 1_000_000_000
 
 
@@ -172,6 +174,8 @@ class Drive:
         self._types: dict[str, str] = {}  # selected topic -> message type
         self.late_records = 0
         self.undecodable_can = 0
+        #: topic -> messages skipped because they could not be decoded (warned about up to a limit)
+        self.undecodable: dict[str, int] = {}
         self._chunks: list[Any] = []  # indexed MCAP chunks: read by _groups_per_chunk
         self._chunk_channels: dict[int, str] = {}  # MCAP channel id -> topic, for _groups_per_chunk
         self._file: BinaryIO | None = None
@@ -516,9 +520,24 @@ class Drive:
         ]
 
     def _deserialize(self, raw: bytes, msgtype: str) -> Any:
-        if self._ros_version == 1:
-            return self._store.deserialize_ros1(raw, msgtype)
-        return self._store.deserialize_cdr(raw, msgtype)
+        """rosbags' deserializer; its SerdeError (a bad message) becomes a ValueError like ours."""
+        from rosbags.serde import SerdeError
+
+        try:
+            if self._ros_version == 1:
+                return self._store.deserialize_ros1(raw, msgtype)
+            return self._store.deserialize_cdr(raw, msgtype)
+        except SerdeError as err:
+            raise ValueError(str(err) or type(err).__name__) from err
+
+    def _skipped_undecodable(self, msgtype: str, topic: str, err: BaseException) -> None:
+        """Warn about the first few undecodable messages of a topic, then only count them."""
+        count = self.undecodable.get(topic, 0) + 1
+        self.undecodable[topic] = count
+        if count <= UNDECODABLE_WARNINGS:
+            last = count == UNDECODABLE_WARNINGS
+            more = " (further ones on this topic are counted, not listed)" if last else ""
+            self.warnings.append(f"{self.path}: skipped an undecodable {msgtype} on {topic}: {err}{more}")
 
     def _decode(self, topic: str, role: str, log_time: int, raw: bytes) -> DriveRecord | None:
         msgtype = self._types[topic]
@@ -530,7 +549,7 @@ class Drive:
         try:
             msg = self._deserialize(raw, msgtype)
         except _READ_ERRORS as err:
-            self.warnings.append(f"{self.path}: skipped an undecodable {msgtype} on {topic}: {err}")
+            self._skipped_undecodable(msgtype, topic, err)
             return None
         if role == "ecs" or role == "tcs":
             return TextMessage(log_time, topic, role, msg.data)
@@ -614,7 +633,10 @@ def _cdr_string(raw: bytes, pos: int) -> tuple[str, int] | None:
     end = pos + 4 + length
     if end > len(raw):
         return None
-    return raw[pos + 4 : end - 1 if length else end].decode(), end
+    try:
+        return raw[pos + 4 : end - 1 if length else end].decode(), end
+    except UnicodeDecodeError:
+        return None  # not a valid string: left to rosbags' deserializer, which reports it
 
 
 def _fast_navsatfix(raw: bytes, topic: str, log_time: int) -> GpsFix | None:
