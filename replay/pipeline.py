@@ -207,6 +207,9 @@ class DrivePipeline:
             lines.append(f"{path}: CAN signal {signal}: {count} values outside the DBC range dropped")
         for signal, count in sorted(stats.short.items()):
             lines.append(f"{path}: CAN signal {signal}: {count} frames too short to carry it dropped")
+        for topic, count in sorted(self.drive.undecodable.items()):
+            if count > 1:
+                lines.append(f"{path}: {count} undecodable messages on {topic} skipped in all")
         missing = [name for name in self.settings.decoder.signals if stats.decoded[name] == 0]
         if self.drive.streams.get("can") and missing:
             names = ", ".join(missing)
