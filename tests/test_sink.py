@@ -8,7 +8,6 @@ import shutil
 import subprocess
 import sys
 import uuid
-from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -19,6 +18,7 @@ import rerun as rr
 from conftest import T0_NS
 from PIL import Image as PilImage
 from rerun.chunk import RrdReader
+from rrd_helpers import Entity, read_recording
 
 from estimator.vocabulary import MANEUVERS
 from geo.osm_map import Intersection, Way
@@ -169,25 +169,6 @@ def write_recording(path: Path, rng: np.random.Generator) -> RerunSink:
     assert max_buffered <= FLUSH_EVERY * per_frame_entities
     assert sink.buffered_rows == 0
     return sink
-
-
-@dataclass
-class Entity:
-    static: list[dict[str, Any]] = field(default_factory=list)
-    rows: list[dict[str, Any]] = field(default_factory=list)  # temporal rows, one dict per row
-
-
-def read_recording(path: Path) -> dict[str, Entity]:
-    entities: dict[str, Entity] = defaultdict(Entity)
-    for chunk in RrdReader(path).stream().to_chunks():
-        table = chunk.to_record_batch().to_pydict()
-        table.pop("rerun.controls.RowId", None)
-        rows = [dict(zip(table, values, strict=True)) for values in zip(*table.values(), strict=True)]
-        target = entities[chunk.entity_path]
-        (target.static if chunk.is_static else target.rows).extend(rows)
-    for entity in entities.values():
-        entity.rows.sort(key=lambda row: row.get("frame", -1))
-    return entities
 
 
 @pytest.fixture(scope="module")
