@@ -12,6 +12,8 @@ Two modes (docs/ESTIMATOR.md):
   matrix (restricted to the members) and each member's windowed one-frame evidence
   ``log P(o_t | last W-1 frames, lambda_m)``. A prune renormalises over the survivors, a graft starts
   the new member from its FSM entry probability; surviving forward recursions are not reset.
+  The evidence is tempered (``evidence_scale``) and the estimate held until another member leads
+  by ``switch_margin`` nats (hysteresis, causal); both tuned on a validation corpus.
 
 Configuration changes are series of single operations (prunes first, then grafts, each in
 vocabulary order: the order of the paper's Example 1); every operation is recorded as a
