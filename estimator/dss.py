@@ -108,6 +108,9 @@ class Dss:
         FSM's per-frame matrix multiplied by ``duration_scale``; each frame's evidence weighted by
         ``evidence_scale``; the estimate changes only when another member's log posterior exceeds
         the current estimate's by ``switch_margin`` nats (a pruned estimate moves at once).
+    entry_margins : mapping of maneuver to nats, optional
+        ``carry`` mode: the margin a member must lead by to become the estimate, per maneuver
+        (default ``switch_margin`` for every maneuver not named).
     """
 
     def __init__(
@@ -122,6 +125,7 @@ class Dss:
         duration_scale: float = 1.0,
         evidence_scale: float = CARRY_EVIDENCE_SCALE,
         switch_margin: float = CARRY_SWITCH_MARGIN,
+        entry_margins: Mapping[str, float] | None = None,
     ) -> None:
         if mode not in ("reset", "carry"):
             raise EstimatorError(f"DSS mode must be 'reset' or 'carry', got {mode!r}")
@@ -133,6 +137,10 @@ class Dss:
         self.duration_scale = duration_scale
         self.evidence_scale = evidence_scale
         self.switch_margin = switch_margin
+        self.entry_margins: dict[str, float] = dict(entry_margins or {})
+        bad = {m: v for m, v in self.entry_margins.items() if m not in MANEUVERS or not v >= 0}
+        if bad:
+            raise EstimatorError(f"entry_margins must map maneuvers to margins >= 0, got {bad!r}")
         self.mode: Mode = mode
         self.models = models
         self.fsm = fsm or models.fsm or MetastateFsm.uniform(models.maneuvers)
@@ -254,7 +262,9 @@ class Dss:
         best = scores.index(peak)
         if self.mode == "reset" or self._estimate not in members:
             self._estimate = members[best]
-        elif peak - scores[members.index(self._estimate)] > self.switch_margin:
+        elif peak - scores[members.index(self._estimate)] > self.entry_margins.get(
+            members[best], self.switch_margin
+        ):
             # hysteresis: leave the current estimate only when another member is clearly better
             self._estimate = members[best]
         return DssStep(

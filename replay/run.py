@@ -13,7 +13,9 @@ import functools
 import logging
 import math
 import os
+import signal
 import sys
+import threading
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -197,13 +199,14 @@ def replay_command(args: argparse.Namespace) -> int:
             sink = RerunSink(stream, maneuvers=settings.models.maneuvers)
             run = run_drive(pipeline, sink, quiet=args.quiet)
             stream.flush()
+            for warning in run.warnings:
+                log.warning("%s", warning)
+            if args.serve:
+                # The gRPC server lives as long as the stream: serve first, finish the file after.
+                _serve_until_interrupted(partial, out)
             stream.disconnect()
-    for warning in run.warnings:
-        log.warning("%s", warning)
     if not args.quiet:
         print_summary(out, run, pipeline)
-    if args.serve:
-        _serve_forever()
     return 0
 
 
@@ -228,9 +231,15 @@ def print_summary(out: Path, run: DriveRun, pipeline: DrivePipeline) -> None:
     print(f"open it with: rerun {out}")
 
 
-def _serve_forever() -> None:
+def _serve_until_interrupted(partial: Path, out: Path) -> None:
+    """Keep the gRPC server up until Ctrl-C or SIGTERM; the recording is then finished as usual."""
     print("serving the recording over gRPC; open it with `rerun rerun+http://127.0.0.1:9876/proxy`; "
-          "Ctrl-C to stop", file=sys.stderr)
-    with contextlib.suppress(KeyboardInterrupt):
-        while True:
-            time.sleep(1.0)
+          f"Ctrl-C to stop and write {out}", file=sys.stderr)
+    stop = threading.Event()
+    previous = signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    try:
+        with contextlib.suppress(KeyboardInterrupt):
+            while not stop.wait(0.5):
+                pass
+    finally:
+        signal.signal(signal.SIGTERM, previous)

@@ -371,3 +371,45 @@ def test_eval_table_script(
     assert configs == [("reset", 0), ("reset", 3), ("carry", 0), ("carry", 3)]
     for report in reports:
         assert_contract_report({k: v for k, v in report.items() if k not in ("mode", "window_s")}, drives=1)
+
+
+def _port_is_listening(port: int) -> bool:
+    import socket
+
+    with socket.socket() as probe:
+        probe.settimeout(0.5)
+        return probe.connect_ex(("127.0.0.1", port)) == 0
+
+
+def test_serve_keeps_a_grpc_server_up_then_writes_the_recording(
+    drive: Path, models: Path, tmp_path: Path
+) -> None:
+    """`--serve`: the recording is served over gRPC (port 9876) until SIGTERM, then written whole."""
+    import signal
+    import time
+
+    if _port_is_listening(9876):
+        pytest.skip("port 9876 is taken (a Rerun viewer or server is running here)")
+    out = tmp_path / "served.rrd"
+    env = {**os.environ, "RERUN_ANALYTICS": "0"}
+    process = subprocess.Popen(
+        [sys.executable, "-m", "replay.cli", drive, "-o", out, "--models", models, "--serve", "-q"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True,
+    )
+    try:
+        deadline = time.monotonic() + 60
+        while not _port_is_listening(9876):
+            assert process.poll() is None, process.communicate()
+            assert time.monotonic() < deadline, "the gRPC server never came up"
+            time.sleep(0.2)
+        assert not out.exists()  # served first, the file is finished when serving stops
+        process.send_signal(signal.SIGTERM)
+        _, stderr = process.communicate(timeout=30)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    assert process.returncode == 0, stderr
+    assert "rerun+http://127.0.0.1:9876/proxy" in stderr
+    rerun_cli = shutil.which("rerun", path=str(Path(sys.executable).parent)) or "rerun"
+    verify = subprocess.run([rerun_cli, "rrd", "verify", out], capture_output=True, text=True, env=env)
+    assert verify.returncode == 0, verify.stderr
