@@ -386,7 +386,6 @@ def test_serve_keeps_a_grpc_server_up_then_writes_the_recording(
 ) -> None:
     """`--serve`: the recording is served over gRPC (port 9876) until SIGTERM, then written whole."""
     import signal
-    import time
 
     if _port_is_listening(9876):
         pytest.skip("port 9876 is taken (a Rerun viewer or server is running here)")
@@ -397,11 +396,10 @@ def test_serve_keeps_a_grpc_server_up_then_writes_the_recording(
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True,
     )
     try:
-        deadline = time.monotonic() + 60
-        while not _port_is_listening(9876):
-            assert process.poll() is None, process.communicate()
-            assert time.monotonic() < deadline, "the gRPC server never came up"
-            time.sleep(0.2)
+        assert process.stderr is not None
+        announced = process.stderr.readline()  # printed once the whole drive has been replayed
+        assert "rerun+http://127.0.0.1:9876/proxy" in announced, announced
+        assert _port_is_listening(9876)
         assert not out.exists()  # served first, the file is finished when serving stops
         process.send_signal(signal.SIGTERM)
         _, stderr = process.communicate(timeout=30)
@@ -409,7 +407,6 @@ def test_serve_keeps_a_grpc_server_up_then_writes_the_recording(
         if process.poll() is None:
             process.kill()
     assert process.returncode == 0, stderr
-    assert "rerun+http://127.0.0.1:9876/proxy" in stderr
     rerun_cli = shutil.which("rerun", path=str(Path(sys.executable).parent)) or "rerun"
     verify = subprocess.run([rerun_cli, "rrd", "verify", out], capture_output=True, text=True, env=env)
     assert verify.returncode == 0, verify.stderr
