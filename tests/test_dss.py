@@ -278,3 +278,29 @@ def test_carry_parameters_are_validated() -> None:
     for kwargs in ({"duration_scale": 0.0}, {"evidence_scale": -1.0}, {"switch_margin": -0.5}):
         with pytest.raises(EstimatorError, match="carry-mode parameters"):
             Dss(MODELS, mode="carry", **kwargs)  # type: ignore[arg-type]
+
+
+def test_entry_margins_set_the_margin_per_maneuver_entered() -> None:
+    margins = {"Stop": 9.0, "LeftLaneChange": 1.0}
+    dss = Dss(MODELS, mode="carry", window_frames=10, switch_margin=4.0, entry_margins=margins)
+    estimate = dss.estimate
+    entered = set()
+    for x in _maneuver_sequence():
+        step = dss.step(x)
+        log_post = dss.log_posterior()
+        best = max(log_post, key=log_post.get)  # type: ignore[arg-type]
+        needed = margins.get(best, 4.0)
+        if step.estimate != estimate:
+            entered.add(step.estimate)
+            assert step.estimate == best
+            assert log_post[best] - log_post[estimate] > needed
+        else:
+            assert log_post[best] - log_post[estimate] <= needed + 1e-9
+        estimate = step.estimate
+    assert {"Stop", "LeftLaneChange"} <= entered  # both still entered, each past its own margin
+
+
+def test_entry_margins_are_validated() -> None:
+    for margins in ({"Stop": -1.0}, {"Walking": 2.0}):
+        with pytest.raises(EstimatorError, match="entry_margins"):
+            Dss(MODELS, mode="carry", entry_margins=margins)
