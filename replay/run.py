@@ -233,10 +233,10 @@ def print_summary(out: Path, run: DriveRun, pipeline: DrivePipeline) -> None:
 
 def _serve_until_interrupted(partial: Path, out: Path) -> None:
     """Keep the gRPC server up until Ctrl-C or SIGTERM; the recording is then finished as usual."""
-    print("serving the recording over gRPC; open it with `rerun rerun+http://127.0.0.1:9876/proxy`; "
-          f"Ctrl-C to stop and write {out}", file=sys.stderr)
     stop = threading.Event()
     previous = signal.signal(signal.SIGTERM, lambda *_: stop.set())
+    print("serving the recording over gRPC; open it with `rerun rerun+http://127.0.0.1:9876/proxy`; "
+          f"Ctrl-C to stop and write {out}", file=sys.stderr, flush=True)
     try:
         with contextlib.suppress(KeyboardInterrupt):
             while not stop.wait(0.5):
