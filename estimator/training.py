@@ -57,7 +57,7 @@ class TrainingConfig:
 
     n_states: int = 4
     n_states_by_maneuver: Mapping[str, int] = field(default_factory=lambda: {STRAIGHT: 4})
-    n_mix: int = 3
+    n_mix: int = 6
     ergodic: tuple[str, ...] = (STRAIGHT,)
     #: startprob of a left-to-right model: this much on state 0, the rest spread evenly.
     first_state_entry: float = 0.7

@@ -1,9 +1,10 @@
 """The estimator names the labelled maneuvers of drives it was never trained on (issue 5).
 
 The bundled recordings (``recordings/short_city``, ``short_highway``, ``demo_helsinki``) are made by
-``sim.corpus.RECORDINGS`` from seeds 1 + k (k < 40 attempts), and the training corpus from seeds
-101-104 (Helsinki), 201-202 (E18) and 301-303 (generated motorway) (``sim.corpus.CORPUS_PLANS["train"]``
-with ``--seed 1``): no recording was seen in training (checked below from the sources of truth).
+``sim.corpus.RECORDINGS`` from seeds 1 + k (k < 40 attempts), and the training corpora from
+``sim.corpus.CORPUS_PLANS["train"]`` with ``--seed`` 1, 30 and 40 (Helsinki 101-104, 130-133,
+140-143; E18 201-202, 230-231, 240-241; generated motorway 301-303, 330-332, 340-342 — see
+docs/ESTIMATOR.md): no recording was seen in training (checked below from the sources of truth).
 
 Each drive runs through the real replay pipeline (CSS filter, RC from the OSM map beside it, DSS
 graft/prune, features, the shipped models, the default DSS mode and window). Two checks:
@@ -12,11 +13,12 @@ graft/prune, features, the shipped models, the default DSS mode and window). Two
 * per maneuver, the share of its labelled frames estimated right (frame accuracy = recall) is at
   least ``FRAME_ACCURACY_FLOOR``.
 
-The floors sit ~0.13 below what the shipped models reach (2026-12-12, carry, 3 s: lowest maneuver
-EnterHighway 0.74 — its first frames are the turn onto the ramp —, Straight 0.83; every one of the
-30 events detected), a margin for retraining noise, and far above chance (1/8 with every
-metastate in the DSS, 1/6 in the Intersection set). The figures are printed (``pytest -s``) and
-recorded as test properties (``pytest -rA``, junit XML).
+The floors sit ~0.2 below what the shipped models reach (2026-12-12, second tuning round, carry,
+3 s: lowest maneuvers RightTurn and EnterHighway 0.83 — the first frames of EnterHighway are the
+turn onto the ramp —, Straight 0.86; every one of the 30 events detected; the first round's models
+reached EnterHighway 0.74, Straight 0.83), a margin for retraining noise, and far above chance
+(1/8 with every metastate in the DSS, 1/6 in the Intersection set). The figures are printed
+(``pytest -s``) and recorded as test properties (``pytest -rA``, junit XML).
 """
 
 from __future__ import annotations
@@ -48,9 +50,13 @@ STRAIGHT_FLOOR = 0.7
 Recognised = dict[str, tuple[list[str], list[str], DriveEvaluation]]
 
 
-def _training_seeds(base_seed: int = 1) -> set[tuple[str, int]]:
+#: ``--seed`` of each training corpus the shipped models are trained on (docs/ESTIMATOR.md).
+TRAINING_BASE_SEEDS = (1, 30, 40)
+
+
+def _training_seeds() -> set[tuple[str, int]]:
     plan = CORPUS_PLANS["train"]
-    return {(s.map_name, s.seed) for s in plan.scenarios(base_seed)}
+    return {(s.map_name, s.seed) for base in TRAINING_BASE_SEEDS for s in plan.scenarios(base)}
 
 
 def test_recordings_were_not_in_the_training_corpus() -> None:
