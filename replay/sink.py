@@ -40,16 +40,17 @@ logger = logging.getLogger(__name__)
 Rgb = tuple[int, int, int]
 
 #: Road colours on the map by OSM ``highway`` type; motorways stand out in the RC ``Highway`` blue.
+# The map is a muted background (dark, thin) so the track, coloured by the estimate, stands out.
 ROAD_COLORS: dict[str, Rgb] = {
-    "motorway": RC_COLORS["Highway"],
-    "motorway_link": RC_COLORS["Ramp"],
-    "trunk": (90, 160, 230),
-    "trunk_link": RC_COLORS["Ramp"],
-    "primary": (230, 170, 60),
-    "secondary": (210, 200, 110),
-    "tertiary": (190, 190, 150),
+    "motorway": (40, 80, 150),
+    "motorway_link": (40, 120, 60),
+    "trunk": (60, 100, 150),
+    "trunk_link": (40, 120, 60),
+    "primary": (150, 105, 45),
+    "secondary": (130, 120, 70),
+    "tertiary": (105, 105, 90),
 }
-OTHER_ROAD_COLOR: Rgb = (140, 140, 140)
+OTHER_ROAD_COLOR: Rgb = (80, 80, 80)
 INTERSECTION_COLORS: dict[str, Rgb] = {
     "urban": RC_COLORS["Intersection"],
     "interchange": RC_COLORS["Highway"],
@@ -556,7 +557,7 @@ class RerunSink:
                 rr.GeoPoints(
                     lat_lon=[(p.lat, p.lon) for p in points],
                     colors=_rgb_array([INTERSECTION_COLORS.get(p.kind, UNKNOWN_COLOR) for p in points]),
-                    radii=rr.Radius.ui_points(4.0),
+                    radii=rr.Radius.ui_points(2.5),
                 ),
                 static=True,
             )
@@ -808,7 +809,7 @@ class RerunSink:
         if strips:
             self._stream.log(
                 f"{ep.VEHICLE_TRAIL}/{self._trail_blocks:05d}",
-                rr.GeoLineStrings(lat_lon=strips, colors=_rgb_array(colors), radii=rr.Radius.ui_points(3.0)),
+                rr.GeoLineStrings(lat_lon=strips, colors=_rgb_array(colors), radii=rr.Radius.ui_points(4.0)),
                 static=True,
             )
             self._trail_blocks += 1
