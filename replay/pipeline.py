@@ -30,7 +30,7 @@ from estimator.dss_config import DssConfiguration
 from estimator.features import FeatureExtractor
 from estimator.models import MetastateModels
 from estimator.observation import CssState, Observation
-from estimator.vocabulary import RC_UNKNOWN, STRAIGHT
+from estimator.vocabulary import RC_UNKNOWN
 from geo.external import ExternalStates
 from geo.osm_map import RoadMap
 from geo.projection import LocalProjection
@@ -241,11 +241,6 @@ class DrivePipeline:
                 f"the models were trained on features {list(expected)} but this version extracts "
                 f"{list(actual)}; retrain with `replay train`"
             )
-
-
-def default_estimate() -> str:
-    """The metastate before any evidence: the paper's default Continue."""
-    return STRAIGHT
 
 
 def labels_beside(drive_path: Path) -> Path | None:
