@@ -27,6 +27,7 @@ import numpy as np
 from estimator.css import CssFilter
 from estimator.dss import Dss, DssEvent, DssStep
 from estimator.dss_config import DssConfiguration
+from estimator.errors import ModelFileError
 from estimator.features import FeatureExtractor
 from estimator.models import MetastateModels
 from estimator.observation import CssState, Observation
@@ -37,7 +38,6 @@ from geo.projection import LocalProjection
 from geo.rcs import RcDecision, RcsConfig, RoadwayClassifier
 from replay.align import Aligner, FrameBundle
 from replay.can import CanDecoder, CanStats
-from replay.errors import DriveError
 from replay.labels import Labels
 from replay.sources import Drive
 
@@ -237,7 +237,7 @@ class DrivePipeline:
         expected = tuple(self.settings.models.feature_names)
         actual = tuple(self.feature_extractor.names)
         if expected != actual:
-            raise DriveError(
+            raise ModelFileError(
                 f"the models were trained on features {list(expected)} but this version extracts "
                 f"{list(actual)}; retrain with `replay train`"
             )
