@@ -237,20 +237,23 @@ class Dss:
     def step(self, features: np.ndarray) -> DssStep:
         """Score one raw feature vector (F,) and return the estimate."""
         x = np.asarray(features, dtype=np.float64)
-        if not math.isfinite(x.sum()):
+        if not math.isfinite(np.add.reduce(x)):  # x.sum() without its Python wrapper
             return self._hold(x)
         if self._rescore_frames:
             self._buffer.append(x.copy())
         loglik = self._bank.step(x)
         members = self._members
-        member_ll = loglik[self._member_idx].tolist()
+        # every trained metastate is a member most of the time: skip the gather then
+        member_ll = loglik.tolist() if self._members_are_all else loglik[self._member_idx].tolist()
         if self.mode == "reset":
             scores = member_ll  # eq. 1: the member with the largest forward log-likelihood
         else:
-            prob = np.exp(self._member_log_post)
             # log P(m_t | o_1..t) = log sum_m' P(m' | o_1..t-1) T[m', m] + log P(o_t | window, m)
-            log_post = np.log(np.maximum(prob @ self._member_trans, _TINY))
-            log_post += self.evidence_scale * self._bank.increment[self._member_idx]
+            log_post = self._carry_prior()
+            evidence = self._bank.increment
+            if not self._members_are_all:
+                evidence = evidence[self._member_idx]
+            log_post += self.evidence_scale * evidence
             scores = log_post.tolist()
         # Softmax in plain Python: for <= 8 members it is cheaper than a chain of numpy calls.
         peak = max(scores)
@@ -298,8 +301,16 @@ class Dss:
     def _idx(self) -> np.ndarray:
         return np.array([self._k[m] for m in self._members], dtype=np.intp)
 
+    def _carry_prior(self) -> np.ndarray:
+        """``log sum_m' P(m' | o_1..t-1) T[m', m]`` (floored at _TINY) in a new array."""
+        prob = np.exp(self._member_log_post)
+        prior = np.matmul(prob, self._member_trans)
+        np.maximum(prior, _TINY, out=prior)
+        return np.log(prior, out=prior)
+
     def _on_members_changed(self) -> None:
         self._member_idx = self._idx()
+        self._members_are_all = self._members == self._all
         # T restricted to the members, rows renormalised over them (the DSS configuration's FSM)
         self._member_trans = self.fsm.frame_transition_matrix(self._members, self.duration_scale)
         self._next_of = {m: self.fsm.predict_next(m, self._members) for m in self._members}

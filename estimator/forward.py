@@ -100,7 +100,33 @@ class ForwardBank:
         self._alpha = np.empty((n_slots, kn))
         self._loglik = np.zeros(self._k)
         self._increment = np.zeros(self._k)
-        self._frames = np.zeros(self._k, dtype=np.int64)
+        self._started_at = np.zeros(self._k, dtype=np.int64)  # step count at each metastate's reset
+        # Read-only views handed out by the properties, made once (a view + flag change per call
+        # costs ~1 µs, a noticeable share of the step budget).
+        self._loglik_view = _read_only(self._loglik)
+        self._increment_view = _read_only(self._increment)
+        # Buffers and fixed views of the fast normalisation (metastate-major views of the above).
+        k, n = self._k, self._n
+        self._logb2 = self._logb.reshape(k, n)
+        self._pred3 = self._pred.reshape(n_slots, k, n)
+        self._p3 = self._p.reshape(n_slots, k, n)
+        self._shift = np.empty(k)
+        self._shift_col = self._shift[:, None]
+        self._scaled_b = np.empty((k, n))
+        self._total = np.empty((n_slots, k))
+        self._total_col = self._total[:, :, None]
+        self._log_norm = np.empty((n_slots, k))
+        if n_slots == 1:
+            # One slot: the accumulated log-likelihood and the step normaliser are loglik and
+            # increment themselves (shared memory), which saves two copies per step.
+            self._cum = self._loglik.reshape(1, k)
+            self._log_norm = self._increment.reshape(1, k)
+        # With many slots numpy's reduction over the short state axis is slow (~4 µs for 30 slots);
+        # adding the N state columns one after another is ~2x faster and gives the same bits: for
+        # fewer than 8 terms numpy's sum is exactly this left-to-right order (pairwise summation
+        # only starts at 8), and 0 + p = p for the first term. tests/test_forward_speedup.py pins it.
+        self._state_columns = ([self._p3[:, :, j] for j in range(n)]
+                               if n_slots > 1 and 2 <= n < 8 else None)
 
     # -- precomputation -----------------------------------------------------------------------
     def _build(self, models: MetastateModels) -> None:
@@ -140,22 +166,18 @@ class ForwardBank:
     @property
     def loglik(self) -> np.ndarray:
         """Per-metastate log-likelihood of the scored sequence, shape (K,), bank order (read-only)."""
-        view = self._loglik.view()
-        view.flags.writeable = False
-        return view
+        return self._loglik_view
 
     @property
     def increment(self) -> np.ndarray:
         """Per-metastate ``log P(o_t | scored past)`` at the last step, shape (K,) (read-only)."""
-        view = self._increment.view()
-        view.flags.writeable = False
-        return view
+        return self._increment_view
 
     @property
     def frames_scored(self) -> np.ndarray:
         """Length of each metastate's scored sequence, shape (K,)."""
-        frames = np.minimum(self._frames, self.window_frames) if self.window_frames else self._frames
-        return np.asarray(frames)
+        frames = self._t - self._started_at
+        return np.minimum(frames, self.window_frames) if self.window_frames else frames
 
     def index(self, maneuver: str) -> int:
         return self._position[maneuver]
@@ -167,7 +189,7 @@ class ForwardBank:
         self._any_fresh = True
         self._loglik[ks] = 0.0
         self._increment[ks] = 0.0
-        self._frames[ks] = 0
+        self._started_at[ks] = self._t
 
     # -- the step -----------------------------------------------------------------------------
     def step(self, features: np.ndarray) -> np.ndarray:
@@ -200,11 +222,11 @@ class ForwardBank:
             step_log_norm = self._normalise_in_log_space(pred, logb)
         self._cum += step_log_norm
 
-        oldest = (self._t + 1) % n_slots
-        self._loglik[:] = self._cum[oldest]
-        self._increment[:] = step_log_norm[oldest]
-        self._frames += 1
         self._t += 1
+        if n_slots > 1 or step_log_norm is not self._log_norm:  # else already in place (aliases)
+            oldest = self._t % n_slots
+            self._loglik[:] = self._cum[oldest]
+            self._increment[:] = step_log_norm[oldest]
         return self._loglik
 
     def _normalise_fast(self, pred: np.ndarray, logb: np.ndarray) -> np.ndarray | None:
@@ -213,18 +235,26 @@ class ForwardBank:
         ``exp(log b - max_j log b)`` is in (0, 1], so nothing overflows; the product only underflows
         when every state that can be occupied explains the frame ~700 nats worse than the best
         state of that metastate (which cannot be occupied) — then the exact log-space path runs.
+        *pred* and *logb* are the bank's own buffers, read here through views fixed at __init__
+        (building them per step costs ~1 µs); the result is the reused ``_log_norm`` buffer.
         """
-        k, n = self._k, self._n
-        logb2 = logb.reshape(k, n)
-        shift = logb2.max(axis=1)  # (K,)
-        scaled_b = np.exp(logb2 - shift[:, None])
-        p3 = self._p.reshape(-1, k, n)
-        np.multiply(pred.reshape(-1, k, n), scaled_b, out=p3)
-        total = p3.sum(axis=2)  # (slots, K) = c_t * exp(-shift)
-        if total.min() < _UNDERFLOW_GUARD:
+        shift, scaled_b, total, p3 = self._shift, self._scaled_b, self._total, self._p3
+        np.maximum.reduce(self._logb2, axis=1, out=shift)  # (K,)
+        np.subtract(self._logb2, self._shift_col, out=scaled_b)
+        np.exp(scaled_b, out=scaled_b)
+        np.multiply(self._pred3, scaled_b, out=p3)
+        columns = self._state_columns
+        if columns is None:
+            np.add.reduce(p3, axis=2, out=total)  # (slots, K) = c_t * exp(-shift)
+        else:
+            np.add(columns[0], columns[1], out=total)
+            for column in columns[2:]:
+                np.add(total, column, out=total)
+        if np.minimum.reduce(total, axis=None) < _UNDERFLOW_GUARD:
             return None
-        p3 /= total[:, :, None]  # normalised per metastate
-        log_norm = np.log(total)
+        np.divide(p3, self._total_col, out=p3)  # normalised per metastate
+        log_norm = self._log_norm
+        np.log(total, out=log_norm)
         log_norm += shift  # log c_t = log P(o_t | slot's past)
         return log_norm
 
@@ -244,3 +274,10 @@ class ForwardBank:
         log_norm = np.log(total)
         log_norm += amax  # log c_t
         return log_norm
+
+
+def _read_only(array: np.ndarray) -> np.ndarray:
+    """A view of *array* that callers cannot write through (it follows the array's updates)."""
+    view = array.view()
+    view.flags.writeable = False
+    return view
