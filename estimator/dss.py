@@ -150,7 +150,6 @@ class Dss:
         self._bank = ForwardBank(models, window_frames=window_frames)
         self._all = self._bank.maneuvers
         self._k = {m: i for i, m in enumerate(self._all)}
-        self._frame_trans = self.fsm.frame_transition_matrix(self._all)
         self._buffer: deque[np.ndarray] = deque(maxlen=max(rescore_frames, 0) or None)
         self._rescore_frames = max(rescore_frames, 0)
         self._warned: set[str] = set()

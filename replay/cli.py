@@ -17,8 +17,6 @@ from replay.errors import UsageError
 
 log = logging.getLogger(__name__)
 
-SUBCOMMANDS = ("simulate", "train", "eval")
-
 EPILOG = """\
 other commands:
   replay simulate ...   make drives with the SUMO traffic simulator (needs the `sim` extra)

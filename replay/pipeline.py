@@ -207,6 +207,9 @@ class DrivePipeline:
             lines.append(f"{path}: CAN signal {signal}: {count} values outside the DBC range dropped")
         for signal, count in sorted(stats.short.items()):
             lines.append(f"{path}: CAN signal {signal}: {count} frames too short to carry it dropped")
+        if self.drive.undecodable_can:
+            skipped = self.drive.undecodable_can
+            lines.append(f"{path}: {skipped} CAN frames could not be decoded and were skipped")
         for topic, count in sorted(self.drive.undecodable.items()):
             if count > 1:
                 lines.append(f"{path}: {count} undecodable messages on {topic} skipped in all")

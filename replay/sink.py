@@ -56,7 +56,6 @@ INTERSECTION_COLORS: dict[str, Rgb] = {
     "interchange": RC_COLORS["Highway"],
     "merge": RC_COLORS["Ramp"],
 }
-GPS_COLOR: Rgb = (255, 255, 255)
 UNKNOWN_COLOR: Rgb = (200, 200, 200)
 
 ColorModel = Literal["RGB", "BGR", "RGBA", "BGRA", "L"]
