@@ -94,6 +94,25 @@ class FrameResult:
         return self.bundle.observation.t_ns
 
 
+class ContinuousFront:
+    """Alignment and steps 1 and 5 (CSS and features): all that `replay train` needs.
+
+    The replay and the training share this one object, so the models are trained on exactly the
+    features the estimator sees.
+    """
+
+    def __init__(self, decoder: CanDecoder, rate_hz: float) -> None:
+        self.aligner = Aligner(decoder, rate_hz=rate_hz)
+        self.css_filter = CssFilter()
+        self.feature_extractor = FeatureExtractor(rate_hz=rate_hz)
+
+    def estimate_css(self, obs: Observation) -> CssState:
+        return self.css_filter.step(obs, self.aligner.projection)
+
+    def extract_features(self, obs: Observation, css: CssState) -> np.ndarray:
+        return self.feature_extractor.step(obs, css)
+
+
 class DrivePipeline:
     """Runs one drive through the estimator; iterate :meth:`frames` to drive it."""
 
@@ -111,9 +130,9 @@ class DrivePipeline:
         self.settings = settings
         self.truth = truth
         settings.decoder.stats = CanStats()  # counted per drive (the decoder is shared by a run)
-        self.aligner = Aligner(settings.decoder, rate_hz=settings.rate_hz)
-        self.css_filter = CssFilter()
-        self.feature_extractor = FeatureExtractor(rate_hz=settings.rate_hz)
+        self.front = ContinuousFront(settings.decoder, settings.rate_hz)
+        self.aligner = self.front.aligner
+        self.feature_extractor = self.front.feature_extractor
         self._check_feature_names()
         self.externals = ExternalStates.create(ecs=ecs, tcs=tcs)
         self.dss = Dss(
@@ -165,7 +184,7 @@ class DrivePipeline:
 
     # -- the steps ------------------------------------------------------------------------------
     def estimate_css(self, obs: Observation) -> CssState:
-        return self.css_filter.step(obs, self.aligner.projection)
+        return self.front.estimate_css(obs)
 
     def classify_roadway(self, css: CssState) -> RcDecision | None:
         classifier = self._roadway_classifier()
@@ -190,7 +209,7 @@ class DrivePipeline:
         return self.dss.configure(target, obs.t_ns, obs.index, dict(before), dict(external))
 
     def extract_features(self, obs: Observation, css: CssState) -> np.ndarray:
-        return self.feature_extractor.step(obs, css)
+        return self.front.extract_features(obs, css)
 
     def estimate_metastate(self, features: np.ndarray) -> DssStep:
         return self.dss.step(features)

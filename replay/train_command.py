@@ -16,15 +16,14 @@ from pathlib import Path
 
 import numpy as np
 
-from estimator.css import CssFilter
 from estimator.features import FeatureExtractor
 from estimator.fsm import learn_fsm
 from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates
 from estimator.vocabulary import MANEUVERS
-from replay.align import Aligner
 from replay.can import CanDecoder
 from replay.errors import DriveError
 from replay.labels import Labels
+from replay.pipeline import ContinuousFront
 from replay.setup import truth_for
 from replay.sources import open_drive
 
@@ -45,13 +44,10 @@ def feature_frames(
 ) -> Iterator[tuple[int, np.ndarray]]:
     """(t_ns, feature vector) per frame: the replay's CSS and feature steps, without the DSS."""
     with open_drive(drive_path, topics) as drive:
-        aligner = Aligner(decoder, rate_hz=rate_hz)
-        css_filter = CssFilter()
-        extractor = FeatureExtractor(rate_hz=rate_hz)
-        for bundle in aligner.frames(drive.records()):
+        front = ContinuousFront(decoder, rate_hz)
+        for bundle in front.aligner.frames(drive.records()):
             obs = bundle.observation
-            css = css_filter.step(obs, aligner.projection)
-            yield obs.t_ns, extractor.step(obs, css)
+            yield obs.t_ns, front.extract_features(obs, front.estimate_css(obs))
 
 
 def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, rate_hz: float,
