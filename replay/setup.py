@@ -7,6 +7,7 @@ models and the vehicle description the same way.
 from __future__ import annotations
 
 import argparse
+import functools
 import logging
 from importlib import resources
 from pathlib import Path
@@ -58,6 +59,13 @@ def _is_map_file(path: Path) -> bool:
     return path.is_file() and any(path.name.endswith(suffix) for suffix in MAP_SUFFIXES)
 
 
+@functools.lru_cache(maxsize=8)
+def _load_map(path: Path, mtime_ns: int) -> RoadMap:
+    """A map file read once per run (``replay eval`` resolves one per drive, mostly the same files);
+    the modification time in the key reloads a file that changed."""
+    return RoadMap.load(path)
+
+
 def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver | None:
     """``--map`` when given (loaded now: a bad map fails before any work), else a resolver.
 
@@ -73,12 +81,10 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
     candidates = sorted(p for p in folder.iterdir() if _is_map_file(p)) if folder.is_dir() else []
     if not candidates:
         return None
-    loaded: dict[Path, RoadMap] = {}
 
     def resolve(lat: float, lon: float) -> RoadMap | None:
         for path in candidates:
-            road_map = loaded.get(path) or RoadMap.load(path)
-            loaded[path] = road_map
+            road_map = _load_map(path.resolve(), path.stat().st_mtime_ns)
             if road_map.bounds.contains(lat, lon, margin_deg=0.002):
                 log.info("using map %s (contains the first fix %.5f, %.5f)", path, lat, lon)
                 return road_map
