@@ -67,4 +67,37 @@ class TextMessage:
     text: str
 
 
-DriveRecord = GpsFix | CanBatch | CameraImage | TextMessage
+@dataclass(frozen=True, slots=True)
+class SignalSamples:
+    """Samples of canonical signals that need no DBC (e.g. from a ``sensor_msgs/msg/Imu``).
+
+    ``values`` maps a canonical signal name (:data:`estimator.observation.CANONICAL_SIGNALS`, in its
+    canonical unit and sign) to a float64 array aligned with ``t_ns``. The aligner merges these like
+    decoded CAN series; a signal the CAN signal map provides is taken from CAN, not from here.
+    ``t_ns`` (N,) int64 is non-decreasing; ordering across records is by ``t_ns[0]``.
+    """
+
+    topic: str
+    source: str  # the role that produced it, e.g. "imu"
+    t_ns: np.ndarray  # (N,) int64
+    values: dict[str, np.ndarray]
+
+
+@dataclass(frozen=True, slots=True)
+class Gap:
+    """No record of any stream between ``start_ns`` and ``end_ns``: the drive's data stops here.
+
+    The reader yields one where every stream falls silent for longer than its gap threshold; the
+    aligner ends the current segment at ``start_ns`` (no synthetic frames across the gap) and the
+    estimator restarts at the first record after it (``end_ns``).
+    """
+
+    start_ns: int
+    end_ns: int
+
+    @property
+    def t_ns(self) -> int:
+        return self.start_ns
+
+
+DriveRecord = GpsFix | CanBatch | CameraImage | TextMessage | SignalSamples | Gap
