@@ -29,18 +29,26 @@ class GpsFix:
 
 @dataclass(frozen=True, slots=True)
 class CanBatch:
-    """Consecutive raw ``can_msgs/msg/Frame`` messages of one topic, as arrays (decoded in bulk).
+    """Consecutive raw CAN frames of one topic, as arrays (decoded in bulk).
 
-    ``data`` is (N, 8) uint8, zero-padded past ``dlc``. Ordering across batches and other records
-    is by ``t_ns[0]``; within a batch the times are non-decreasing.
+    ``dlc`` is the payload length in bytes (0..8 for classic CAN, 0..64 for CAN FD); ``data`` is
+    (N, W) uint8 with W = 8 (classic) or 64 (CAN FD), zero-padded past ``dlc``. Remote (RTR) and
+    error frames are carried with their flags set, so the decoder can skip and count them. Ordering
+    across batches and other records is by ``t_ns[0]``; within a batch the times are non-decreasing.
     """
 
     topic: str
     t_ns: np.ndarray  # (N,) int64
     can_id: np.ndarray  # (N,) uint32
     is_extended: np.ndarray  # (N,) bool
-    dlc: np.ndarray  # (N,) uint8
-    data: np.ndarray  # (N, 8) uint8
+    dlc: np.ndarray  # (N,) uint8, payload bytes
+    data: np.ndarray  # (N, 8) or (N, 64) uint8
+    is_rtr: np.ndarray  # (N,) bool: remote request, carries no data
+    is_error: np.ndarray  # (N,) bool: bus error frame, carries no signal
+
+    @property
+    def is_fd(self) -> bool:
+        return self.data.shape[1] > 8
 
 
 @dataclass(frozen=True, slots=True)

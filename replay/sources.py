@@ -514,6 +514,8 @@ class Drive:
                 frames["is_extended"][lo:hi],
                 frames["dlc"][lo:hi],
                 frames["data"][lo:hi],
+                np.zeros(len(frames["t_ns"][lo:hi]), bool),
+                np.zeros(len(frames["t_ns"][lo:hi]), bool),
             )
             for lo in range(0, len(frames["t_ns"]), CAN_BATCH_FRAMES)
             for hi in [lo + CAN_BATCH_FRAMES]

@@ -44,6 +44,8 @@ def can_batch(times: list[int], frames: list[bytes], can_id: int = 344) -> CanBa
         np.zeros(n, bool),
         np.full(n, 8, np.uint8),
         np.frombuffer(b"".join(frames), np.uint8).reshape(n, 8).copy(),
+        np.zeros(n, bool),
+        np.zeros(n, bool),
     )
 
 

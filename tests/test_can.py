@@ -102,6 +102,8 @@ def make_batch(ids: list[int], frames: list[bytes], extended: list[bool] | None 
         is_extended=np.asarray(extended if extended is not None else [False] * n),
         dlc=np.array([len(f) for f in frames], np.uint8),
         data=np.frombuffer(b"".join(f.ljust(8, b"\0") for f in frames), np.uint8).reshape(n, 8).copy(),
+        is_rtr=np.zeros(n, bool),
+        is_error=np.zeros(n, bool),
     )
 
 
