@@ -8,7 +8,12 @@ State vector (SI units), the paper's CSS::
 x east, y north (the drive's local frame, :mod:`geo.projection`), heading counter-clockwise from
 east wrapped to (-pi, pi], yaw rate positive to the left.
 
-Why an EKF (filterpy ``ExtendedKalmanFilter``) and not a UKF: the CTRA transition has a closed-form
+The EKF step is the project's own (:class:`CtraEkf`: filterpy's ``ExtendedKalmanFilter`` equations
+term for term, tested against filterpy in ``tests/test_css.py``): subclassing filterpy's class to
+override both ``predict`` and ``update`` kept nothing of it but its attributes, and cost 0.9 s of
+imports (filterpy pulls in ``scipy.stats``) in every run.
+
+Why an EKF and not a UKF: the CTRA transition has a closed-form
 Jacobian, and every measurement is linear in the state except the small GPS-latency correction, so
 the EKF's linearisation costs almost nothing in accuracy while a UKF would push 13 sigma points
 through a Python transition function each frame (about 10x the cost; the step budget is 100 us).
@@ -48,14 +53,18 @@ from __future__ import annotations
 import functools
 import logging
 import math
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
-from filterpy.kalman import ExtendedKalmanFilter
-from scipy import linalg
 
-from estimator.observation import CssState, GpsMeasurement, Observation
+from estimator.observation import (
+    SIGNAL_NAMES,
+    CssBlock,
+    CssState,
+    GpsMeasurement,
+    Observation,
+    ObservationBlock,
+)
 from geo.projection import LocalProjection
 
 logger = logging.getLogger(__name__)
@@ -132,42 +141,44 @@ class _Acquisition:
     yaw_since_anchor: float = 0.0  # CAN yaw rate integrated since the anchor (rad)
 
 
-class _CtraEkf(ExtendedKalmanFilter):
-    """filterpy's EKF with the nonlinear CTRA transition as its state prediction, and a lean step.
+class CtraEkf:
+    """An extended Kalman filter over the CTRA state: filterpy's EKF equations, minus its machinery.
 
-    :meth:`predict` and :meth:`update_linearised` are filterpy's ``predict`` and ``update`` equations
-    term for term (the same products in the same order, the Joseph-form covariance update), minus
-    what the CSS filter never reads and which costs more than the algebra on a 6-state filter at
-    10 Hz: the prior/posterior copies, the deep copy of ``z``, the callbacks for H and h(x) (the
-    caller has them as arrays) and scipy's argument checks around the inverse.
+    :meth:`predict` and :meth:`update_linearised` are filterpy's ``ExtendedKalmanFilter.predict``
+    and ``update`` term for term (the same products in the same order, the Joseph-form covariance
+    update), with the nonlinear CTRA transition as the state prediction and the Jacobian ``H`` and
+    prediction ``h(x)`` given as arrays. What filterpy adds and the CSS filter never reads (prior and
+    posterior copies, the deep copy of ``z``, callbacks, argument checks) is left out: on a 6-state
+    filter at 10 Hz it costs more than the algebra. ``tests/test_css.py`` runs filterpy's own
+    ``ExtendedKalmanFilter`` side by side as the reference.
     """
 
-    x: np.ndarray
-    P: np.ndarray
-    dt: float = 0.1
+    __slots__ = ("F", "K", "P", "Q", "S", "SI", "dt", "x", "y", "z")
 
-    def predict_x(self, u: object = 0) -> None:
+    def __init__(self) -> None:
+        self.x: np.ndarray = np.zeros((_DIM_X, 1))  # state (6, 1)
+        self.P: np.ndarray = np.eye(_DIM_X)  # covariance (6, 6)
+        self.F: np.ndarray = np.eye(_DIM_X)  # transition Jacobian of the last prediction
+        self.Q: np.ndarray = np.eye(_DIM_X)  # process noise of the last prediction
+        self.dt = 0.1
+        empty: np.ndarray = np.zeros((0, 0))
+        self.S, self.SI, self.K, self.y, self.z = empty, empty, empty, empty, empty
+
+    def predict(self) -> None:
+        """x = f(x, dt); P = F P F' + Q."""
         self.x = ctra_transition(self.x, self.dt)  # x = f(x, dt)
-
-    def predict(self, u: object = 0) -> None:
-        """x = f(x); P = F P F' + Q (``x_prior``/``P_prior`` are not kept)."""
-        self.predict_x(u)
-        self.P = np.dot(self.F, self.P).dot(self.F.T) + self.Q
+        self.P = np.dot(self.F, self.P).dot(self.F.T) + self.Q  # P = F P F' + Q
 
     def update_linearised(self, z: np.ndarray, H: np.ndarray, hx: np.ndarray, R: np.ndarray) -> None:
-        """filterpy's EKF update with the Jacobian ``H`` and the prediction ``hx = h(x)`` given.
-
-        K = P H' S^-1 with S = H P H' + R; x = x + K (z - h(x)); P = (I - K H) P (I - K H)' + K R K'.
-        ``x_post``/``P_post`` are not kept.
-        """
-        PHT = np.dot(self.P, H.T)
-        self.S = np.dot(H, PHT) + R
-        self.SI = linalg.inv(self.S, check_finite=False)  # filterpy inverts with scipy too
-        self.K = PHT.dot(self.SI)
-        self.y = z - hx
-        self.x = self.x + np.dot(self.K, self.y)
-        I_KH = _IDENTITY - np.dot(self.K, H)
-        self.P = np.dot(I_KH, self.P).dot(I_KH.T) + np.dot(self.K, R).dot(self.K.T)
+        """K = P H' S^-1 with S = H P H' + R; x = x + K (z - h(x)); P = (I - K H) P (I - K H)' + K R K'."""
+        PHT = np.dot(self.P, H.T)  # P H'
+        self.S = np.dot(H, PHT) + R  # S = H P H' + R
+        self.SI = np.linalg.inv(self.S)  # S^-1
+        self.K = PHT.dot(self.SI)  # K = P H' S^-1
+        self.y = z - hx  # y = z - h(x)
+        self.x = self.x + np.dot(self.K, self.y)  # x = x + K y
+        I_KH = _IDENTITY - np.dot(self.K, H)  # I - K H
+        self.P = np.dot(I_KH, self.P).dot(I_KH.T) + np.dot(self.K, R).dot(self.K.T)  # Joseph form
         self.z = z
 
 
@@ -246,26 +257,23 @@ def _fix_covariance(
     return R
 
 
-ProjectionProvider = Callable[[], LocalProjection | None]
+#: What a frame's step produced: the filter's state, or one of the two "not yet initialised" forms.
+_STATE, _UNKNOWN, _UNKNOWN_AT_FIX = 0, 1, 2
 
 
 class CssFilter:
-    """Per-frame CSS estimate from :class:`Observation` s; one instance per drive.
+    """The CSS estimate, frame by frame (:meth:`step`) or a block at a time (:meth:`run_block`).
 
-    The projection turns the filtered x/y into lat/lon. Its origin is the drive's first valid fix, so
-    it is usually known only after a few frames: pass it to :meth:`step` once known, or give a
-    ``projection_provider`` (e.g. ``lambda: aligner.projection``) that is asked every frame. Without
-    one, lat/lon are NaN.
+    One instance per drive segment. The projection turns the filtered x/y into lat/lon; its origin
+    is the drive's first valid fix, so it is usually known only after a few frames: the caller
+    passes it with each frame or block once known (None before: lat/lon NaN).
     """
 
-    def __init__(
-        self, config: CssConfig | None = None, projection_provider: ProjectionProvider | None = None
-    ):
+    def __init__(self, config: CssConfig | None = None) -> None:
         self.config = config if config is not None else CssConfig()
         self.projection: LocalProjection | None = None
-        self._projection_provider = projection_provider
         self._stats = CssStats()
-        self._ekf = _CtraEkf(dim_x=_DIM_X, dim_z=2)
+        self._ekf = CtraEkf()
         self._speed_variance = self.config.can_speed_sigma**2  # R of a CAN speed (m/s)^2
         self._yaw_rate_variance = math.radians(self.config.can_yaw_rate_sigma_deg) ** 2  # (rad/s)^2
         self._initialised = False
@@ -285,36 +293,89 @@ class CssFilter:
         """Advance to ``obs.t_ns``, fuse what ``obs`` carries, and return the estimate."""
         if projection is not None:
             self.projection = projection
-        elif self._projection_provider is not None:
-            self.projection = self._projection_provider()
-        dt = 0.0 if self._last_t_ns is None else (obs.t_ns - self._last_t_ns) * 1e-9
-        if self._first_t_ns is None:
-            self._first_t_ns = obs.t_ns
-        self._last_t_ns = obs.t_ns if dt >= 0.0 else self._last_t_ns
-        self._stats.frames += 1
-        speed, yaw_rate = self._fresh_can(obs, dt)
-        if obs.gps is not None:
-            self._stats.fixes_seen += 1
-        self._count_gap(obs)
-        if not self._initialised:
-            return self._acquire(obs, dt, speed, yaw_rate)
-        if dt < 0.0:  # a frame older than the last one: its measurements would be fused out of order
-            logger.warning(
-                "CSS frame %d at t=%d ns is older than the previous one; not fused", obs.index, obs.t_ns
+        signals, ages = obs.signals, obs.ages_s
+        kind, used, rejected = self._advance(
+            obs.index, obs.t_ns,
+            float(signals.get("speed", math.nan)), float(ages.get("speed", math.inf)),
+            float(signals.get("yaw_rate", math.nan)), float(ages.get("yaw_rate", math.inf)),
+            obs.gps,
+        )
+        if kind == _STATE:
+            return self._state(obs.t_ns, used, rejected)
+        return self._unknown_state(obs.t_ns, obs.gps if kind == _UNKNOWN_AT_FIX else None)
+
+    def run_block(self, block: ObservationBlock, projection: LocalProjection | None = None) -> CssBlock:
+        """:meth:`step` for every frame of *block*, as one :class:`CssBlock` (the same values)."""
+        if projection is not None:
+            self.projection = projection
+        n = len(block)
+        states = np.full((n, _DIM_X), np.nan)
+        variances = np.full((n, _DIM_X), np.inf)
+        flags = np.zeros((n, 3), dtype=bool)  # gps_used, gps_rejected, initialised
+        project = np.zeros(n, dtype=bool)  # rows whose lat/lon come from the projection
+        lat, lon = np.full(n, np.nan), np.full(n, np.nan)
+        speed_col, yaw_col = SIGNAL_NAMES.index("speed"), SIGNAL_NAMES.index("yaw_rate")
+        speed, speed_age = block.signals[:, speed_col].tolist(), block.ages_s[:, speed_col].tolist()
+        yaw, yaw_age = block.signals[:, yaw_col].tolist(), block.ages_s[:, yaw_col].tolist()
+        index, t_ns = block.index.tolist(), block.t_ns.tolist()
+        has_fix = block.gps.has_fix.tolist()
+        gps = block.gps
+        for i in range(n):
+            fix = gps.measurement(i) if has_fix[i] else None
+            kind, used, rejected = self._advance(
+                index[i], t_ns[i], speed[i], speed_age[i], yaw[i], yaw_age[i], fix
             )
-            return self._state(obs.t_ns, False, False)
+            if kind == _STATE:
+                states[i] = self._ekf.x[:, 0]
+                variances[i] = self._ekf.P.diagonal()
+                flags[i] = used, rejected, True
+                project[i] = self.projection is not None and not self._relative
+            elif kind == _UNKNOWN_AT_FIX and fix is not None:
+                states[i, IX], states[i, IY] = fix.x, fix.y
+                variances[i, IX] = variances[i, IY] = self._gps_sigma(fix) ** 2
+                lat[i], lon[i] = fix.lat, fix.lon
+                flags[i, 0] = True
+        if project.any() and self.projection is not None:
+            lat[project], lon[project] = self.projection.to_geodetic(states[project, IX], states[project, IY])
+        return CssBlock(
+            t_ns=block.t_ns.copy(), x=states[:, IX], y=states[:, IY], lat=lat, lon=lon,
+            heading=states[:, IHEAD], speed=states[:, ISPEED], accel=states[:, IACCEL],
+            yaw_rate=states[:, IYAW], variances=variances, gps_used=flags[:, 0],
+            gps_rejected=flags[:, 1], initialised=flags[:, 2],
+        )
+
+    def _advance(
+        self, index: int, t_ns: int, can_speed: float, speed_age: float, can_yaw: float, yaw_age: float,
+        fix: GpsMeasurement | None,
+    ) -> tuple[int, bool, bool]:
+        """One frame: predict to ``t_ns`` and fuse; (what the state is, GPS used, GPS rejected)."""
+        dt = 0.0 if self._last_t_ns is None else (t_ns - self._last_t_ns) * 1e-9
+        if self._first_t_ns is None:
+            self._first_t_ns = t_ns
+        self._last_t_ns = t_ns if dt >= 0.0 else self._last_t_ns
+        self._stats.frames += 1
+        speed, yaw_rate = self._fresh_can(can_speed, speed_age, can_yaw, yaw_age, dt)
+        if fix is not None:
+            self._stats.fixes_seen += 1
+        self._count_gap(fix)
+        if not self._initialised:
+            return self._acquire(t_ns, fix, dt, speed, yaw_rate)
+        if dt < 0.0:  # a frame older than the last one: its measurements would be fused out of order
+            logger.warning("CSS frame %d at t=%d ns is older than the previous one; not fused", index, t_ns)
+            return _STATE, False, False
         if dt > 0.0:
             self._predict(dt)
             if self._acquisition is not None:  # re-acquiring: the filter's own yaw rate gives the turn
                 self._acquisition.yaw_since_anchor += float(self._ekf.x[IYAW, 0]) * dt
-        gps_used, gps_rejected = self._update(obs, speed, yaw_rate)
-        return self._state(obs.t_ns, gps_used, gps_rejected)
+        used, rejected = self._update(t_ns, fix, speed, yaw_rate)
+        return _STATE, used, rejected
 
     # -- acquisition -------------------------------------------------------------------------------
 
-    def _acquire(self, obs: Observation, dt: float, speed: float, yaw_rate: float) -> CssState:
+    def _acquire(
+        self, t_ns: int, fix: GpsMeasurement | None, dt: float, speed: float, yaw_rate: float
+    ) -> tuple[int, bool, bool]:
         """Before the heading is known: anchor at a fix, wait for a displacement, or dead-reckon."""
-        fix = obs.gps
         acq = self._acquisition
         if acq is not None and math.isfinite(yaw_rate) and dt > 0.0:
             acq.yaw_since_anchor += yaw_rate * dt
@@ -326,17 +387,17 @@ class CssFilter:
                 dist = math.hypot(fix.x - acq.anchor_x, fix.y - acq.anchor_y)
                 if dist >= self.config.init_displacement_m:
                     self._start_from_gps(fix, acq, speed, yaw_rate, keep_dynamics=False)
-                    return self._state(obs.t_ns, True, False)
-            return self._unknown_state(obs.t_ns, fix)
-        waited = (obs.t_ns - (self._first_t_ns or obs.t_ns)) * 1e-9
+                    return _STATE, True, False
+            return _UNKNOWN_AT_FIX, True, False
+        waited = (t_ns - (self._first_t_ns or t_ns)) * 1e-9
         if (
             math.isfinite(speed)
             and self._last_fix_t_ns is None
             and waited >= self.config.dead_reckoning_after_s
         ):
             self._start_relative(speed, yaw_rate)
-            return self._state(obs.t_ns, False, False)
-        return self._unknown_state(obs.t_ns, None)
+            return _STATE, False, False
+        return _UNKNOWN, False, False
 
     def _start_from_gps(
         self, fix: GpsMeasurement, acq: _Acquisition, speed: float, yaw_rate: float, keep_dynamics: bool
@@ -394,15 +455,16 @@ class CssFilter:
                 ekf.x[ISPEED, 0] = 0.0
                 ekf.x[IACCEL, 0] = max(float(ekf.x[IACCEL, 0]), 0.0)
 
-    def _update(self, obs: Observation, speed: float, yaw_rate: float) -> tuple[bool, bool]:
+    def _update(
+        self, t_ns: int, fix: GpsMeasurement | None, speed: float, yaw_rate: float
+    ) -> tuple[bool, bool]:
         """Gate the fix, then fuse the accepted measurements in one stacked EKF update."""
         ekf = self._ekf
         gps_used = gps_rejected = False
-        fix = obs.gps
         gps: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None  # H, h(x), R of an accepted fix
         z: list[float] = []  # the measurements, in the order of H's rows
         if fix is not None and not self._relative:
-            H_g, hx_g, R_g = self._gps_model(fix, obs.t_ns)
+            H_g, hx_g, R_g = self._gps_model(fix, t_ns)
             y0, y1 = fix.x - hx_g[0], fix.y - hx_g[1]  # y = z - h(x)
             S_g = H_g @ ekf.P @ H_g.T + R_g  # S = H P H' + R
             a, b, d = float(S_g[0, 0]), float(S_g[0, 1]), float(S_g[1, 1])
@@ -484,25 +546,24 @@ class CssFilter:
 
     # -- inputs and outputs ------------------------------------------------------------------------
 
-    def _fresh_can(self, obs: Observation, dt: float) -> tuple[float, float]:
+    def _fresh_can(
+        self, speed: float, speed_age: float, yaw_rate: float, yaw_age: float, dt: float
+    ) -> tuple[float, float]:
         """CAN speed (m/s) and yaw rate (rad/s) when received since the last frame, else NaN."""
         limit = self.config.can_max_age_s if dt <= 0.0 else min(self.config.can_max_age_s, dt)
-        out = []
-        for name in ("speed", "yaw_rate"):
-            value = float(obs.signals.get(name, math.nan))
-            age = float(obs.ages_s.get(name, math.inf))
-            out.append(value if math.isfinite(value) and age <= limit else math.nan)
-        return out[0], math.radians(out[1])
+        fresh_speed = speed if math.isfinite(speed) and speed_age <= limit else math.nan
+        fresh_yaw = yaw_rate if math.isfinite(yaw_rate) and yaw_age <= limit else math.nan
+        return fresh_speed, math.radians(fresh_yaw)
 
-    def _count_gap(self, obs: Observation) -> None:
-        if obs.gps is None:
+    def _count_gap(self, fix: GpsMeasurement | None) -> None:
+        if fix is None:
             return
         if self._last_fix_t_ns is not None and self._initialised:
-            gap = (obs.gps.t_ns - self._last_fix_t_ns) * 1e-9
+            gap = (fix.t_ns - self._last_fix_t_ns) * 1e-9
             self._stats.longest_gps_gap_s = max(self._stats.longest_gps_gap_s, gap)
             if gap > self.config.dropout_s:
                 self._stats.dropouts += 1
-        self._last_fix_t_ns = obs.gps.t_ns
+        self._last_fix_t_ns = fix.t_ns
 
     def _state(self, t_ns: int, gps_used: bool, gps_rejected: bool) -> CssState:
         x = self._ekf.x[:, 0].tolist()
@@ -550,4 +611,4 @@ class CssFilter:
         )
 
 
-__all__ = ["STATE_NAMES", "CssConfig", "CssFilter", "CssStats", "ctra_transition", "wrap_angle"]
+__all__ = ["STATE_NAMES", "CssConfig", "CssFilter", "CssStats", "CtraEkf", "ctra_transition", "wrap_angle"]

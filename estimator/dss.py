@@ -82,6 +82,35 @@ class DssStep(NamedTuple):
     posterior: dict[str, float]  #: P(member | observations): carry's posterior, reset's softmax
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class DssBlock:
+    """The DSS's output for consecutive frames with one membership (columns in ``members`` order).
+
+    ``scored[t]`` is False for a frame held unscored (a non-finite feature): its row repeats the
+    previous values.
+    """
+
+    members: tuple[str, ...]
+    loglik: np.ndarray  #: (n, M) forward log-likelihood of each member's scored sequence
+    posterior: np.ndarray  #: (n, M) P(member | observations): carry's posterior, reset's softmax
+    estimate: list[str]  #: (n,)
+    predicted_next: list[str | None]  #: (n,) most likely next metastate from the FSM
+    scored: np.ndarray  #: (n,) bool
+
+    def __len__(self) -> int:
+        return len(self.estimate)
+
+    def step(self, t: int) -> DssStep:
+        """Row *t* as the per-frame :class:`DssStep`."""
+        return DssStep(
+            self.members,
+            dict(zip(self.members, self.loglik[t].tolist(), strict=True)),
+            self.estimate[t],
+            self.predicted_next[t],
+            dict(zip(self.members, self.posterior[t].tolist(), strict=True)),
+        )
+
+
 def _log_normalise(log_p: np.ndarray) -> np.ndarray:
     peak = np.max(log_p)
     return log_p - (peak + np.log(np.sum(np.exp(log_p - peak))))
@@ -276,6 +305,83 @@ class Dss:
             predicted_next=self._next_of[self._estimate],
             posterior={m: w / total for m, w in zip(members, weights, strict=True)},
         )
+
+    def step_block(self, features: np.ndarray) -> DssBlock:
+        """:meth:`step` for each row of *features* (n, F), the DSS membership fixed meanwhile.
+
+        The emissions of the whole block are one matrix product (:meth:`ForwardBank.step_block`);
+        the recursions and the estimate stay frame by frame (causal, exactly :meth:`step`).
+        """
+        x = np.asarray(features, dtype=np.float64).reshape(-1, self.models.n_features)
+        n = len(x)
+        members = self._members
+        m = len(members)
+        loglik = np.empty((n, m))
+        posterior = np.empty((n, m))
+        estimate: list[str] = [self._estimate] * n
+        scored = np.isfinite(np.add.reduce(x, axis=1))
+        t = 0
+        while t < n:
+            end = t
+            while end < n and scored[end] == scored[t]:
+                end += 1
+            if not scored[t]:
+                self._hold(x[t])  # warns once
+                held_ll = self._bank.loglik[self._member_idx] if m else np.empty(0)
+                held_post = np.exp(np.array(list(self.log_posterior().values())))
+                loglik[t:end] = held_ll
+                posterior[t:end] = held_post
+                estimate[t:end] = [self._estimate] * (end - t)
+            else:
+                self._score_run(x[t:end], loglik[t:end], posterior[t:end], estimate, t)
+            t = end
+        predicted = [self._next_of[e] for e in estimate]
+        return DssBlock(members, loglik, posterior, estimate, predicted, scored)
+
+    def _score_run(self, x: np.ndarray, loglik: np.ndarray, posterior: np.ndarray,
+                   estimate: list[str], offset: int) -> None:
+        """Score consecutive finite rows *x*; fill *loglik*, *posterior* and *estimate* from *offset*."""
+        if self._rescore_frames:
+            for row in x:
+                self._buffer.append(row.copy())
+        all_ll, all_inc = self._bank.step_block(x)
+        members = self._members
+        if self._members_are_all:
+            member_ll, evidence = all_ll, all_inc
+        else:
+            member_ll, evidence = all_ll[:, self._member_idx], all_inc[:, self._member_idx]
+        loglik[:] = member_ll
+        if self.mode == "reset":
+            # eq. 1: the member with the largest forward log-likelihood (the first of equals)
+            best = np.argmax(member_ll, axis=1)
+            peak = member_ll[np.arange(len(x)), best]
+            weights = np.exp(member_ll - peak[:, None])
+            posterior[:] = weights / weights.sum(axis=1, keepdims=True)
+            chosen = [members[i] for i in best.tolist()]
+            estimate[offset:offset + len(x)] = chosen
+            self._estimate = chosen[-1]
+            return
+        margins = [self.entry_margins.get(mm, self.switch_margin) for mm in members]
+        index_of = {mm: i for i, mm in enumerate(members)}
+        current = self._estimate
+        for t in range(len(x)):
+            # log P(m_t | o_1..t) = log sum_m' P(m' | o_1..t-1) T[m', m] + log P(o_t | window, m)
+            log_post = self._carry_prior()
+            log_post += self.evidence_scale * evidence[t]
+            scores = log_post.tolist()
+            peak = max(scores)
+            weights = [math.exp(v - peak) for v in scores]
+            total = sum(weights)
+            self._member_log_post = log_post - (peak + math.log(total))
+            best = scores.index(peak)
+            if current not in index_of:
+                current = members[best]
+            elif peak - scores[index_of[current]] > margins[best]:
+                current = members[best]  # hysteresis: only when another member is clearly better
+            estimate[offset + t] = current
+            posterior[t] = weights
+            posterior[t] /= total
+        self._estimate = current
 
     def _hold(self, x: np.ndarray) -> DssStep:
         """A frame with a non-finite feature is not scored (it would poison every recursion)."""

@@ -194,16 +194,44 @@ class ForwardBank:
     # -- the step -----------------------------------------------------------------------------
     def step(self, features: np.ndarray) -> np.ndarray:
         """Advance every metastate by one raw feature vector (F,); return ``loglik`` (K,)."""
-        n = self._n
         centred, squared = self._u_lin, self._u_sq
         np.subtract(features, self._mean, out=centred)  # x - mean (1/std is folded into _w)
         np.multiply(centred, centred, out=squared)
         comp = self._comp
         np.matmul(self._u, self._w, out=comp)
         comp += self._const  # log w_m N(z; mu_m, v_m) for every component, (M*K*N,)
-        logb = self._logb
-        np.logaddexp.reduce(self._comp_by_mix, axis=0, out=logb)  # log b_j(o_t), (K*N,)
+        np.logaddexp.reduce(self._comp_by_mix, axis=0, out=self._logb)  # log b_j(o_t), (K*N,)
+        return self._advance()
 
+    def emission_block(self, features: np.ndarray) -> np.ndarray:
+        """``log b_j(o_t)`` of every state of every metastate for a block of frames, (B, K*N).
+
+        The whole block in one matrix product (the emissions do not depend on the past).
+        """
+        x = np.asarray(features, dtype=np.float64).reshape(-1, self._f)
+        centred = x - self._mean
+        u = np.concatenate([centred * centred, centred], axis=1)  # [(x-mean)^2, x-mean], (B, 2F)
+        comp = u @ self._w
+        comp += self._const
+        b = len(x)
+        return np.logaddexp.reduce(comp.reshape(b, self._m, -1), axis=1)
+
+    def step_block(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`step` for each row of *features* (B, F): ``(loglik (B, K), increment (B, K))``."""
+        logb_block = self.emission_block(features)
+        loglik = np.empty((len(logb_block), self._k))
+        increment = np.empty_like(loglik)
+        logb = self._logb
+        for t, row in enumerate(logb_block):
+            logb[:] = row
+            loglik[t] = self._advance()
+            increment[t] = self._increment
+        return loglik, increment
+
+    def _advance(self) -> np.ndarray:
+        """The transition half of a step, on this frame's emissions in ``self._logb``."""
+        n = self._n
+        logb = self._logb
         pred = self._pred
         np.matmul(self._p, self._trans, out=pred)  # sum_i p(i) A_ij per slot, = exp(logsumexp)
         n_slots = pred.shape[0]

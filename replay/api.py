@@ -10,11 +10,11 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 
-from replay.align import Aligner, FrameBundle
+from replay.align import DEFAULT_BLOCK_FRAMES, AlignedBlock, Aligner, FrameBundle
 from replay.can import CanDecoder
 from replay.sources import Drive, open_drive
 
-__all__ = ["Drive", "FrameBundle", "iter_frames", "open_drive"]
+__all__ = ["AlignedBlock", "Drive", "FrameBundle", "iter_blocks", "iter_frames", "open_drive"]
 
 
 def iter_frames(
@@ -33,3 +33,17 @@ def iter_frames(
     decoder = CanDecoder.from_files(dbc, signals)
     with open_drive(path, topics) as drive:
         yield from Aligner(decoder, rate_hz).frames(drive.records())
+
+
+def iter_blocks(
+    path: str | Path,
+    dbc: str | Path | None = None,
+    signals: str | Path | None = None,
+    rate_hz: float = 10.0,
+    topics: Mapping[str, str] | None = None,
+    block_frames: int = DEFAULT_BLOCK_FRAMES,
+) -> Iterator[AlignedBlock]:
+    """The same frames as :func:`iter_frames`, a block of arrays at a time (:class:`AlignedBlock`)."""
+    decoder = CanDecoder.from_files(dbc, signals)
+    with open_drive(path, topics) as drive:
+        yield from Aligner(decoder, rate_hz, block_frames).blocks(drive.records())

@@ -84,6 +84,22 @@ class CanStats:
     short: Counter[str] = field(default_factory=Counter)
     decoded: Counter[str] = field(default_factory=Counter)
 
+    def warnings(self, path: object, signals: tuple[str, ...] = ()) -> list[str]:
+        """What decoding skipped or dropped, one line each (*signals*: the names mapped)."""
+        lines: list[str] = []
+        if self.unknown_frames:
+            ids = ", ".join(f"0x{i:X}" for i, _ in self.unknown_ids.most_common(8))
+            lines.append(f"{path}: {self.unknown_frames} CAN frames with IDs not in the DBC skipped ({ids})")
+        for signal, count in sorted(self.out_of_range.items()):
+            lines.append(f"{path}: CAN signal {signal}: {count} values outside the DBC range dropped")
+        for signal, count in sorted(self.short.items()):
+            lines.append(f"{path}: CAN signal {signal}: {count} frames too short to carry it dropped")
+        missing = [name for name in signals if self.decoded[name] == 0]
+        if self.frames and missing:
+            lines.append(f"{path}: no values of CAN signal(s) {', '.join(missing)}; the estimator runs "
+                         "without them")
+        return lines
+
 
 def _frame_key(can_id: np.ndarray | int, is_extended: np.ndarray | bool) -> np.ndarray:
     """One uint64 per frame: the ID with bit 32 set for extended frames (11- and 29-bit IDs apart)."""
@@ -125,8 +141,10 @@ class CanDecoder:
         logger.info("CAN decoder: %d signals from %s via %s", len(specs), dbc, signals)
         return cls(specs, known, message_keys)
 
-    def decode(self, batch: CanBatch) -> dict[str, SignalSeries]:
+    def decode(self, batch: CanBatch, stats: CanStats | None = None) -> dict[str, SignalSeries]:
         """Canonical signal -> (t_ns int64, value float64) for the frames of ``batch`` that carry it."""
+        if stats is not None:
+            self.stats = stats
         keys = _frame_key(batch.can_id, batch.is_extended)
         self.stats.frames += len(keys)
         known = np.isin(keys, self._known_keys)

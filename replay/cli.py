@@ -9,11 +9,16 @@ from __future__ import annotations
 
 import argparse
 import logging
+import math
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from replay.errors import UsageError
+
+if TYPE_CHECKING:
+    from replay.settings import Settings
 
 log = logging.getLogger(__name__)
 
@@ -24,7 +29,8 @@ other commands:
   replay eval ...       score the estimator on labelled drives
 run `replay COMMAND --help` for each.
 
-exit codes: 0 success, 2 bad input or usage, 1 internal error.
+exit codes: 0 success, 2 bad input or usage, 3 some drives of a multi-drive command failed (each
+named, the others reported), 1 internal error.
 """
 
 
@@ -36,38 +42,80 @@ def _topic_override(text: str) -> tuple[str, str]:
 
 
 def _positive_float(text: str) -> float:
-    value = float(text)
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {text!r}")
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
     return value
 
 
-def add_estimator_options(parser: argparse.ArgumentParser) -> None:
-    """Options shared by `replay`, `replay eval` (and the inputs of `replay train`)."""
+def _assignment(text: str) -> tuple[str, object]:
+    from replay.settings import parse_assignment
+
+    try:
+        return parse_assignment(text)
+    except ValueError as err:
+        raise argparse.ArgumentTypeError(str(err)) from None
+
+
+def _defaults() -> Settings:
+    from replay.settings import Settings
+
+    return Settings()
+
+
+def settings_options() -> argparse.ArgumentParser:
+    """The estimator's settings: ``--config`` and the options that override single fields."""
+    defaults = _defaults()
+    parser = argparse.ArgumentParser(add_help=False)
+    est = parser.add_argument_group("estimator settings (defaults defined once in replay/settings.py)")
+    est.add_argument("--config", type=Path, metavar="TOML",
+                     help="settings file with [align], [css], [rcs], [dss] tables (replay/settings.py); "
+                     "options below override it")
+    est.add_argument("--set", action="append", type=_assignment, default=[], metavar="SECTION.KEY=VALUE",
+                     help="override one setting, e.g. --set dss.switch_margin=4 (repeatable)")
+    est.add_argument("--dss-mode", choices=("reset", "carry"), default=None,
+                     help="reset: the paper's reset at every graft/prune; carry: keep the evidence across "
+                     f"them (default: {defaults.dss.mode})")
+    est.add_argument("--window", type=float, default=None, metavar="SECONDS",
+                     help="score each metastate on a sliding window of this many seconds; 0 = since the "
+                     f"last reset, as in the paper (default: {defaults.dss.window_s:g})")
+    est.add_argument("--rate", type=_positive_float, default=None, metavar="HZ",
+                     help="observation frame rate (default: "
+                     f"{defaults.align.rate_hz:g}, as in the paper)")
+    return parser
+
+
+def input_options(*, models: bool = True) -> argparse.ArgumentParser:
+    """The vehicle and map inputs shared by every command that reads drives."""
+    parser = argparse.ArgumentParser(add_help=False)
     inputs = parser.add_argument_group("inputs")
     inputs.add_argument("--map", type=Path, help="OpenStreetMap extract (.osm.pbf / .osm); default: "
                         "a map beside the drive whose area contains the drive's first GPS fix")
-    inputs.add_argument("--models", type=Path, help="metastate model file from `replay train` "
-                        "(default: the shipped models)")
+    if models:
+        inputs.add_argument("--models", type=Path, help="metastate model file from `replay train` "
+                            "(default: the shipped models)")
+        inputs.add_argument("--dss-config", type=Path,
+                            help="DSS configuration TOML (default: the shipped estimator/data/dss.toml)")
     inputs.add_argument("--dbc", type=Path, help="DBC file of the vehicle (default: the reference vehicle)")
     inputs.add_argument("--signals", type=Path,
                         help="signal map TOML for the DBC (default: the reference vehicle's)")
-    inputs.add_argument("--dss-config", type=Path, help="DSS configuration TOML (default: the shipped one)")
     inputs.add_argument("--topic", action="append", type=_topic_override, default=[], metavar="ROLE=NAME",
-                        help="use topic NAME for ROLE (gps, can, camera, ecs, tcs); repeatable")
-    est = parser.add_argument_group("estimator")
-    est.add_argument("--dss-mode", choices=("reset", "carry"), default=None,
-                     help="reset: the paper's reset at every graft/prune; carry: keep the evidence "
-                     "across grafts and prunes (default: carry)")
-    est.add_argument("--window", type=float, default=None, metavar="SECONDS",
-                     help="score each metastate on a sliding window of this many seconds; 0 = since the "
-                     "last reset, as in the paper (default: the tuned window)")
-    est.add_argument("--rate", type=_positive_float, default=10.0, metavar="HZ",
-                     help="observation frame rate (default: 10, as in the paper)")
-    est.add_argument("--ecs", default=None, help="environment condition for the whole drive (default: Dry, "
-                     "or the drive's ECS topic)")
-    est.add_argument("--tcs", default=None, help="traffic condition for the whole drive (default: FreeFlow, "
-                     "or the drive's TCS topic)")
+                        help="use topic NAME for ROLE (gps, can, camera, imu, ecs, tcs); repeatable")
+    inputs.add_argument("--ecs", default=None, help="environment condition for the whole drive (default: "
+                        "Dry, or the drive's ECS topic)")
+    inputs.add_argument("--tcs", default=None, help="traffic condition for the whole drive (default: "
+                        "FreeFlow, or the drive's TCS topic)")
+    return parser
+
+
+def common_options() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(add_help=False)
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress bar or summary")
+    parser.add_argument("-v", "--verbose", action="store_true", help="debug logging")
+    return parser
 
 
 def build_replay_parser() -> argparse.ArgumentParser:
@@ -77,19 +125,28 @@ def build_replay_parser() -> argparse.ArgumentParser:
         "HSS+HMM driver-behaviour estimator and write a Rerun recording (.rrd).",
         epilog=EPILOG,
         formatter_class=argparse.RawDescriptionHelpFormatter,
+        parents=[input_options(), settings_options(), common_options()],
     )
+    parser.add_argument("--version", action="version", version=f"replay {_version()}")
     parser.add_argument("drive", type=Path, help="the drive: .mcap file, rosbag2 directory or .bag file")
     parser.add_argument("-o", "--output", type=Path, help="output .rrd (default: DRIVE with suffix .rrd)")
     parser.add_argument("--labels", type=Path, help="ground-truth CSV (default: <drive stem>.labels.csv "
                         "beside the drive, when present)")
-    add_estimator_options(parser)
     view = parser.add_argument_group("viewing")
     view.add_argument("--spawn", action="store_true", help="also stream to a Rerun viewer spawned now")
     view.add_argument("--serve", action="store_true", help="also serve the recording over gRPC for a "
                       "viewer to connect to (kept open until Ctrl-C)")
-    parser.add_argument("-q", "--quiet", action="store_true", help="no progress bar or summary")
-    parser.add_argument("-v", "--verbose", action="store_true", help="debug logging")
+    view.add_argument("--bind", default="127.0.0.1", metavar="ADDR",
+                      help="address --serve listens on (default: 127.0.0.1, this machine only). The "
+                      "recording holds the GPS track and camera images, personal data, and the server has "
+                      "no authentication: 0.0.0.0 exposes it to everyone who can reach this machine")
     return parser
+
+
+def _version() -> str:
+    from replay.provenance import tool_version
+
+    return tool_version()
 
 
 def build_train_parser() -> argparse.ArgumentParser:
@@ -97,21 +154,22 @@ def build_train_parser() -> argparse.ArgumentParser:
         prog="replay train",
         description="Train one Gaussian-mixture HMM per maneuver (Baum-Welch) and the metastate FSM on "
         "labelled drives; write a model file (.npz arrays + JSON metadata, never a pickle).",
+        parents=[input_options(models=False), settings_options(), common_options()],
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
     parser.add_argument("drives", nargs="+", type=Path,
                         help="labelled drives (<stem>.labels.csv beside each)")
     parser.add_argument("-o", "--output", type=Path, required=True, help="model file to write (.npz)")
-    parser.add_argument("--dbc", type=Path, help="DBC file (default: the reference vehicle)")
-    parser.add_argument("--signals", type=Path, help="signal map TOML (default: the reference vehicle's)")
-    parser.add_argument("--topic", action="append", type=_topic_override, default=[], metavar="ROLE=NAME")
-    parser.add_argument("--rate", type=_positive_float, default=10.0, metavar="HZ")
     parser.add_argument("--seed", type=int, default=0, help="random seed of Baum-Welch initialisation")
-    parser.add_argument("--states", type=int, default=None, help="hidden states per metastate HMM")
-    parser.add_argument("--mix", type=int, default=None, help="Gaussian mixture components per state")
+    parser.add_argument("--strict", action="store_true",
+                        help="exit 2 when any drive cannot be read (default: train on the others, exit 3)")
+    parser.add_argument("--states", type=int, default=None, help="hidden states per metastate HMM "
+                        "(default: the training configuration's, estimator/training.py)")
+    parser.add_argument("--mix", type=int, default=None, help="Gaussian mixture components per state "
+                        "(default: the training configuration's)")
     parser.add_argument("--min-examples", type=int, default=None,
-                        help="fewest labelled examples a maneuver needs")
-    parser.add_argument("-q", "--quiet", action="store_true")
-    parser.add_argument("-v", "--verbose", action="store_true")
+                        help="fewest labelled examples a maneuver needs "
+                        "(default: the training configuration's)")
     return parser
 
 
@@ -120,13 +178,13 @@ def build_eval_parser() -> argparse.ArgumentParser:
         prog="replay eval",
         description="Run the estimator over labelled drives and report frame accuracy, per-maneuver "
         "precision/recall/F1, event detection and latency, and the confusion matrix.",
+        parents=[input_options(), settings_options(), common_options()],
     )
     parser.add_argument("drives", nargs="+", type=Path, help="labelled drives")
     parser.add_argument("--json", action="store_true", help="print one JSON object (the contract's shape)")
     parser.add_argument("--mismatches", type=Path, help="write every misclassified stretch to this CSV")
-    add_estimator_options(parser)
-    parser.add_argument("-q", "--quiet", action="store_true")
-    parser.add_argument("-v", "--verbose", action="store_true")
+    parser.add_argument("--strict", action="store_true",
+                        help="exit 2 when any drive fails (default: report the others, exit 3)")
     return parser
 
 

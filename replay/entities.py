@@ -32,6 +32,12 @@ DSS_ESTIMATE: Final = "/dss/estimate"
 DSS_PREDICTED: Final = "/dss/predicted"
 DSS_MEMBERS: Final = "/dss/members"
 DSS_EVENTS: Final = "/dss/events"
+#: Scalars: posterior probability of each DSS member, normalised over the members at that frame.
+DSS_POSTERIOR_ROOT: Final = "/dss/posterior"
+#: Scalars: log-likelihood margin of the estimate over the best other member.
+DSS_MARGIN: Final = "/dss/margin"
+#: Scalars: each feature's part of that margin (docs/ESTIMATOR.md, "Attribution").
+EXPLAIN_ROOT: Final = "/explain"
 
 RCS_STATE: Final = "/rcs/state"
 #: TextLog: the basis of each RC decision (intersection, distance, way) when the RC state changes.
@@ -46,6 +52,11 @@ CAMERA_ROOT: Final = "/camera"
 TRUTH_MANEUVER: Final = "/truth/maneuver"
 EVAL_MISMATCH: Final = "/eval/mismatch"
 EVAL_SUMMARY: Final = "/eval/summary"
+#: Static TextDocument: tool version, SHA-256 of every input file, every setting.
+PROVENANCE: Final = "/provenance"
+#: A compare recording: each estimator's /dss/... paths under its name, and where they differ.
+COMPARE_ROOT: Final = "/compare"
+COMPARE_DIFFERS: Final = "/compare/differs"
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]")
 
@@ -79,6 +90,18 @@ def loglik_path(maneuver: str) -> str:
     return f"{DSS_LOGLIK_ROOT}/{_part(maneuver)}"
 
 
+@functools.lru_cache(maxsize=1024)
+def posterior_path(maneuver: str) -> str:
+    """``/dss/posterior/<Maneuver>``: a member's posterior probability while it is in the DSS."""
+    return f"{DSS_POSTERIOR_ROOT}/{_part(maneuver)}"
+
+
+@functools.lru_cache(maxsize=1024)
+def explain_path(feature: str) -> str:
+    """``/explain/<feature>``: the feature's part of the estimate's margin over the runner-up."""
+    return f"{EXPLAIN_ROOT}/{_parts(feature)}"
+
+
 @functools.lru_cache(maxsize=1024)  # called per frame with a few dozen names
 def camera_path(camera: str) -> str:
     """``/camera/<name>``: one camera's images."""
@@ -99,7 +122,10 @@ def contract_paths(maneuvers: tuple[str, ...], have_truth: bool) -> tuple[str, .
         RCS_STATE,
         ECS_STATE,
         TCS_STATE,
+        DSS_MARGIN,
+        PROVENANCE,
         *(loglik_path(m) for m in maneuvers),
+        *(posterior_path(m) for m in maneuvers),
     ]
     if have_truth:
         paths += [TRUTH_MANEUVER, EVAL_MISMATCH, EVAL_SUMMARY]

@@ -1,8 +1,9 @@
 """`replay eval DRIVES... [--json]`: the estimator scored on labelled drives.
 
-Each drive runs through exactly the replay pipeline (headless: a null sink), frame by frame into
-an online evaluator; the counts of all drives are summed and the figures computed once on the
-totals (the contract's JSON shape, or a readable table).
+Each drive runs through exactly the replay pipeline (headless: a null sink) into an online
+evaluator; the counts of all drives are summed and the figures computed once on the totals (the
+contract's JSON shape, or a readable table). A drive that cannot be read or scored is listed with
+its one-line reason and the others are still reported (exit 3, or 2 with ``--strict``).
 """
 
 from __future__ import annotations
@@ -11,9 +12,15 @@ import argparse
 import json
 import logging
 import sys
+from dataclasses import dataclass
+from pathlib import Path
 
+from estimator.errors import EstimatorError
+from geo.errors import GeoError
+from replay.errors import DriveError, ReplayError
 from replay.evaluation import (
     DriveCounts,
+    DriveEvaluation,
     MismatchSegment,
     combine,
     format_table,
@@ -22,34 +29,87 @@ from replay.evaluation import (
 )
 from replay.pipeline import DrivePipeline
 from replay.run import require_gps_or_can, run_drive
-from replay.setup import load_settings, map_source, truth_for
+from replay.setup import EstimatorSetup, MapResolver, load_setup, map_source, truth_for
 from replay.sink import NullSink
 from replay.sources import open_drive
 
 log = logging.getLogger(__name__)
 
+#: Exit code of a multi-drive command in which some drives failed (the contract).
+EXIT_SOME_FAILED = 3
+#: The errors that mean "this drive is bad" (one line each), not "the tool is broken".
+DRIVE_ERRORS = (ReplayError, EstimatorError, GeoError)
+
+
+@dataclass(frozen=True)
+class DriveOutcome:
+    """One drive of a multi-drive command: its evaluation and warnings, or why it failed."""
+
+    path: Path
+    evaluation: DriveEvaluation | None = None
+    warnings: tuple[str, ...] = ()
+    error: str | None = None
+
+
+def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | None = None,
+                 road_map: MapResolver | None = None, ecs: str | None = None,
+                 tcs: str | None = None) -> DriveOutcome:
+    """Run one labelled drive through the pipeline into its evaluation (errors become the outcome)."""
+    try:
+        truth = truth_for(None, path, required=True)
+        with open_drive(path, topics) as drive:
+            require_gps_or_can(drive)
+            pipeline = DrivePipeline(drive, setup, road_map=road_map or map_source(None, path), truth=truth,
+                                     ecs=ecs, tcs=tcs)
+            run = run_drive(pipeline, NullSink(), quiet=True)
+    except DRIVE_ERRORS as err:
+        return DriveOutcome(path, error=str(err))
+    if run.evaluation is None:
+        return DriveOutcome(path, error=f"{path}: no ground truth")
+    return DriveOutcome(path, run.evaluation, run.warnings)
+
 
 def eval_command(args: argparse.Namespace) -> int:
-    settings = load_settings(args)
-    counts: list[DriveCounts] = []
+    setup = load_setup(args)
+    shared_map = map_source(args.map, args.drives[0]) if args.map is not None else None
+    outcomes = [
+        evaluate_one(path, setup, topics=dict(args.topic), road_map=_as_resolver(shared_map),
+                     ecs=args.ecs, tcs=args.tcs)
+        for path in args.drives
+    ]
+    return report_outcomes(args, outcomes)
+
+
+def _as_resolver(road_map: object) -> MapResolver | None:
+    """``--map`` (a loaded map) as a resolver that hands it to every drive."""
+    if road_map is None:
+        return None
+    return lambda lat, lon: road_map  # type: ignore[return-value]
+
+
+def report_outcomes(args: argparse.Namespace, outcomes: list[DriveOutcome]) -> int:
+    """Print the pooled figures of the drives that ran, list the failed ones; the exit code."""
+    good = [o for o in outcomes if o.evaluation is not None]
+    failed = [o for o in outcomes if o.evaluation is None]
+    for outcome in good:
+        for warning in outcome.warnings:
+            log.warning("%s", warning)
+    if not good and len(outcomes) == 1:
+        raise DriveError(str(failed[0].error))  # one drive: its own one-line error
+    for outcome in failed:
+        print(f"replay: error: {outcome.error}", file=sys.stderr)
+    if not good:
+        raise DriveError(f"none of the {len(outcomes)} drives could be evaluated (each listed above)")
+    counts: list[DriveCounts] = [o.evaluation.counts for o in good if o.evaluation is not None]
     segments: list[MismatchSegment] = []
     segment_drives: list[str] = []
-    shared_map = map_source(args.map, args.drives[0]) if args.map is not None else None
-    for path in args.drives:
-        truth = truth_for(None, path, required=True)
-        with open_drive(path, dict(args.topic)) as drive:
-            require_gps_or_can(drive)
-            road_map = shared_map or map_source(None, path)
-            pipeline = DrivePipeline(drive, settings, road_map=road_map, truth=truth,
-                                     ecs=args.ecs, tcs=args.tcs)
-            run = run_drive(pipeline, NullSink(maneuvers=settings.models.maneuvers), quiet=True)
-        assert run.evaluation is not None
-        counts.append(run.evaluation.counts)
-        segments.extend(run.evaluation.segments)
-        segment_drives.extend([str(path)] * len(run.evaluation.segments))
-        for warning in run.warnings:
-            log.warning("%s", warning)
+    for o in good:
+        assert o.evaluation is not None
+        segments.extend(o.evaluation.segments)
+        segment_drives.extend([str(o.path)] * len(o.evaluation.segments))
     rep = report(combine(counts))
+    if failed:
+        rep["failed"] = [{"drive": str(o.path), "error": o.error} for o in failed]
     if args.mismatches is not None:
         write_mismatch_csv(args.mismatches, segments, segment_drives)
     if args.json:
@@ -57,4 +117,9 @@ def eval_command(args: argparse.Namespace) -> int:
         sys.stdout.write("\n")
     else:
         print(format_table(rep))
+        if failed:
+            print(f"\n{len(failed)} of {len(outcomes)} drives failed (listed above); figures of the other "
+                  f"{len(good)}")
+    if failed:
+        return 2 if getattr(args, "strict", False) else EXIT_SOME_FAILED
     return 0

@@ -1,75 +1,156 @@
-"""The replay loop: one drive through the extended HSS+HMM estimator, frame by frame.
+"""The replay loop: one drive through the extended HSS+HMM estimator, a block of frames at a time.
 
-Each frame goes through the same named steps (the paper's architecture, figure 2):
+Each block of frames (``[align] block_frames``, 10 s by default) flows forward through named
+stages, each taking the previous stage's block and returning its own (the paper's figure 2):
 
-1. ``estimate_css``       Kalman filter: GPS + CAN -> continuous state (CSS)
-2. ``classify_roadway``   map matching -> roadway condition (RCS), with the basis of the decision
-3. ``external_states``    RC + ECS + TCS of this frame
-4. ``reconfigure_dss``    graft and prune metastates when the external states ask for another DSS
-5. ``extract_features``   the observation vector the metastate HMMs score
-6. ``estimate_metastate`` forward step of every metastate, eq. 1's argmax, the predicted next one
+1. ``align``              records -> observation frames at a fixed rate (:mod:`replay.align`)
+2. ``locate``             the drive's geographic context, created once: projection, map, classifier
+3. ``estimate_css``       Kalman filter: GPS + CAN -> continuous state (CSS)
+4. ``classify_roadway``   map matching -> roadway condition (RC), with the basis of each decision
+5. ``external_states``    RC + ECS + TCS of every frame
+6. ``extract_features``   the observation vectors the metastate HMMs score
+7. ``estimate_metastate`` graft/prune where the external states ask for another DSS, the forward
+                          step of every metastate, eq. 1's argmax, the predicted next metastate
+8. ``label``              the ground truth of each frame, when there is one
 
-The pipeline yields one :class:`FrameResult` per frame and keeps no history of its own, so memory
-stays flat in the drive's length; sinks (Rerun, or none) and the evaluation consume the results.
+Sequential parts (the Kalman step, RC hysteresis, graft/prune, the recursions) stay exact and
+causal inside the block; the estimate does not depend on the block size (tests pin sizes 1, 7 and
+600 to each other). Context such as the projection and the map is a value created once and passed
+on; every stage keeps its own statistics and warnings (:meth:`DrivePipeline.warnings`). The
+pipeline keeps no history, so memory stays flat in the drive's length.
 """
 
 from __future__ import annotations
 
 import logging
-import math
-from collections.abc import Callable, Iterator, Mapping
-from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Literal
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
 
 import numpy as np
 
-from estimator.css import CssFilter
-from estimator.dss import Dss, DssEvent, DssStep
-from estimator.dss_config import DssConfiguration
+from estimator.css import CssConfig, CssFilter
+from estimator.dss import Dss, DssBlock, DssEvent, DssStep
 from estimator.errors import ModelFileError
 from estimator.features import FeatureExtractor
-from estimator.models import MetastateModels
-from estimator.observation import CssState, Observation
+from estimator.observation import CssBlock, CssState, Observation, ObservationBlock
 from estimator.vocabulary import RC_UNKNOWN
 from geo.external import ExternalStates
 from geo.osm_map import RoadMap
 from geo.projection import LocalProjection
 from geo.rcs import RcDecision, RcsConfig, RoadwayClassifier
-from replay.align import Aligner, FrameBundle
-from replay.can import CanDecoder, CanStats
+from replay.align import AlignedBlock, Aligner, FrameBundle
+from replay.can import CanDecoder
 from replay.labels import Labels
+from replay.records import Gap
+from replay.settings import Settings
+from replay.setup import EstimatorSetup, MapResolver
 from replay.sources import Drive
 
 log = logging.getLogger(__name__)
 
-#: Finds the map for a drive once its first GPS fix is known (lat, lon) -> map or None.
-MapResolver = Callable[[float, float], RoadMap | None]
+#: Margin (degrees) around a map's bounds within which the drive's first fix counts as covered.
+MAP_MARGIN_DEG = 0.002
 
 
-@dataclass(frozen=True)
-class EstimatorSettings:
-    """Everything loaded once and shared by every drive of a run (replay, eval, train)."""
+# ---- the blocks the stages hand on ---------------------------------------------------------------
 
-    decoder: CanDecoder
-    models: MetastateModels
-    dss_config: DssConfiguration
-    mode: Literal["reset", "carry"] = "carry"
-    #: Sliding window of the scored sequence in seconds; None = since the last reset (the paper).
-    window_s: float | None = None
-    rate_hz: float = 10.0
-    rcs_config: RcsConfig = field(default_factory=RcsConfig)
+
+@dataclass(frozen=True, slots=True)
+class GeoContext:
+    """The drive's place on the earth, created once its first valid fix is known."""
+
+    projection: LocalProjection
+    road_map: RoadMap | None
+    classifier: RoadwayClassifier | None
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ExternalBlock:
+    """RC, ECS and TCS of each frame of a block."""
+
+    rc: list[str]
+    ecs: list[str]
+    tcs: list[str]
+
+    def at(self, i: int) -> dict[str, str]:
+        return {"rc": self.rc[i], "ecs": self.ecs[i], "tcs": self.tcs[i]}
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class DssFrames:
+    """The DSS's output for each frame of a block; columns of the arrays in ``maneuvers`` order.
+
+    ``loglik``/``posterior`` hold NaN where a maneuver is not a DSS member at that frame.
+    """
+
+    maneuvers: tuple[str, ...]
+    members: list[tuple[str, ...]]
+    estimate: list[str]
+    predicted_next: list[str | None]
+    loglik: np.ndarray  # (n, K)
+    posterior: np.ndarray  # (n, K)
+    scored: np.ndarray  # (n,) bool: False where a non-finite feature held the frame unscored
+
+    def step(self, i: int) -> DssStep:
+        members = self.members[i]
+        column = {m: k for k, m in enumerate(self.maneuvers)}
+        return DssStep(
+            members,
+            {m: float(self.loglik[i, column[m]]) for m in members},
+            self.estimate[i],
+            self.predicted_next[i],
+            {m: float(self.posterior[i, column[m]]) for m in members},
+        )
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class ResultBlock:
+    """What the estimator made of one block of frames; the sinks, tables and evaluation read this."""
+
+    aligned: AlignedBlock
+    context: GeoContext | None
+    css: CssBlock
+    rc: list[RcDecision | None]  # the classifier's decision per frame; None without map or position
+    external: ExternalBlock
+    feature_names: tuple[str, ...]
+    features: np.ndarray  # (n, F) the models' features
+    dss: DssFrames
+    events: tuple[DssEvent, ...]  # grafts, prunes and resets, in order, with their frames
+    truth: list[str] | None
+
+    def __len__(self) -> int:
+        return len(self.aligned)
 
     @property
-    def window_frames(self) -> int | None:
-        if self.window_s is None or self.window_s <= 0:
-            return None
-        return max(1, round(self.window_s * self.rate_hz))
+    def observations(self) -> ObservationBlock:
+        return self.aligned.observations
+
+    @property
+    def gap(self) -> Gap | None:
+        return self.aligned.gap
+
+    def results(self) -> Iterator[FrameResult]:
+        """The block frame by frame (the per-frame view tests and notebooks use)."""
+        by_frame: dict[int, list[DssEvent]] = {}
+        for event in self.events:
+            by_frame.setdefault(event.frame, []).append(event)
+        for i, bundle in enumerate(self.aligned.bundles()):
+            yield FrameResult(
+                bundle=bundle,
+                css=self.css.frame(i),
+                feature_names=self.feature_names,
+                features=self.features[i],
+                rc=self.rc[i],
+                external=self.external.at(i),
+                events=tuple(by_frame.get(bundle.observation.index, ())),
+                dss=self.dss.step(i),
+                truth=self.truth[i] if self.truth is not None else None,
+            )
 
 
 @dataclass(frozen=True, slots=True)
 class FrameResult:
-    """What the estimator made of one frame; the sinks and the evaluation read only this."""
+    """One frame of a :class:`ResultBlock`."""
 
     bundle: FrameBundle
     css: CssState
@@ -94,179 +175,341 @@ class FrameResult:
         return self.bundle.observation.t_ns
 
 
+# ---- the stages ------------------------------------------------------------------------------------
+
+
+class LocateStage:
+    """The drive's :class:`GeoContext`, made once, when the aligner has seen the first valid fix.
+
+    With ``--map`` the map is checked against that fix: a map that does not cover the drive is
+    not used (a warning says so); without it, the resolver looks for a map beside the drive.
+    """
+
+    def __init__(self, road_map: RoadMap | MapResolver | None, rcs: RcsConfig, path: object) -> None:
+        self._source = road_map
+        self._rcs = rcs
+        self._path = path
+        self.context: GeoContext | None = None
+        self.warnings: list[str] = []
+
+    def run(self, projection: LocalProjection | None) -> GeoContext | None:
+        if self.context is not None or projection is None:
+            return self.context
+        lat, lon = projection.origin_lat, projection.origin_lon
+        road_map: RoadMap | None = None
+        if isinstance(self._source, RoadMap):
+            if self._source.bounds.contains(lat, lon, margin_deg=MAP_MARGIN_DEG):
+                road_map = self._source
+            else:
+                self.warnings.append(
+                    f"{self._path}: the map {self._source.path} does not cover the drive's first fix "
+                    f"({lat:.5f}, {lon:.5f}): running without a map (every metastate in the DSS)"
+                )
+        elif self._source is not None:
+            road_map = self._source(lat, lon)
+        classifier = None
+        if road_map is not None:
+            classifier = RoadwayClassifier(road_map, projection, self._rcs)
+        self.context = GeoContext(projection, road_map, classifier)
+        return self.context
+
+
+class CssStage:
+    """Step 3: the Kalman filter over each block (a new filter after a gap)."""
+
+    def __init__(self, config: CssConfig) -> None:
+        self._config = config
+        self.filter = CssFilter(config)
+
+    def restart(self) -> None:
+        self.filter = CssFilter(self._config)
+
+    def run(self, block: ObservationBlock, context: GeoContext | None) -> CssBlock:
+        return self.filter.run_block(block, context.projection if context is not None else None)
+
+
+class RoadStage:
+    """Step 4: the RC decision of each frame that has a filtered position (None otherwise)."""
+
+    def run(self, css: CssBlock, context: GeoContext | None) -> list[RcDecision | None]:
+        n = len(css)
+        if context is None or context.classifier is None:
+            return [None] * n
+        classifier = context.classifier
+        usable = css.initialised & np.isfinite(css.x) & np.isfinite(css.y)
+        t_ns, x, y, heading = css.t_ns.tolist(), css.x.tolist(), css.y.tolist(), css.heading.tolist()
+        return [
+            classifier.update(t_ns[i], x[i], y[i], heading[i]) if usable[i] else None for i in range(n)
+        ]
+
+
+class ExternalStage:
+    """Step 5: RC (from step 4, held while a frame has no decision), ECS and TCS of every frame."""
+
+    def __init__(self, ecs: str | None, tcs: str | None) -> None:
+        self.states = ExternalStates.create(ecs=ecs, tcs=tcs)
+        self._rc = RC_UNKNOWN
+
+    def run(
+        self, block: AlignedBlock, rc: list[RcDecision | None], context: GeoContext | None
+    ) -> ExternalBlock:
+        mapped = context is not None and context.classifier is not None
+        rcs, ecs, tcs = [], [], []
+        t_ns = block.observations.t_ns.tolist()
+        for i, texts in enumerate(block.texts):
+            for text in texts:
+                self.states.observe(text)
+            now = self.states.at(t_ns[i])
+            decision = rc[i]
+            if decision is not None:
+                self._rc = decision.state
+            elif not mapped:
+                self._rc = RC_UNKNOWN
+            rcs.append(self._rc)
+            ecs.append(now["ecs"])
+            tcs.append(now["tcs"])
+        return ExternalBlock(rcs, ecs, tcs)
+
+    @property
+    def warnings(self) -> list[str]:
+        return self.states.warnings
+
+
+class FeatureStage:
+    """Step 6: the feature vectors, in the order and subset the models were trained on (*wanted*;
+    None: every feature the extractor computes, as training wants them)."""
+
+    def __init__(self, rate_hz: float, wanted: tuple[str, ...] | None = None) -> None:
+        self.extractor = FeatureExtractor(rate_hz=rate_hz)
+        known = tuple(self.extractor.names)
+        wanted = known if wanted is None else wanted
+        missing = [name for name in wanted if name not in known]
+        if missing:
+            raise ModelFileError(
+                f"the models use feature(s) {missing} that this version does not compute "
+                f"(it computes {list(known)}); retrain with `replay train`"
+            )
+        self.names = wanted
+        self._columns = np.array([known.index(name) for name in wanted], dtype=np.intp)
+        self._all = wanted == known
+
+    def restart(self) -> None:
+        self.extractor.reset()
+
+    def run(self, block: ObservationBlock, css: CssBlock) -> np.ndarray:
+        out = np.empty((len(block), len(self.extractor.names)))
+        for i in range(len(block)):
+            out[i] = self.extractor.step(block.frame(i), css.frame(i))
+        return out if self._all else out[:, self._columns]
+
+
+class DssStage:
+    """Step 7: graft and prune at the frames where the external states change, then score."""
+
+    def __init__(self, setup: EstimatorSetup, external: ExternalStates) -> None:
+        self.setup = setup
+        dss = setup.settings.dss
+        start = {"rc": RC_UNKNOWN, **external.at(0)}
+        models = setup.models
+        self.dss = Dss(
+            models,
+            models.fsm,
+            mode=dss.mode,
+            window_frames=setup.window_frames,
+            # Only metastates the model file has: a user's models may lack some maneuvers.
+            initial_members=tuple(
+                m for m in setup.dss_config.members_for(start["rc"], start["ecs"], start["tcs"])
+                if m in models.maneuvers
+            ),
+            rescore_frames=dss.rescore_frames,
+            duration_scale=dss.duration_scale,
+            evidence_scale=dss.evidence_scale,
+            switch_margin=dss.switch_margin,
+            entry_margins=dss.entry_margins,
+        )
+        self._external = start
+        self._maneuvers = models.maneuvers
+
+    def restart(self, t_ns: int, frame: int, gap: Gap) -> DssEvent:
+        """After a gap in the data: every recursion starts afresh (the estimate of the gap's end)."""
+        self.dss.reset()
+        return DssEvent(t_ns, frame, "reset", self.dss.estimate, dict(self._external), dict(self._external),
+                        len(self.dss.members), len(self.dss.members),
+                        f"no data for {(gap.end_ns - gap.start_ns) / 1e9:.1f} s: history reset")
+
+    def run(self, block: ObservationBlock, features: np.ndarray, external: ExternalBlock,
+            events: list[DssEvent]) -> DssFrames:
+        n = len(block)
+        t_ns, index = block.t_ns.tolist(), block.index.tolist()
+        k = len(self._maneuvers)
+        column = {m: i for i, m in enumerate(self._maneuvers)}
+        loglik = np.full((n, k), np.nan)
+        posterior = np.full((n, k), np.nan)
+        members: list[tuple[str, ...]] = []
+        estimate: list[str] = []
+        predicted: list[str | None] = []
+        scored = np.ones(n, dtype=bool)
+        start = 0
+        while start < n:
+            now = external.at(start)
+            if now != self._external:
+                events.extend(self._reconfigure(now, t_ns[start], index[start]))
+            end = start + 1
+            while end < n and external.rc[end] == now["rc"] and external.ecs[end] == now["ecs"] \
+                    and external.tcs[end] == now["tcs"]:
+                end += 1
+            run: DssBlock = self.dss.step_block(features[start:end])
+            cols = np.array([column[m] for m in run.members], dtype=np.intp)
+            loglik[start:end, cols] = run.loglik
+            posterior[start:end, cols] = run.posterior
+            members.extend([run.members] * (end - start))
+            estimate.extend(run.estimate)
+            predicted.extend(run.predicted_next)
+            scored[start:end] = run.scored
+            start = end
+        return DssFrames(self._maneuvers, members, estimate, predicted, loglik, posterior, scored)
+
+    def _reconfigure(self, external: dict[str, str], t_ns: int, frame: int) -> list[DssEvent]:
+        """Graft and prune towards the DSS configuration of these external states."""
+        before = self._external
+        self._external = external
+        target = self.setup.dss_config.members_for(external["rc"], external["ecs"], external["tcs"])
+        if set(target) == set(self.dss.members):
+            return []
+        return self.dss.configure(target, t_ns, frame, dict(before), dict(external))
+
+
+# ---- the pipeline ----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class FrontBlock:
+    """Steps 1-6 of one block: everything but the DSS (what ``replay train`` needs)."""
+
+    aligned: AlignedBlock
+    context: GeoContext | None
+    css: CssBlock
+    rc: list[RcDecision | None]
+    external: ExternalBlock
+    features: np.ndarray
+
+
 class ContinuousFront:
-    """Alignment and steps 1 and 5 (CSS and features): all that `replay train` needs.
+    """Steps 1-6: alignment, location, CSS, RC, external states and features.
 
     The replay and the training share this one object, so the models are trained on exactly the
     features the estimator sees.
     """
 
-    def __init__(self, decoder: CanDecoder, rate_hz: float) -> None:
-        self.aligner = Aligner(decoder, rate_hz=rate_hz)
-        self.css_filter = CssFilter()
-        self.feature_extractor = FeatureExtractor(rate_hz=rate_hz)
+    def __init__(
+        self,
+        decoder: CanDecoder,
+        settings: Settings,
+        *,
+        path: object = "",
+        road_map: RoadMap | MapResolver | None = None,
+        ecs: str | None = None,
+        tcs: str | None = None,
+        feature_names: tuple[str, ...] | None = None,
+        block_frames: int | None = None,
+    ) -> None:
+        self.path = path
+        align = settings.align
+        self.aligner = Aligner(decoder, align.rate_hz, block_frames or align.block_frames)
+        self.locate = LocateStage(road_map, settings.rcs, path)
+        self.css = CssStage(settings.css)
+        self.road = RoadStage()
+        self.external = ExternalStage(ecs, tcs)
+        self.features = FeatureStage(align.rate_hz, feature_names)
 
-    def estimate_css(self, obs: Observation) -> CssState:
-        return self.css_filter.step(obs, self.aligner.projection)
+    @property
+    def context(self) -> GeoContext | None:
+        return self.locate.context
 
-    def extract_features(self, obs: Observation, css: CssState) -> np.ndarray:
-        return self.feature_extractor.step(obs, css)
+    def blocks(self, drive: Drive) -> Iterator[FrontBlock]:
+        for aligned in self.aligner.blocks(drive.records()):
+            yield self.process(aligned)
+
+    def process(self, aligned: AlignedBlock) -> FrontBlock:
+        """Steps 2-6 for one aligned block."""
+        obs = aligned.observations
+        if aligned.gap is not None:
+            self.restart()
+        context = self.locate.run(aligned.projection)
+        css = self.css.run(obs, context)
+        rc = self.road.run(css, context)
+        external = self.external.run(aligned, rc, context)
+        features = self.features.run(obs, css)
+        return FrontBlock(aligned, context, css, rc, external, features)
+
+    def restart(self) -> None:
+        """A new segment after a gap: the filters start again."""
+        self.css.restart()
+        self.features.restart()
+        context = self.locate.context
+        if context is not None and context.classifier is not None:
+            context.classifier.reset()
+
+    def warnings(self) -> list[str]:
+        lines = [*self.locate.warnings, *self.aligner.warnings(self.path), *self.external.warnings]
+        return list(dict.fromkeys(lines))
 
 
 class DrivePipeline:
-    """Runs one drive through the estimator; iterate :meth:`frames` to drive it."""
+    """Runs one drive through the estimator; iterate :meth:`blocks` (or :meth:`frames`) to drive it."""
 
     def __init__(
         self,
         drive: Drive,
-        settings: EstimatorSettings,
+        setup: EstimatorSetup,
         *,
         road_map: RoadMap | MapResolver | None = None,
         truth: Labels | None = None,
         ecs: str | None = None,
         tcs: str | None = None,
+        block_frames: int | None = None,
     ) -> None:
         self.drive = drive
-        self.settings = settings
+        self.setup = setup
         self.truth = truth
-        settings.decoder.stats = CanStats()  # counted per drive (the decoder is shared by a run)
-        self.front = ContinuousFront(settings.decoder, settings.rate_hz)
-        self.aligner = self.front.aligner
-        self.feature_extractor = self.front.feature_extractor
-        self._check_feature_names()
-        self.externals = ExternalStates.create(ecs=ecs, tcs=tcs)
-        self.dss = Dss(
-            settings.models,
-            settings.models.fsm,
-            mode=settings.mode,
-            window_frames=settings.window_frames,
-            # Only metastates the model file has: a user's models may lack some maneuvers.
-            initial_members=tuple(
-                m
-                for m in settings.dss_config.members_for(
-                    RC_UNKNOWN, self.externals.at(0)["ecs"], self.externals.at(0)["tcs"]
-                )
-                if m in settings.models.maneuvers
-            ),
+        self.front = ContinuousFront(
+            setup.decoder, setup.settings, path=drive.path, road_map=road_map, ecs=ecs, tcs=tcs,
+            feature_names=tuple(setup.models.feature_names), block_frames=block_frames,
         )
-        self._map_source = road_map
-        self.road_map: RoadMap | None = road_map if isinstance(road_map, RoadMap) else None
-        self._classifier: RoadwayClassifier | None = None
-        self._external: dict[str, str] = {"rc": RC_UNKNOWN, **self.externals.at(0)}
+        self.features = self.front.features
+        self.dss = DssStage(setup, self.front.external.states)
 
-    # -- the loop -------------------------------------------------------------------------------
+    @property
+    def context(self) -> GeoContext | None:
+        return self.front.context
+
+    @property
+    def road_map(self) -> RoadMap | None:
+        context = self.front.context
+        return context.road_map if context is not None else None
+
+    def blocks(self) -> Iterator[ResultBlock]:
+        """One :class:`ResultBlock` per block of frames of the drive, in time order."""
+        for aligned in self.front.aligner.blocks(self.drive.records()):
+            yield self.process(aligned)
+
     def frames(self) -> Iterator[FrameResult]:
-        """Yield one :class:`FrameResult` per observation frame of the drive, in time order."""
-        for bundle in self.aligner.frames(self.drive.records()):
-            yield self.process(bundle)
+        """The same frame by frame."""
+        for block in self.blocks():
+            yield from block.results()
 
-    def process(self, bundle: FrameBundle) -> FrameResult:
-        """The six named steps for one frame."""
-        obs = bundle.observation
-        css = self.estimate_css(obs)
-        rc = self.classify_roadway(css)
-        external = self.external_states(bundle, rc)
-        events = self.reconfigure_dss(obs, external)
-        features = self.extract_features(obs, css)
-        step = self.estimate_metastate(features)
-        truth = self.truth.truth_at([obs.t_ns])[0] if self.truth is not None else None
-        return FrameResult(
-            bundle=bundle,
-            css=css,
-            feature_names=self.feature_extractor.names,
-            features=features,
-            rc=rc,
-            external=external,
-            events=tuple(events),
-            dss=step,
-            truth=truth,
-        )
+    def process(self, aligned: AlignedBlock) -> ResultBlock:
+        """The named steps for one block: the continuous front (1-6), the DSS (7), the truth (8)."""
+        front = self.front.process(aligned)
+        obs = aligned.observations
+        events: list[DssEvent] = []
+        if aligned.gap is not None:
+            events.append(self.dss.restart(int(obs.t_ns[0]), int(obs.index[0]), aligned.gap))
+        dss = self.dss.run(obs, front.features, front.external, events)
+        truth = self.truth.truth_at(obs.t_ns) if self.truth is not None else None
+        return ResultBlock(aligned, front.context, front.css, front.rc, front.external, self.features.names,
+                           front.features, dss, tuple(events), truth)
 
-    # -- the steps ------------------------------------------------------------------------------
-    def estimate_css(self, obs: Observation) -> CssState:
-        return self.front.estimate_css(obs)
-
-    def classify_roadway(self, css: CssState) -> RcDecision | None:
-        classifier = self._roadway_classifier()
-        if classifier is None or not css.initialised or not (math.isfinite(css.x) and math.isfinite(css.y)):
-            return None
-        return classifier.update(css.t_ns, css.x, css.y, css.heading)
-
-    def external_states(self, bundle: FrameBundle, rc: RcDecision | None) -> dict[str, str]:
-        for text in bundle.texts:
-            self.externals.observe(text)
-        now = self.externals.at(bundle.observation.t_ns)
-        state = rc.state if rc is not None else (self._external["rc"] if self._classifier else RC_UNKNOWN)
-        return {"rc": state, "ecs": now["ecs"], "tcs": now["tcs"]}
-
-    def reconfigure_dss(self, obs: Observation, external: dict[str, str]) -> list[DssEvent]:
-        """Graft and prune towards the DSS configuration of this frame's external states."""
-        before = self._external
-        self._external = external
-        target = self.settings.dss_config.members_for(external["rc"], external["ecs"], external["tcs"])
-        if set(target) == set(self.dss.members) and before == external:
-            return []
-        return self.dss.configure(target, obs.t_ns, obs.index, dict(before), dict(external))
-
-    def extract_features(self, obs: Observation, css: CssState) -> np.ndarray:
-        return self.front.extract_features(obs, css)
-
-    def estimate_metastate(self, features: np.ndarray) -> DssStep:
-        return self.dss.step(features)
-
-    def data_warnings(self) -> list[str]:
-        """What the drive's data lacked or held that could not be used, one line each."""
-        path = self.drive.path
-        stats = self.settings.decoder.stats
-        lines: list[str] = []
-        if stats.unknown_frames:
-            ids = ", ".join(f"0x{i:X}" for i, _ in stats.unknown_ids.most_common(8))
-            lines.append(f"{path}: {stats.unknown_frames} CAN frames with IDs not in the DBC skipped ({ids})")
-        for signal, count in sorted(stats.out_of_range.items()):
-            lines.append(f"{path}: CAN signal {signal}: {count} values outside the DBC range dropped")
-        for signal, count in sorted(stats.short.items()):
-            lines.append(f"{path}: CAN signal {signal}: {count} frames too short to carry it dropped")
-        if self.drive.undecodable_can:
-            skipped = self.drive.undecodable_can
-            lines.append(f"{path}: {skipped} CAN frames could not be decoded and were skipped")
-        for topic, count in sorted(self.drive.undecodable.items()):
-            if count > 1:
-                lines.append(f"{path}: {count} undecodable messages on {topic} skipped in all")
-        missing = [name for name in self.settings.decoder.signals if stats.decoded[name] == 0]
-        if self.drive.streams.get("can") and missing:
-            names = ", ".join(missing)
-            lines.append(f"{path}: no values of CAN signal(s) {names}; the estimator runs without them")
-        return lines
-
-    # -- helpers --------------------------------------------------------------------------------
-    def _roadway_classifier(self) -> RoadwayClassifier | None:
-        """Build the classifier once the drive's projection (origin = first valid fix) is known."""
-        if self._classifier is not None:
-            return self._classifier
-        projection: LocalProjection | None = self.aligner.projection
-        if projection is None or self._map_source is None:
-            return None
-        if self.road_map is None and callable(self._map_source):
-            self.road_map = self._map_source(projection.origin_lat, projection.origin_lon)
-            self._map_source = self.road_map
-            if self.road_map is None:
-                return None
-        assert self.road_map is not None
-        self._classifier = RoadwayClassifier(self.road_map, projection, self.settings.rcs_config)
-        return self._classifier
-
-    def _check_feature_names(self) -> None:
-        expected = tuple(self.settings.models.feature_names)
-        actual = tuple(self.feature_extractor.names)
-        if expected != actual:
-            raise ModelFileError(
-                f"the models were trained on features {list(expected)} but this version extracts "
-                f"{list(actual)}; retrain with `replay train`"
-            )
-
-
-def labels_beside(drive_path: Path) -> Path | None:
-    """``<drive stem>.labels.csv`` next to the drive, if present (contract: ground truth)."""
-    stem = drive_path.name[: -len(drive_path.suffix)] if drive_path.suffix else drive_path.name
-    candidate = drive_path.with_name(f"{stem}.labels.csv")
-    return candidate if candidate.is_file() else None
+    def warnings(self) -> list[str]:
+        """What the drive's data lacked or held that could not be used, one line each (no repeats)."""
+        return self.front.warnings()

@@ -9,25 +9,54 @@ from __future__ import annotations
 import argparse
 import functools
 import logging
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Literal
+from typing import Any
 
 from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
 from geo.osm_map import RoadMap
-from replay.can import CanDecoder
+from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError, UsageError
 from replay.labels import Labels, load_labels
-from replay.pipeline import EstimatorSettings, MapResolver, labels_beside
+from replay.provenance import InputFile, Provenance, tool_version
+from replay.settings import Settings
 
 log = logging.getLogger(__name__)
 
 MAP_SUFFIXES = (".osm.pbf", ".osm", ".pbf", ".osm.xml")
 
-#: The tuned defaults (README, "Choosing the defaults"): chosen from the held-out table.
-DEFAULT_MODE: Literal["reset", "carry"] = "carry"
-DEFAULT_WINDOW_S = 3.0
+#: Finds the map for a drive once its first GPS fix is known: (lat, lon) -> map or None.
+MapResolver = Callable[[float, float], RoadMap | None]
+
+
+@dataclass(frozen=True)
+class EstimatorSetup:
+    """Everything loaded once and shared by every drive of a run (replay, eval, train, batch).
+
+    Immutable and picklable: a fleet run ships one to each worker, which keeps it for every
+    drive it processes. Per-drive state (CAN statistics, filters, the DSS) lives in the pipeline.
+    """
+
+    decoder: CanDecoder
+    models: MetastateModels
+    dss_config: DssConfiguration
+    settings: Settings = field(default_factory=Settings)
+    provenance: Provenance | None = None
+
+    @property
+    def rate_hz(self) -> float:
+        return self.settings.align.rate_hz
+
+    @property
+    def window_frames(self) -> int | None:
+        return self.settings.dss.window_frames(self.settings.align.rate_hz)
+
+    def with_provenance(self, inputs: tuple[InputFile, ...]) -> EstimatorSetup:
+        provenance = Provenance(tool_version(), inputs, self.settings.to_dict(), self.settings.digest())
+        return EstimatorSetup(self.decoder, self.models, self.dss_config, self.settings, provenance)
 
 
 def shipped_models_path() -> Path:
@@ -35,24 +64,48 @@ def shipped_models_path() -> Path:
     return Path(str(resources.files("estimator") / "data" / "models.npz"))
 
 
-def load_settings(args: argparse.Namespace) -> EstimatorSettings:
-    """Decoder, models, DSS configuration and estimator options from a parsed command line."""
+def settings_from_args(args: argparse.Namespace) -> Settings:
+    """``--config`` laid over the defaults, then the command line's options over that."""
+    settings = Settings.load(getattr(args, "config", None))
+    overrides: dict[str, Any] = dict(getattr(args, "set", None) or [])
+    for option, dotted in CLI_SETTINGS.items():
+        value = getattr(args, option, None)
+        if value is not None:
+            overrides[dotted] = value
+    return settings.with_overrides(overrides)
+
+
+#: Command-line options that set a field of the settings tree (argparse dest -> section.key).
+CLI_SETTINGS: dict[str, str] = {
+    "rate": "align.rate_hz",
+    "dss_mode": "dss.mode",
+    "window": "dss.window_s",
+}
+
+
+def load_setup(args: argparse.Namespace) -> EstimatorSetup:
+    """Decoder, models, DSS configuration and settings from a parsed command line, with provenance."""
+    settings = settings_from_args(args)
     decoder = CanDecoder.from_files(args.dbc, args.signals)
     models_path = args.models if args.models is not None else shipped_models_path()
     if not models_path.exists():
         raise UsageError(f"{models_path}: model file not found (train one with `replay train`)")
     models = MetastateModels.load(models_path)
     dss_config = DssConfiguration.load(getattr(args, "dss_config", None))
-    window = DEFAULT_WINDOW_S if getattr(args, "window", None) is None else args.window
-    mode: Literal["reset", "carry"] = getattr(args, "dss_mode", None) or DEFAULT_MODE
-    return EstimatorSettings(
-        decoder=decoder,
-        models=models,
-        dss_config=dss_config,
-        mode=mode,
-        window_s=window if window > 0 else None,
-        rate_hz=args.rate,
-    )
+    inputs = [
+        InputFile.of("models", models_path),
+        *(InputFile.of("dss", p) for p in dss_config.paths),
+        InputFile.of("dbc", args.dbc if args.dbc is not None else DEFAULT_DBC),
+        InputFile.of("signals", args.signals if args.signals is not None else DEFAULT_SIGNALS),
+    ]
+    return EstimatorSetup(decoder, models, dss_config, settings).with_provenance(tuple(inputs))
+
+
+def labels_beside(drive_path: Path) -> Path | None:
+    """``<drive stem>.labels.csv`` next to the drive, if present (contract: ground truth)."""
+    stem = drive_path.name[: -len(drive_path.suffix)] if drive_path.suffix else drive_path.name
+    candidate = drive_path.with_name(f"{stem}.labels.csv")
+    return candidate if candidate.is_file() else None
 
 
 def _is_map_file(path: Path) -> bool:

@@ -1,9 +1,12 @@
 """`replay train DRIVES... -o models.npz`: Baum-Welch metastate HMMs from labelled drives.
 
-Steps: read each drive's frames through the Kalman filter and the feature extractor (the same code
-the replay uses, so training and estimation see identical features), take each frame's label from
-the ground truth, cut the labelled runs into segments, train one GMM-HMM per maneuver, learn the
-metastate FSM from the label sequences, and write the model file.
+Steps: read each drive's frames through the continuous front of the replay (alignment, Kalman
+filter, RC, features: the same code the replay uses, so training and estimation see identical
+features), take each frame's label from the ground truth, cut the labelled runs into segments,
+train one GMM-HMM per maneuver, learn the metastate FSM from the label sequences, and write the
+model file with its provenance (tool version, settings, the vehicle files' SHA-256, the drives).
+A drive that cannot be read is listed with its reason and training goes on with the others
+(exit 3, or 2 with ``--strict``).
 """
 
 from __future__ import annotations
@@ -11,20 +14,24 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import logging
-from collections.abc import Iterator
+import sys
 from pathlib import Path
 
 import numpy as np
 
-from estimator.features import FeatureExtractor
+from estimator.features import FEATURE_SET_VERSION
 from estimator.fsm import learn_fsm
 from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates
 from estimator.vocabulary import MANEUVERS
-from replay.can import CanDecoder
+from geo.osm_map import RoadMap
+from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError
+from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED
 from replay.labels import Labels
 from replay.pipeline import ContinuousFront
-from replay.setup import truth_for
+from replay.provenance import InputFile, tool_version
+from replay.settings import Settings
+from replay.setup import MapResolver, map_source, settings_from_args, truth_for
 from replay.sources import open_drive
 
 log = logging.getLogger(__name__)
@@ -37,54 +44,79 @@ class LabelledDrive:
     path: Path
     features: np.ndarray  # (T, F)
     labels: tuple[str, ...]
+    feature_names: tuple[str, ...]
+    feature_units: tuple[str, ...]
 
 
-def feature_frames(
-    drive_path: Path, decoder: CanDecoder, rate_hz: float, topics: dict[str, str] | None = None
-) -> Iterator[tuple[int, np.ndarray]]:
-    """(t_ns, feature vector) per frame: the replay's CSS and feature steps, without the DSS."""
-    with open_drive(drive_path, topics) as drive:
-        front = ContinuousFront(decoder, rate_hz)
-        for bundle in front.aligner.frames(drive.records()):
-            obs = bundle.observation
-            yield obs.t_ns, front.extract_features(obs, front.estimate_css(obs))
-
-
-def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, rate_hz: float,
-                   topics: dict[str, str] | None = None) -> LabelledDrive:
-    times: list[int] = []
+def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, settings: Settings, *,
+                   topics: dict[str, str] | None = None,
+                   road_map: RoadMap | MapResolver | None = None) -> LabelledDrive:
+    """Every frame's features (the replay's steps 1-6) and its label."""
+    times: list[np.ndarray] = []
     rows: list[np.ndarray] = []
-    for t_ns, features in feature_frames(drive_path, decoder, rate_hz, topics):
-        times.append(t_ns)
-        rows.append(features)
+    with open_drive(drive_path, topics) as drive:
+        front = ContinuousFront(decoder, settings, path=drive_path, road_map=road_map)
+        for block in front.blocks(drive):
+            times.append(block.aligned.observations.t_ns)
+            rows.append(block.features)
     if not rows:
         raise DriveError(f"{drive_path}: no observation frames could be formed")
-    return LabelledDrive(drive_path, np.vstack(rows), tuple(truth.truth_at(times)))
+    extractor = front.features.extractor
+    t_ns = np.concatenate(times)
+    return LabelledDrive(drive_path, np.vstack(rows), tuple(truth.truth_at(t_ns)),
+                         tuple(extractor.names), tuple(extractor.units))
 
 
 def train_command(args: argparse.Namespace) -> int:
+    settings = settings_from_args(args)
     decoder = CanDecoder.from_files(args.dbc, args.signals)
     hyper = TrainingConfig()
     overrides = {"n_states": args.states, "n_mix": args.mix, "min_examples": args.min_examples}
     hyper = dataclasses.replace(hyper, **{k: v for k, v in overrides.items() if v is not None})
-    drives = [
-        labelled_drive(path, truth_for(None, path, required=True), decoder, args.rate, dict(args.topic))  # type: ignore[arg-type]
-        for path in args.drives
-    ]
+    drives: list[LabelledDrive] = []
+    failed: list[str] = []
+    for path in args.drives:
+        try:
+            truth = truth_for(None, path, required=True)
+            assert truth is not None
+            drives.append(labelled_drive(path, truth, decoder, settings, topics=dict(args.topic),
+                                         road_map=map_source(args.map, path)))
+        except DRIVE_ERRORS as err:
+            if len(args.drives) == 1:
+                raise
+            failed.append(str(err))
+            print(f"replay: error: {err}", file=sys.stderr)
+    if not drives:
+        raise DriveError(f"none of the {len(args.drives)} drives could be read for training "
+                         "(each listed above)")
     segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments) for d in drives))
+    rate = settings.align.rate_hz
     if not args.quiet:
         counts = ", ".join(f"{m} {len(segments.get(m, []))}" for m in MANEUVERS)
         frames = sum(len(d.labels) for d in drives)
-        minutes = frames / args.rate / 60
-        print(f"{len(drives)} drives, {frames} frames ({minutes:.1f} min); segments: {counts}")
+        print(f"{len(drives)} drives, {frames} frames ({frames / rate / 60:.1f} min); segments: {counts}")
     fsm = learn_fsm([d.labels for d in drives], tuple(m for m in MANEUVERS if m in segments))
-    extractor = FeatureExtractor(rate_hz=args.rate)
     models = train_metastates(
-        segments, extractor.names, extractor.units, hyper, random_state=args.seed,
+        segments, drives[0].feature_names, drives[0].feature_units, hyper, random_state=args.seed,
         drives=[str(d.path) for d in drives], fsm=fsm,
     )
+    inputs = [InputFile.of("dbc", args.dbc or DEFAULT_DBC),
+              InputFile.of("signals", args.signals or DEFAULT_SIGNALS)]
+    provenance = {
+        **models.provenance,
+        "tool_version": tool_version(),
+        "feature_set": FEATURE_SET_VERSION,
+        "settings": settings.to_dict(),
+        "settings_sha256": settings.digest(),
+        "inputs": [{"role": f.role, "path": f.path, "sha256": f.sha256} for f in inputs],
+    }
+    models = dataclasses.replace(models, provenance=provenance)
     args.output.parent.mkdir(parents=True, exist_ok=True)
     models.save(args.output)
     if not args.quiet:
         print(f"wrote {args.output}: {len(models.maneuvers)} metastates ({', '.join(models.maneuvers)})")
+    if failed:
+        print(f"{len(failed)} of {len(args.drives)} drives could not be read (listed above); trained on the "
+              f"other {len(drives)}", file=sys.stderr)
+        return 2 if getattr(args, "strict", False) else EXIT_SOME_FAILED
     return 0

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from conftest import T0_NS, SmallDrive
 
-from replay.align import BLOCK_TICKS, Aligner, FrameBundle
+from replay.align import DEFAULT_BLOCK_FRAMES, Aligner, FrameBundle
 from replay.can import DEFAULT_DBC, CanDecoder
 from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, TextMessage
 from replay.sources import open_drive
@@ -81,7 +81,7 @@ def test_matches_brute_force_over_many_blocks(rng: np.random.Generator) -> None:
         for i in range(0, len(times), 37)
     ]
     _, frames = run(batches)
-    assert len(frames) > 3 * BLOCK_TICKS
+    assert len(frames) > 3 * 16
     for frame in frames:
         tick = frame.observation.t_ns
         seen = np.flatnonzero(times <= tick)
@@ -118,7 +118,7 @@ def test_gps_newest_valid_fix_per_interval_and_projection_origin() -> None:
     assert [len(f.fixes) for f in frames] == [1, 3, 1, 1]
 
 
-def test_external_holds_latest_strings() -> None:
+def test_strings_land_in_the_frame_of_their_time() -> None:
     records = [
         TextMessage(T0_NS, "/ecs", "ecs", "Wet"),
         TextMessage(T0_NS + 150 * MS, "/tcs", "tcs", "Congested"),
@@ -126,12 +126,7 @@ def test_external_holds_latest_strings() -> None:
         can_batch([T0_NS + 300 * MS], [speed_frame(0)]),  # the drive lasts to the 300 ms tick
     ]
     _, frames = run(records)
-    assert [dict(f.observation.external) for f in frames] == [
-        {"ecs": "Wet"},
-        {"ecs": "Wet"},
-        {"ecs": "Wet", "tcs": "Congested"},
-        {"ecs": "Snow", "tcs": "Congested"},
-    ]
+    assert [[t.text for t in f.texts] for f in frames] == [["Wet"], [], ["Congested"], ["Snow"]]
 
 
 def test_every_raw_message_lands_in_exactly_one_frame(tmp_path: Path, small_drive: SmallDrive) -> None:
@@ -187,7 +182,7 @@ def test_frames_lag_records_by_a_bounded_amount() -> None:
             yield can_batch(times, [speed_frame(50)] * 10)
 
     aligner = Aligner(CanDecoder.from_files(), 10.0)
-    bound = (BLOCK_TICKS + 2) * 100 * MS
+    bound = (DEFAULT_BLOCK_FRAMES + 2) * 100 * MS
     count = 0
     for frame in aligner.frames(records()):
         assert consumed[-1] - frame.observation.t_ns <= bound

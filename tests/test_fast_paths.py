@@ -12,24 +12,16 @@
 
 from __future__ import annotations
 
-import io
-import uuid
-from collections.abc import Mapping
-from dataclasses import FrozenInstanceError
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
-import rerun as rr
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from PIL import Image as PilImage
-from rrd_helpers import T0_NS, Entity, read_recording
+from rrd_helpers import T0_NS
 
-from replay import entities as ep
 from replay.records import CameraImage, DriveRecord, GpsFix
-from replay.sink import FrameLog, NamedValues, RerunSink
 from replay.sources import (
     COMPRESSED_IMAGE_TYPE,
     GPS_TYPE,
@@ -298,152 +290,3 @@ def test_undecodable_messages_are_skipped_with_a_warning(tmp_path: Path) -> None
         warnings = list(drive.warnings)
     assert [r.t_ns for r in records] == [T0_NS, T0_NS + 3 * STEP_NS]
     assert len(warnings) == 2 and all("undecodable" in w for w in warnings)
-
-
-# --- NamedValues ---------------------------------------------------------------------------------
-
-NAMES = ("speed", "can/yaw_rate", "lat_accel", "brake")
-
-
-@pytest.mark.parametrize("vector", ([10.5, -0.25, 0.0, 1.0], np.array([10.5, -0.25, 0.0, 1.0])))
-def test_named_values_is_the_equivalent_read_only_dict(vector: Any) -> None:
-    values = NamedValues(NAMES, vector)
-    as_dict = dict(zip(NAMES, [10.5, -0.25, 0.0, 1.0], strict=True))
-    assert isinstance(values, Mapping)
-    assert len(values) == 4 and list(values) == list(NAMES)  # the names' order
-    assert [values[n] for n in NAMES] == [10.5, -0.25, 0.0, 1.0]
-    assert all(type(values[n]) is float for n in NAMES)
-    assert values == as_dict and as_dict == values
-    assert not values != as_dict  # noqa: SIM202 (the != operator itself is under test)
-    assert dict(values) == as_dict and list(values.items()) == list(as_dict.items())
-    assert list(values.keys()) == list(NAMES) and list(values.values()) == list(as_dict.values())
-    assert "brake" in values and "throttle" not in values
-    assert values.get("throttle") is None and values.get("speed") == 10.5
-    with pytest.raises(KeyError, match="throttle"):
-        values["throttle"]
-    assert values != {**as_dict, "brake": 2.0}
-    assert values != {n: as_dict[n] for n in NAMES[:3]}
-    assert values != {**as_dict, "throttle": 0.0}
-    assert values == NamedValues(NAMES, list(as_dict.values()))
-    assert NamedValues((), []) == {} and len(NamedValues((), [])) == 0
-    with pytest.raises(TypeError):
-        values["speed"] = 1.0  # type: ignore[index]
-    with pytest.raises(TypeError):
-        del values["speed"]  # type: ignore[attr-defined]
-    with pytest.raises(FrozenInstanceError):
-        setattr(values, "names", ("x",))  # noqa: B010 (a plain assignment would not type-check)
-    with pytest.raises(TypeError):
-        hash(values)  # unhashable, like the dict it equals
-    assert not hasattr(values, "update") and not hasattr(values, "pop")
-
-
-# --- RerunSink blocks: every value and image at its frame ----------------------------------------
-
-N_FRAMES = 175  # three and a half blocks
-FLUSH_EVERY = 50
-DT_NS = 100_000_000
-MANEUVERS = ("Straight", "LeftTurn", "Stop")
-CSS_NAMES = ("speed", "can/yaw_rate", "sparse")  # "sparse" is NaN (no row) every seventh frame
-FEATURES = {"speed_norm": 1.0, "yaw_norm": 2.0}
-LEFT_TURN = range(30, 121)  # a member across two block boundaries
-CAMERA_EVERY = {"front": 3, "rear": 4}
-
-
-def css_value(frame: int, k: int) -> float:
-    return np.nan if k == 2 and frame % 7 == 0 else frame * 0.5 + k
-
-
-def loglik_value(frame: int, column: int) -> float:
-    return -frame * 0.25 - column
-
-
-def members_at(frame: int) -> tuple[str, ...]:
-    return ("Straight", "LeftTurn") if frame in LEFT_TURN else ("Straight", "Stop")
-
-
-def jpeg_at(frame: int, camera: str) -> bytes:
-    buffer = io.BytesIO()
-    shade = (frame * 37 + len(camera)) % 256
-    PilImage.new("RGB", (8, 6), (shade, 255 - shade, frame % 256)).save(buffer, format="JPEG")
-    return buffer.getvalue()
-
-
-@pytest.fixture(scope="module")
-def block_recording(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Entity]:
-    path = tmp_path_factory.mktemp("blocks") / "blocks.rrd"
-    # The batcher holds every chunk until the end: a block buffer that Arrow still shares (zero-copy)
-    # when the sink reuses it for the next block would show as wrong frames and values, every run,
-    # not only when the writer thread happens to lag (with the default batcher it rarely does).
-    hold_everything = rr.ChunkBatcherConfig(flush_tick=60.0, flush_num_bytes=2**40, flush_num_rows=2**40)
-    stream = rr.RecordingStream(
-        "replay_fast_paths", recording_id=uuid.uuid4(), batcher_config=hold_everything
-    )
-    stream.save(path)
-    sink = RerunSink(stream, maneuvers=MANEUVERS, flush_every_frames=FLUSH_EVERY)
-    css_vector = np.empty(len(CSS_NAMES))  # one vector reused frame after frame, as the pipeline may
-    for i in range(N_FRAMES):
-        for camera, every in CAMERA_EVERY.items():
-            if i % every == 0:
-                topic = f"/camera/{camera}/image/compressed"
-                image = CameraImage(T0_NS + i * DT_NS, topic, camera, jpeg_at(i, camera), "jpeg")
-                sink.log_camera_image(image, i)
-        css_vector[:] = [css_value(i, k) for k in range(len(CSS_NAMES))]
-        members = members_at(i)
-        sink.log_frame(
-            FrameLog(
-                frame=i,
-                t_ns=T0_NS + i * DT_NS,
-                estimate="Straight",
-                members=members,
-                loglik={m: loglik_value(i, MANEUVERS.index(m)) for m in members},
-                css=NamedValues(CSS_NAMES, css_vector),
-                features={
-                    name: i * 0.5 + offset for name, offset in FEATURES.items()
-                },  # a plain dict: the other path
-            )
-        )
-    sink.close()
-    stream.flush()
-    stream.disconnect()
-    return read_recording(path)
-
-
-def series(entities: dict[str, Entity], path: str) -> dict[int, list[float]]:
-    rows = entities[path].rows
-    frames = [row["frame"] for row in rows]
-    assert len(frames) == len(set(frames)), f"{path}: a frame logged twice"
-    for row in rows:
-        assert row["time"].value == T0_NS + row["frame"] * DT_NS, path
-    return {row["frame"]: row["Scalars:scalars"] for row in rows}
-
-
-def test_css_and_features_at_their_frames(block_recording: dict[str, Entity]) -> None:
-    for k, name in enumerate(CSS_NAMES):
-        got = series(block_recording, ep.css_path(name))
-        expected = {i: [css_value(i, k)] for i in range(N_FRAMES) if np.isfinite(css_value(i, k))}
-        assert got == expected, name
-    for name, offset in FEATURES.items():
-        got = series(block_recording, ep.feature_path(name))
-        assert got == {i: [i * 0.5 + offset] for i in range(N_FRAMES)}, name
-
-
-def test_loglik_at_member_frames(block_recording: dict[str, Entity]) -> None:
-    for column, maneuver in enumerate(MANEUVERS):
-        got = series(block_recording, ep.loglik_path(maneuver))
-        member = [i for i in range(N_FRAMES) if maneuver in members_at(i)]
-        expected: dict[int, list[float]] = {i: [loglik_value(i, column)] for i in member}
-        # an empty row (a break in the line) at the first frame after each membership
-        expected |= {i: [] for i in range(1, N_FRAMES) if i not in member and i - 1 in member}
-        assert got == expected, maneuver
-    assert set(series(block_recording, ep.loglik_path("LeftTurn"))) == {*LEFT_TURN, 121}
-
-
-def test_images_at_their_frames_bytes_unchanged(block_recording: dict[str, Entity]) -> None:
-    for camera, every in CAMERA_EVERY.items():
-        rows = block_recording[ep.camera_path(camera)].rows
-        assert [row["frame"] for row in rows] == list(range(0, N_FRAMES, every)), camera
-        for row in rows:
-            frame = row["frame"]
-            assert row["time"].value == T0_NS + frame * DT_NS
-            assert bytes(row["EncodedImage:blob"][0]) == jpeg_at(frame, camera), (camera, frame)
-            assert row["EncodedImage:media_type"] == ["image/jpeg"]

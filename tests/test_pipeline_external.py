@@ -17,8 +17,8 @@ from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
 from estimator.vocabulary import MANEUVERS
 from replay.can import CanDecoder
-from replay.pipeline import DrivePipeline, EstimatorSettings
-from replay.setup import shipped_models_path
+from replay.pipeline import DrivePipeline
+from replay.setup import EstimatorSetup, shipped_models_path
 from replay.sources import open_drive
 
 OVERRIDES = """
@@ -33,10 +33,10 @@ remove = ["EnterHighway", "ExitHighway"]
 
 
 @pytest.fixture
-def settings(tmp_path: Path) -> EstimatorSettings:
+def settings(tmp_path: Path) -> EstimatorSetup:
     config = tmp_path / "dss.toml"
     config.write_text(OVERRIDES)
-    return EstimatorSettings(
+    return EstimatorSetup(
         decoder=CanDecoder.from_files(),
         models=MetastateModels.load(shipped_models_path()),
         dss_config=DssConfiguration.load(config),
@@ -44,7 +44,7 @@ def settings(tmp_path: Path) -> EstimatorSettings:
 
 
 def test_ecs_and_tcs_from_topics_graft_and_prune(
-    tmp_path: Path, rng: np.random.Generator, settings: EstimatorSettings
+    tmp_path: Path, rng: np.random.Generator, settings: EstimatorSetup
 ) -> None:
     path = random_small_drive(rng, seconds=6.0).write(tmp_path / "weather.mcap")
     with open_drive(path) as drive:
@@ -77,7 +77,7 @@ def test_ecs_and_tcs_from_topics_graft_and_prune(
 
 
 def test_ecs_for_the_whole_drive_overrides_the_topic(
-    tmp_path: Path, rng: np.random.Generator, settings: EstimatorSettings
+    tmp_path: Path, rng: np.random.Generator, settings: EstimatorSetup
 ) -> None:
     path = random_small_drive(rng, seconds=4.0).write(tmp_path / "weather.mcap")
     with open_drive(path) as drive:

@@ -34,8 +34,8 @@ from estimator.models import MetastateModels
 from estimator.vocabulary import STRAIGHT
 from replay.can import CanDecoder
 from replay.evaluation import DriveEvaluation, DriveEvaluator
-from replay.pipeline import DrivePipeline, EstimatorSettings
-from replay.setup import DEFAULT_MODE, DEFAULT_WINDOW_S, map_source, shipped_models_path, truth_for
+from replay.pipeline import DrivePipeline
+from replay.setup import EstimatorSetup, map_source, shipped_models_path, truth_for
 from replay.sources import open_drive
 from sim.corpus import CORPUS_PLANS, RECORDINGS
 
@@ -69,12 +69,10 @@ def test_recordings_were_not_in_the_training_corpus() -> None:
 
 @pytest.fixture(scope="module")
 def recognised() -> Recognised:
-    settings = EstimatorSettings(
+    settings = EstimatorSetup(
         decoder=CanDecoder.from_files(),
         models=MetastateModels.load(shipped_models_path()),
         dss_config=DssConfiguration.load(),
-        mode=DEFAULT_MODE,
-        window_s=DEFAULT_WINDOW_S if DEFAULT_WINDOW_S > 0 else None,
     )
     out: Recognised = {}
     for stem in DRIVES:

@@ -8,28 +8,31 @@ import shutil
 import subprocess
 import sys
 import uuid
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
 import rerun as rr
+from blocks import Script, result_blocks
 from conftest import T0_NS
 from PIL import Image as PilImage
 from rerun.chunk import RrdReader
 from rrd_helpers import Entity, read_recording
 
+from estimator.dss import DssEvent
 from estimator.vocabulary import MANEUVERS
-from geo.osm_map import Intersection, Way
+from geo.osm_map import Bounds, Intersection, RoadMap, Way
+from geo.rcs import RcDecision
 from replay import entities as ep
 from replay.blueprint import default_blueprint
 from replay.evaluation import evaluate_drive, report, summary_markdown
-from replay.records import CameraImage
-from replay.sink import FrameLog, NullSink, RcBasis, RerunSink
+from replay.records import CameraImage, GpsFix
+from replay.sink import NullSink, RerunSink, Sink
 
 N_FRAMES = 250
 FLUSH_EVERY = 100
+BLOCK_FRAMES = 30  # blocks and flushes deliberately out of step
 DT_NS = 100_000_000
 BASE = ("Straight", "Stop")
 
@@ -41,7 +44,7 @@ def members_at(i: int) -> tuple[str, ...]:
         members.append("LeftTurn")
     if i >= 200:
         members.append("RightTurn")
-    return tuple(members)
+    return tuple(m for m in MANEUVERS if m in members)
 
 
 def estimate_at(i: int) -> str:
@@ -56,42 +59,18 @@ def rc_at(i: int) -> str:
     return "Intersection" if 80 <= i < 160 or i >= 200 else "Road"
 
 
-@dataclass(frozen=True)
-class Event:
-    """The fields of ``estimator.dss.DssEvent`` the sink reads."""
-
-    t_ns: int
-    frame: int
-    kind: str
-    maneuver: str | None
-    external_before: dict[str, str] = field(default_factory=dict)
-    external_after: dict[str, str] = field(default_factory=dict)
-    size_before: int = 0
-    size_after: int = 0
-    detail: str = ""
+def basis_at(i: int) -> RcDecision:
+    return RcDecision(rc_at(i), 7, 50.0 - (i % 50), 3, "primary", "", False)
 
 
-def frame_at(i: int, rng: np.random.Generator) -> FrameLog:
-    members = members_at(i)
-    lat, lon = 42.36 + i * 1e-5, -71.09 + i * 2e-6
-    return FrameLog(
-        frame=i,
-        t_ns=T0_NS + i * DT_NS,
-        estimate=estimate_at(i),
-        members=members,
-        loglik={m: float(-10.0 * rng.random() - i) for m in members},
-        predicted_next="Straight",
-        css={"speed": 10.0 + math.sin(i / 10), "can/yaw_rate": 0.5},
-        features={"speed_norm": 0.1 * i},
-        gps_fixes=((lat + 1e-6, lon),) if i % 5 else (),  # every fifth frame without a fix
-        track_lat=lat if i >= 3 else None,  # the filter needs a few frames to start
-        track_lon=lon if i >= 3 else None,
-        rc=rc_at(i),
-        rc_basis=RcBasis(
-            intersection_id=7, intersection_distance_m=50.0 - (i % 50), way_id=3, way_type="primary"
-        ),
-        truth=truth_at(i),
-    )
+def fix_at(i: int) -> GpsFix | None:
+    if i % 5 == 0:  # every fifth frame without a fix
+        return None
+    return GpsFix(T0_NS + i * DT_NS, "/gps", 42.36 + i * 1e-5 + 1e-6, -71.09 + i * 2e-6, 0.0, 0, None)
+
+
+def signal_at(i: int, name: str) -> float:
+    return 0.5 if name == "yaw_rate" else float("nan")
 
 
 def _jpeg() -> bytes:
@@ -100,57 +79,49 @@ def _jpeg() -> bytes:
     return buffer.getvalue()
 
 
+def small_map() -> RoadMap:
+    ways = (
+        Way(1, "motorway", 3, "I-90", "", True, np.array([42.36, 42.37]), np.array([-71.1, -71.0]),
+            np.array([1, 2])),
+        Way(2, "residential", None, "Elm", "", False, np.array([42.36, 42.36, 42.361]),
+            np.array([-71.09, -71.08, -71.08]), np.array([3, 4, 5])),
+    )
+    inter = (Intersection(4, 42.36, -71.08, "urban", (2,), 3, ("residential",), ("Elm",)),)
+    return RoadMap(Path("test.osm"), ways, inter, Bounds(42.36, -71.1, 42.37, -71.0))
+
+
+def script(rng: np.random.Generator) -> Script:
+    raw = bytes(rng.integers(0, 255, size=6 * 16, dtype=np.uint8))  # 4x6 rgb8, rows padded to 16
+    t10, t11 = T0_NS + 10 * DT_NS, T0_NS + 11 * DT_NS
+    images = {
+        10: [CameraImage(t10, "/camera/front/image/compressed", "front", _jpeg(), "jpeg"),
+             CameraImage(t10, "/camera/front/image_raw", "front", raw, "rgb8", 4, 6, 16)],
+        # cut short: fewer bytes than step x height, skipped and counted
+        11: [CameraImage(t11, "/camera/front/image_raw", "front", raw[:40], "rgb8", 4, 6, 16)],
+    }
+    loglik = {(i, m): float(-10.0 * rng.random() - i) for i in range(N_FRAMES) for m in MANEUVERS}
+    events = [
+        DssEvent(T0_NS + 80 * DT_NS, 80, "graft", "LeftTurn", {"rc": "Road"}, {"rc": "Intersection"}, 2, 3),
+        DssEvent(T0_NS + 160 * DT_NS, 160, "prune", "LeftTurn", {"rc": "Intersection"}, {"rc": "Road"}, 3, 2),
+    ]
+    return Script(
+        N_FRAMES, T0_NS, DT_NS, MANEUVERS, members_at, estimate_at=estimate_at,
+        loglik_at=lambda i, m: loglik[(i, m)], truth_at=truth_at, rc_at=rc_at, signal_at=signal_at,
+        track_from=3, fix_at=fix_at, images_at=lambda i: images.get(i, []),
+        feature_names=("speed_norm",), feature_at=lambda i, f: 0.1 * i, basis_at=basis_at,
+        events=events, road_map=small_map(),
+    )
+
+
 def write_recording(path: Path, rng: np.random.Generator) -> RerunSink:
     stream = rr.RecordingStream("replay_test", recording_id=uuid.uuid4())
     stream.save(path)
     stream.send_blueprint(default_blueprint(MANEUVERS, ["front"], have_truth=True))
-    sink = RerunSink(stream, maneuvers=MANEUVERS, flush_every_frames=FLUSH_EVERY)
-    sink.log_map(
-        [
-            Way(
-                1,
-                "motorway",
-                3,
-                "I-90",
-                "",
-                True,
-                np.array([42.36, 42.37]),
-                np.array([-71.1, -71.0]),
-                np.array([1, 2]),
-            ),
-            Way(
-                2,
-                "residential",
-                None,
-                "Elm",
-                "",
-                False,
-                np.array([42.36, 42.36, 42.361]),
-                np.array([-71.09, -71.08, -71.08]),
-                np.array([3, 4, 5]),
-            ),
-        ],
-        [Intersection(4, 42.36, -71.08, "urban", (2,), 3, ("residential",), ("Elm",))],
-    )
-    max_buffered = 0
-    for i in range(N_FRAMES):
-        if i == 80:
-            sink.log_dss_event(
-                Event(T0_NS + i * DT_NS, i, "graft", "LeftTurn", {"rc": "Road"}, {"rc": "Intersection"}, 2, 3)
-            )
-        if i == 160:
-            sink.log_dss_event(
-                Event(T0_NS + i * DT_NS, i, "prune", "LeftTurn", {"rc": "Intersection"}, {"rc": "Road"}, 3, 2)
-            )
-        if i == 10:
-            sink.log_camera_image(
-                CameraImage(T0_NS + i * DT_NS, "/camera/front/image/compressed", "front", _jpeg(), "jpeg"), i
-            )
-            raw = bytes(rng.integers(0, 255, size=6 * 16, dtype=np.uint8))  # 4x6 rgb8, rows padded to 16
-            sink.log_image(T0_NS + i * DT_NS, i, "front", raw, "rgb8", width=4, height=6, step=16)
-        sink.log_frame(frame_at(i, rng))
-        max_buffered = max(max_buffered, sink.buffered_rows)
-    sink.log_warning(T0_NS, 0, "camera rear: no messages")
+    sink = RerunSink(stream, maneuvers=MANEUVERS, feature_names=("speed_norm",),
+                     flush_every_frames=FLUSH_EVERY, provenance_markdown="# Provenance\n\ntest")
+    for block in result_blocks(script(rng), BLOCK_FRAMES):
+        sink.add(block)
+    sink.warn(T0_NS, 0, "camera rear: no messages")
     times = [T0_NS + i * DT_NS for i in range(N_FRAMES)]
     evaluation = evaluate_drive(
         times,
@@ -159,15 +130,12 @@ def write_recording(path: Path, rng: np.random.Generator) -> RerunSink:
         rc=[rc_at(i) for i in range(N_FRAMES)],
         members=[members_at(i) for i in range(N_FRAMES)],
     )
-    sink.log_mismatch_segments(evaluation.segments)
-    sink.log_summary(summary_markdown(report(evaluation.counts), evaluation.segments))
+    sink.finish(evaluation, summary_markdown(report(evaluation.counts), evaluation.segments))
+    for warning in sink.warnings("drive.mcap"):
+        sink.warn(T0_NS, 0, warning)
     sink.close()
     stream.flush()
     stream.disconnect()
-    # Memory flat in drive length: never more than one block of rows per per-frame entity.
-    per_frame_entities = 12
-    assert max_buffered <= FLUSH_EVERY * per_frame_entities
-    assert sink.buffered_rows == 0
     return sink
 
 
@@ -216,6 +184,7 @@ def test_one_row_per_frame_on_both_timelines(recording: tuple[Path, dict[str, En
     assert times == [T0_NS + i * DT_NS for i in range(N_FRAMES)]
     track = entities[ep.VEHICLE_TRACK].rows
     assert [row["frame"] for row in track] == list(range(3, N_FRAMES))
+    assert entities[ep.MAP_ROADS].static and entities[ep.MAP_INTERSECTIONS].static
     assert len(entities[ep.VEHICLE_GPS].rows) == N_FRAMES - N_FRAMES // 5
 
 
@@ -275,13 +244,33 @@ def test_events_mismatches_and_summary(recording: tuple[Path, dict[str, Entity]]
     assert "# Evaluation" in summary
 
 
-def test_null_sink_takes_the_same_calls(rng: np.random.Generator) -> None:
-    sink = NullSink(maneuvers=MANEUVERS)
-    for i in range(20):
-        sink.log_frame(frame_at(i, rng))
-    sink.log_event(T0_NS, 0, "INFO", "x")
-    sink.log_map([], [])
+def test_unshowable_raw_image_is_counted_not_fatal(recording: tuple[Path, dict[str, Entity]]) -> None:
+    _, entities = recording
+    events = [row["TextLog:text"][0] for row in entities[ep.DSS_EVENTS].rows]
+    assert any("camera front: 1 image(s) not shown: data shorter than step x height" in e for e in events)
+    assert [row["frame"] for row in entities[ep.camera_path("front")].rows] == [10, 10]
+
+
+def test_posterior_margin_and_provenance(recording: tuple[Path, dict[str, Entity]]) -> None:
+    _, entities = recording
+    for maneuver in ("Straight", "LeftTurn"):
+        rows = entities[ep.posterior_path(maneuver)].rows
+        member_frames = {i for i in range(N_FRAMES) if maneuver in members_at(i)}
+        assert {r["frame"] for r in rows if r["Scalars:scalars"]} == member_frames
+        assert all(0.0 <= v <= 1.0 for r in rows for v in r["Scalars:scalars"])
+    margin = {r["frame"]: r["Scalars:scalars"][0] for r in entities[ep.DSS_MARGIN].rows}
+    assert len(margin) == N_FRAMES  # every frame has at least two members here
+    assert entities[ep.PROVENANCE].static[0]["TextDocument:text"][0].startswith("# Provenance")
+
+
+def test_null_sink_is_the_protocol(rng: np.random.Generator) -> None:
+    sink: Sink = NullSink()
+    for block in result_blocks(script(rng), 40):
+        sink.add(block)
+    sink.warn(T0_NS, 0, "x")
+    sink.finish(None, None)
     sink.close()
-    assert sink.frames_logged == 20 and sink.map_logged
-    public = {n for n in dir(RerunSink) if not n.startswith("_")}
-    assert public <= {n for n in dir(NullSink) if not n.startswith("_")} | {"map_logged"}
+    assert isinstance(sink, NullSink) and sink.frames == N_FRAMES
+    public = {n for n in dir(Sink) if not n.startswith("_")}
+    assert public <= {n for n in dir(NullSink) if not n.startswith("_")}
+    assert public <= {n for n in dir(RerunSink) if not n.startswith("_")}
