@@ -36,7 +36,7 @@ import numpy as np
 
 from replay.can import CAN_TYPE, parse_can_buffer, parse_can_frames
 from replay.errors import DriveError
-from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, TextMessage
+from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, SignalSamples, TextMessage
 
 logger = logging.getLogger(__name__)
 
@@ -462,7 +462,7 @@ class Drive:
         last_out = -(2**63)
         for group, log_floor in self._record_groups():
             for record in group:
-                key = int(record.t_ns[0]) if isinstance(record, CanBatch) else record.t_ns
+                key = int(record.t_ns[0]) if isinstance(record, CanBatch | SignalSamples) else int(record.t_ns)
                 heapq.heappush(heap, (key, next(seq), record))
             watermark = log_floor - REORDER_WINDOW_NS
             while heap and (heap[0][0] < watermark or len(heap) > REORDER_MAX_RECORDS):
