@@ -462,8 +462,8 @@ class Drive:
         last_out = -(2**63)
         for group, log_floor in self._record_groups():
             for record in group:
-                key = int(record.t_ns[0]) if isinstance(record, CanBatch | SignalSamples) else int(record.t_ns)
-                heapq.heappush(heap, (key, next(seq), record))
+                key = int(record.t_ns[0]) if isinstance(record, CanBatch | SignalSamples) else record.t_ns
+                heapq.heappush(heap, (int(key), next(seq), record))
             watermark = log_floor - REORDER_WINDOW_NS
             while heap and (heap[0][0] < watermark or len(heap) > REORDER_MAX_RECORDS):
                 key, _, record = heapq.heappop(heap)
