@@ -9,7 +9,7 @@ x east, y north (the drive's local frame, :mod:`geo.projection`), heading counte
 east wrapped to (-pi, pi], yaw rate positive to the left.
 
 The EKF step is the project's own (:class:`CtraEkf`: filterpy's ``ExtendedKalmanFilter`` equations
-term for term, tested against filterpy in ``tests/test_css.py``): subclassing filterpy's class to
+term for term, tested against filterpy in ``tests/test_block_pipeline.py``): subclassing filterpy's class to
 override both ``predict`` and ``update`` kept nothing of it but its attributes, and cost 0.9 s of
 imports (filterpy pulls in ``scipy.stats``) in every run.
 
@@ -149,7 +149,7 @@ class CtraEkf:
     update), with the nonlinear CTRA transition as the state prediction and the Jacobian ``H`` and
     prediction ``h(x)`` given as arrays. What filterpy adds and the CSS filter never reads (prior and
     posterior copies, the deep copy of ``z``, callbacks, argument checks) is left out: on a 6-state
-    filter at 10 Hz it costs more than the algebra. ``tests/test_css.py`` runs filterpy's own
+    filter at 10 Hz it costs more than the algebra. ``tests/test_block_pipeline.py`` runs filterpy's own
     ``ExtendedKalmanFilter`` side by side as the reference.
     """
 
