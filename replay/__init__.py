@@ -1,6 +1,8 @@
 """replay: turn a drive log into a Rerun recording of the extended HSS+HMM driver-behaviour estimate.
 
-Notebook use: ``replay.open_drive(path)`` and ``replay.iter_frames(path)`` (see :mod:`replay.api`).
+Notebook use: ``replay.estimate(path)`` (a pandas DataFrame per frame), ``replay.analyse(path)``
+(every table of the drive), ``replay.open_drive(path)`` and ``replay.iter_frames(path)`` (see
+:mod:`replay.api`).
 They are loaded on first use so that ``import replay`` (and the CLI's start-up) stays light.
 """
 
@@ -11,7 +13,7 @@ from typing import Any
 
 logging.getLogger(__name__).addHandler(logging.NullHandler())
 
-__all__ = ["iter_frames", "open_drive"]
+__all__ = ["analyse", "estimate", "iter_blocks", "iter_frames", "open_drive"]
 
 
 def __getattr__(name: str) -> Any:

@@ -92,11 +92,24 @@ class DriveCounts:
 
 
 @dataclass(frozen=True, slots=True)
+class EventRecord:
+    """One labelled event (an interval of a maneuver other than Straight) and whether it was found."""
+
+    maneuver: str
+    start_ns: int
+    end_ns: int
+    detected: bool
+    #: time from the event's start to the first frame whose estimate names it (None: missed)
+    latency_ns: int | None
+
+
+@dataclass(frozen=True, slots=True)
 class DriveEvaluation:
-    """One drive's counts and its mismatch stretches."""
+    """One drive's counts, its mismatch stretches and its labelled events."""
 
     counts: DriveCounts
     segments: tuple[MismatchSegment, ...]
+    events: tuple[EventRecord, ...] = ()
 
 
 class _OpenMismatch:
@@ -143,6 +156,7 @@ class DriveEvaluator:
                 self._by_maneuver.setdefault(iv.maneuver, []).append(iv)
         self._truth_runs = 0
         self._truth_run: tuple[str, int] = ("", 0)  # (maneuver, start_ns)
+        self._run_spans: dict[int, tuple[str, int, int]] = {}  # run number -> (maneuver, start, end)
         # the open estimated run: maneuver, start time, and whether the truth matched it at some frame
         self._est_run: tuple[str, int, bool] | None = None
         self._false = 0
@@ -185,6 +199,7 @@ class DriveEvaluator:
                     self._truth_runs += 1
             if truth != STRAIGHT:
                 event = (self._truth_runs, truth, self._truth_run[1])
+                self._run_spans[self._truth_runs] = (truth, self._truth_run[1], t_ns)
         else:
             i = bisect.bisect_right(self._label_starts, t_ns) - 1
             if i >= 0 and t_ns < self._labelled[i].end_ns:
@@ -236,13 +251,24 @@ class DriveEvaluator:
         if self._open is not None:
             self._segments.append(self._open.close(end_ns, end_frame))
             self._open = None
+        records: list[EventRecord] = []
         if self._labelled is None:
             total = self._truth_runs
+            for key, (maneuver, start, last) in sorted(self._run_spans.items()):
+                latency = self._latency.get(key)
+                end = last + self._period_ns
+                records.append(EventRecord(maneuver, start, end, latency is not None, latency))
         elif self._first_t is None:
             total = 0
         else:
             first_t = self._first_t
-            total = sum(1 for iv in self._labelled if iv.start_ns < end_ns and iv.end_ns > first_t)
+            total = 0
+            for key, iv in enumerate(self._labelled):
+                if iv.start_ns < end_ns and iv.end_ns > first_t:
+                    total += 1
+                    latency = self._latency.get(key)
+                    detected = latency is not None
+                    records.append(EventRecord(iv.maneuver, iv.start_ns, iv.end_ns, detected, latency))
         counts = DriveCounts(
             drives=1,
             frames=self._frames,
@@ -252,7 +278,7 @@ class DriveEvaluator:
             events_false=self._false,
             latency_sum_ns=sum(self._latency.values()),
         )
-        return DriveEvaluation(counts=counts, segments=tuple(self._segments))
+        return DriveEvaluation(counts=counts, segments=tuple(self._segments), events=tuple(records))
 
 
 def evaluate_drive(

@@ -85,20 +85,35 @@ CLI_SETTINGS: dict[str, str] = {
 
 def load_setup(args: argparse.Namespace) -> EstimatorSetup:
     """Decoder, models, DSS configuration and settings from a parsed command line, with provenance."""
-    settings = settings_from_args(args)
-    decoder = CanDecoder.from_files(args.dbc, args.signals)
-    models_path = args.models if args.models is not None else shipped_models_path()
+    return build_setup(
+        settings=settings_from_args(args), models=args.models, dss_config=getattr(args, "dss_config", None),
+        dbc=args.dbc, signals=args.signals,
+    )
+
+
+def build_setup(
+    *,
+    settings: Settings | None = None,
+    models: str | Path | None = None,
+    dss_config: str | Path | None = None,
+    dbc: str | Path | None = None,
+    signals: str | Path | None = None,
+) -> EstimatorSetup:
+    """Load everything a run shares (None: the shipped or default file), with its provenance."""
+    decoder = CanDecoder.from_files(dbc, signals)
+    models_path = Path(models) if models is not None else shipped_models_path()
     if not models_path.exists():
         raise UsageError(f"{models_path}: model file not found (train one with `replay train`)")
-    models = MetastateModels.load(models_path)
-    dss_config = DssConfiguration.load(getattr(args, "dss_config", None))
+    loaded = MetastateModels.load(models_path)
+    dss = DssConfiguration.load(dss_config)
     inputs = [
         InputFile.of("models", models_path),
-        *(InputFile.of("dss", p) for p in dss_config.paths),
-        InputFile.of("dbc", args.dbc if args.dbc is not None else DEFAULT_DBC),
-        InputFile.of("signals", args.signals if args.signals is not None else DEFAULT_SIGNALS),
+        *(InputFile.of("dss", p) for p in dss.paths),
+        InputFile.of("dbc", dbc if dbc is not None else DEFAULT_DBC),
+        InputFile.of("signals", signals if signals is not None else DEFAULT_SIGNALS),
     ]
-    return EstimatorSetup(decoder, models, dss_config, settings).with_provenance(tuple(inputs))
+    setup = EstimatorSetup(decoder, loaded, dss, settings if settings is not None else Settings())
+    return setup.with_provenance(tuple(inputs))
 
 
 def labels_beside(drive_path: Path) -> Path | None:
