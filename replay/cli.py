@@ -27,6 +27,7 @@ other commands:
   replay simulate ...   make drives with the SUMO traffic simulator (needs the `sim` extra)
   replay train ...      train metastate HMMs on labelled drives
   replay eval ...       score the estimator on labelled drives
+  replay batch ...      a fleet of drives into recordings and Parquet tables, on Ray
 run `replay COMMAND --help` for each.
 
 exit codes: 0 success, 2 bad input or usage, 3 some drives of a multi-drive command failed (each
@@ -154,11 +155,11 @@ def build_train_parser() -> argparse.ArgumentParser:
         prog="replay train",
         description="Train one Gaussian-mixture HMM per maneuver (Baum-Welch) and the metastate FSM on "
         "labelled drives; write a model file (.npz arrays + JSON metadata, never a pickle).",
-        parents=[input_options(models=False), settings_options(), common_options()],
+        parents=[input_options(models=False), settings_options(), fleet_options(), common_options()],
         formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
-    parser.add_argument("drives", nargs="+", type=Path,
-                        help="labelled drives (<stem>.labels.csv beside each)")
+    parser.add_argument("drives", nargs="+",
+                        help="labelled " + DRIVES_HELP + " (<stem>.labels.csv beside each)")
     parser.add_argument("-o", "--output", type=Path, required=True, help="model file to write (.npz)")
     parser.add_argument("--seed", type=int, default=0, help="random seed of Baum-Welch initialisation")
     parser.add_argument("--strict", action="store_true",
@@ -173,14 +174,52 @@ def build_train_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def fleet_options() -> argparse.ArgumentParser:
+    """Where a fleet's drives run (Ray; see replay/fleet/engine.py)."""
+    parser = argparse.ArgumentParser(add_help=False)
+    fleet = parser.add_argument_group("fleet (Ray, the `fleet` extra)")
+    fleet.add_argument("--workers", type=int, default=None, metavar="N",
+                       help="worker processes of a local Ray cluster (default: all cores; 1 = in this "
+                       "process)")
+    fleet.add_argument("--address", default=None, metavar="auto|ray://HOST:PORT",
+                       help="run on an existing Ray cluster instead (every node needs this package)")
+    fleet.add_argument("--storage-options", default=None, metavar="JSON",
+                       help="fsspec options for object-store URLs, e.g. "
+                       '\'{"client_kwargs": {"endpoint_url": "http://127.0.0.1:9000"}}\'')
+    return parser
+
+
+DRIVES_HELP = ("drives: .mcap files, rosbag2 directories, .bag files, folders (searched recursively), "
+               "quoted glob patterns, @list.txt files, or object-store URLs (s3://bucket/prefix/)")
+
+
+def build_batch_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="replay batch",
+        description="Replay a fleet of drives into recordings and tables (Parquet) under one folder, "
+        "in parallel on Ray; resumable (unchanged drives are skipped).",
+        parents=[input_options(), settings_options(), fleet_options(), common_options()],
+    )
+    parser.add_argument("drives", nargs="+", help=DRIVES_HELP)
+    parser.add_argument("--out-dir", required=True, help="output folder or object-store URL (layout: "
+                        "replay/fleet/batch.py and the README)")
+    parser.add_argument("--force", action="store_true", help="redo drives whose outputs are up to date")
+    parser.add_argument("--no-recordings", action="store_true", help="tables only, no .rrd files")
+    parser.add_argument("--mcap-out", action="store_true", help="also write the estimate, log-likelihoods, "
+                        "RC and events as MCAP topics (recordings/<drive>.replay.mcap)")
+    parser.add_argument("--strict", action="store_true",
+                        help="exit 2 when any drive fails (default: the others are kept, exit 3)")
+    return parser
+
+
 def build_eval_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="replay eval",
         description="Run the estimator over labelled drives and report frame accuracy, per-maneuver "
         "precision/recall/F1, event detection and latency, and the confusion matrix.",
-        parents=[input_options(), settings_options(), common_options()],
+        parents=[input_options(), settings_options(), fleet_options(), common_options()],
     )
-    parser.add_argument("drives", nargs="+", type=Path, help="labelled drives")
+    parser.add_argument("drives", nargs="+", help="labelled " + DRIVES_HELP)
     parser.add_argument("--json", action="store_true", help="print one JSON object (the contract's shape)")
     parser.add_argument("--mismatches", type=Path, help="write every misclassified stretch to this CSV")
     parser.add_argument("--strict", action="store_true",
@@ -217,6 +256,14 @@ def _run_eval(argv: Sequence[str]) -> int:
     return eval_command(args)
 
 
+def _run_batch(argv: Sequence[str]) -> int:
+    args = build_batch_parser().parse_args(argv)
+    _setup_logging(args.verbose, args.quiet)
+    from replay.fleet.batch import batch_command
+
+    return batch_command(args)
+
+
 def _run_simulate(argv: Sequence[str]) -> int:
     try:
         from sim.cli import add_simulate_arguments, run_simulate
@@ -237,6 +284,7 @@ COMMANDS: dict[str, Callable[[Sequence[str]], int]] = {
     "simulate": _run_simulate,
     "train": _run_train,
     "eval": _run_eval,
+    "batch": _run_batch,
 }
 
 

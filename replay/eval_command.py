@@ -12,11 +12,15 @@ import argparse
 import json
 import logging
 import sys
-from dataclasses import dataclass
+import tempfile
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from estimator.errors import EstimatorError
 from geo.errors import GeoError
+from geo.osm_map import RoadMap
 from replay.errors import DriveError, ReplayError
 from replay.evaluation import (
     DriveCounts,
@@ -27,6 +31,8 @@ from replay.evaluation import (
     report,
     write_mismatch_csv,
 )
+from replay.fleet.engine import TaskFailure, make_engine
+from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.pipeline import DrivePipeline
 from replay.run import require_gps_or_can, run_drive
 from replay.setup import EstimatorSetup, MapResolver, load_setup, map_source, truth_for
@@ -45,14 +51,39 @@ DRIVE_ERRORS = (ReplayError, EstimatorError, GeoError)
 class DriveOutcome:
     """One drive of a multi-drive command: its evaluation and warnings, or why it failed."""
 
-    path: Path
+    path: str
     evaluation: DriveEvaluation | None = None
     warnings: tuple[str, ...] = ()
     error: str | None = None
 
 
+@dataclass(frozen=True)
+class EvalShared:
+    """What every drive of an eval run shares (shipped once to each worker)."""
+
+    setup: EstimatorSetup
+    topics: Mapping[str, str] = field(default_factory=dict)
+    map: Path | None = None
+    ecs: str | None = None
+    tcs: str | None = None
+    storage_options: Mapping[str, Any] = field(default_factory=dict)
+
+
+def eval_task(ref: DriveRef, shared: EvalShared) -> DriveOutcome:
+    """One drive of ``replay eval`` (on a worker): fetched if remote, run, evaluated."""
+    with tempfile.TemporaryDirectory(prefix="replay-eval-") as scratch:
+        try:
+            local = materialise(ref, Path(scratch), shared.storage_options)
+            road_map = map_source(shared.map, local)
+        except DRIVE_ERRORS as err:
+            return DriveOutcome(ref.uri, error=str(err))
+        outcome = evaluate_one(local, shared.setup, topics=dict(shared.topics), road_map=road_map,
+                               ecs=shared.ecs, tcs=shared.tcs)
+    return DriveOutcome(ref.uri, outcome.evaluation, outcome.warnings, outcome.error)
+
+
 def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | None = None,
-                 road_map: MapResolver | None = None, ecs: str | None = None,
+                 road_map: RoadMap | MapResolver | None = None, ecs: str | None = None,
                  tcs: str | None = None) -> DriveOutcome:
     """Run one labelled drive through the pipeline into its evaluation (errors become the outcome)."""
     try:
@@ -63,28 +94,35 @@ def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | 
                                      ecs=ecs, tcs=tcs)
             run = run_drive(pipeline, NullSink(), quiet=True)
     except DRIVE_ERRORS as err:
-        return DriveOutcome(path, error=str(err))
+        return DriveOutcome(str(path), error=str(err))
     if run.evaluation is None:
-        return DriveOutcome(path, error=f"{path}: no ground truth")
-    return DriveOutcome(path, run.evaluation, run.warnings)
+        return DriveOutcome(str(path), error=f"{path}: no ground truth")
+    return DriveOutcome(str(path), run.evaluation, run.warnings)
 
 
 def eval_command(args: argparse.Namespace) -> int:
+    storage_options = json.loads(args.storage_options) if args.storage_options else {}
+    refs = expand_drives(args.drives, storage_options)
     setup = load_setup(args)
-    shared_map = map_source(args.map, args.drives[0]) if args.map is not None else None
-    outcomes = [
-        evaluate_one(path, setup, topics=dict(args.topic), road_map=_as_resolver(shared_map),
-                     ecs=args.ecs, tcs=args.tcs)
-        for path in args.drives
-    ]
-    return report_outcomes(args, outcomes)
+    if args.map is not None:
+        map_source(args.map, Path("."))  # a bad --map fails now, before any drive runs
+    shared = EvalShared(setup, dict(args.topic), args.map, args.ecs, args.tcs, storage_options)
+    return report_outcomes(args, run_fleet(eval_task, refs, shared, args))
 
 
-def _as_resolver(road_map: object) -> MapResolver | None:
-    """``--map`` (a loaded map) as a resolver that hands it to every drive."""
-    if road_map is None:
-        return None
-    return lambda lat, lon: road_map  # type: ignore[return-value]
+def run_fleet(task: Callable[[DriveRef, Any], DriveOutcome], refs: Sequence[DriveRef], shared: Any,
+              args: argparse.Namespace) -> list[DriveOutcome]:
+    """*task* over every drive on the engine the options ask for; outcomes in the drives' order."""
+    engine = make_engine(getattr(args, "workers", None), getattr(args, "address", None), len(refs))
+    outcomes: dict[int, DriveOutcome] = {}
+    try:
+        for index, result in engine.map(task, refs, shared):
+            if isinstance(result, TaskFailure):
+                result = DriveOutcome(refs[index].uri, error=f"{refs[index].uri}: {result.reason}")
+            outcomes[index] = result
+    finally:
+        engine.close()
+    return [outcomes[i] for i in sorted(outcomes)]
 
 
 def report_outcomes(args: argparse.Namespace, outcomes: list[DriveOutcome]) -> int:
@@ -106,10 +144,10 @@ def report_outcomes(args: argparse.Namespace, outcomes: list[DriveOutcome]) -> i
     for o in good:
         assert o.evaluation is not None
         segments.extend(o.evaluation.segments)
-        segment_drives.extend([str(o.path)] * len(o.evaluation.segments))
+        segment_drives.extend([o.path] * len(o.evaluation.segments))
     rep = report(combine(counts))
     if failed:
-        rep["failed"] = [{"drive": str(o.path), "error": o.error} for o in failed]
+        rep["failed"] = [{"drive": o.path, "error": o.error} for o in failed]
     if args.mismatches is not None:
         write_mismatch_csv(args.mismatches, segments, segment_drives)
     if args.json:

@@ -142,9 +142,9 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
     the paper's original HSS+HMM with every metastate in the DSS (and a warning).
     """
     if map_arg is not None:
-        if not map_arg.exists():
+        if not map_arg.is_file():
             raise UsageError(f"{map_arg}: map file not found")
-        return RoadMap.load(map_arg)
+        return _load_map(map_arg.resolve(), map_arg.stat().st_mtime_ns)
     folder = drive_path.parent  # a bag file's folder, or the folder holding a rosbag2 directory
     candidates = sorted(p for p in folder.iterdir() if _is_map_file(p)) if folder.is_dir() else []
     if not candidates:

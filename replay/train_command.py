@@ -13,9 +13,13 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import json
 import logging
 import sys
+import tempfile
+from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -27,6 +31,8 @@ from geo.osm_map import RoadMap
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError
 from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED
+from replay.fleet.engine import TaskFailure, make_engine
+from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.labels import Labels
 from replay.pipeline import ContinuousFront
 from replay.provenance import InputFile, tool_version
@@ -67,28 +73,65 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
                          tuple(extractor.names), tuple(extractor.units))
 
 
+@dataclasses.dataclass(frozen=True)
+class TrainShared:
+    """What every drive of a training run shares (shipped once to each worker)."""
+
+    decoder: CanDecoder
+    settings: Settings
+    topics: Mapping[str, str]
+    map: Path | None
+    storage_options: Mapping[str, Any]
+
+
+@dataclasses.dataclass(frozen=True)
+class TrainOutcome:
+    path: str
+    drive: LabelledDrive | None = None
+    error: str | None = None
+
+
+def features_task(ref: DriveRef, shared: TrainShared) -> TrainOutcome:
+    """One drive's features and labels (on a worker): the replay's steps 1-6."""
+    with tempfile.TemporaryDirectory(prefix="replay-train-") as scratch:
+        try:
+            local = materialise(ref, Path(scratch), shared.storage_options)
+            truth = truth_for(None, local, required=True)
+            assert truth is not None
+            drive = labelled_drive(local, truth, shared.decoder, shared.settings, topics=dict(shared.topics),
+                                   road_map=map_source(shared.map, local))
+        except DRIVE_ERRORS as err:
+            return TrainOutcome(ref.uri, error=str(err))
+    return TrainOutcome(ref.uri, dataclasses.replace(drive, path=Path(ref.uri)))
+
+
 def train_command(args: argparse.Namespace) -> int:
     settings = settings_from_args(args)
     decoder = CanDecoder.from_files(args.dbc, args.signals)
     hyper = TrainingConfig()
     overrides = {"n_states": args.states, "n_mix": args.mix, "min_examples": args.min_examples}
     hyper = dataclasses.replace(hyper, **{k: v for k, v in overrides.items() if v is not None})
-    drives: list[LabelledDrive] = []
-    failed: list[str] = []
-    for path in args.drives:
-        try:
-            truth = truth_for(None, path, required=True)
-            assert truth is not None
-            drives.append(labelled_drive(path, truth, decoder, settings, topics=dict(args.topic),
-                                         road_map=map_source(args.map, path)))
-        except DRIVE_ERRORS as err:
-            if len(args.drives) == 1:
-                raise
-            failed.append(str(err))
-            print(f"replay: error: {err}", file=sys.stderr)
+    storage_options = json.loads(args.storage_options) if args.storage_options else {}
+    refs = expand_drives(args.drives, storage_options)
+    shared = TrainShared(decoder, settings, dict(args.topic), args.map, storage_options)
+    engine = make_engine(args.workers, args.address, len(refs))
+    outcomes: dict[int, TrainOutcome] = {}
+    try:
+        for index, result in engine.map(features_task, refs, shared):
+            if isinstance(result, TaskFailure):
+                result = TrainOutcome(refs[index].uri, error=f"{refs[index].uri}: {result.reason}")
+            outcomes[index] = result
+    finally:
+        engine.close()
+    ordered = [outcomes[i] for i in sorted(outcomes)]
+    drives = [o.drive for o in ordered if o.drive is not None]
+    failed = [str(o.error) for o in ordered if o.error is not None]
+    if failed and len(refs) == 1:
+        raise DriveError(failed[0])
+    for error in failed:
+        print(f"replay: error: {error}", file=sys.stderr)
     if not drives:
-        raise DriveError(f"none of the {len(args.drives)} drives could be read for training "
-                         "(each listed above)")
+        raise DriveError(f"none of the {len(refs)} drives could be read for training (each listed above)")
     segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments) for d in drives))
     rate = settings.align.rate_hz
     if not args.quiet:
@@ -116,7 +159,7 @@ def train_command(args: argparse.Namespace) -> int:
     if not args.quiet:
         print(f"wrote {args.output}: {len(models.maneuvers)} metastates ({', '.join(models.maneuvers)})")
     if failed:
-        print(f"{len(failed)} of {len(args.drives)} drives could not be read (listed above); trained on the "
+        print(f"{len(failed)} of {len(refs)} drives could not be read (listed above); trained on the "
               f"other {len(drives)}", file=sys.stderr)
         return 2 if getattr(args, "strict", False) else EXIT_SOME_FAILED
     return 0
