@@ -129,8 +129,14 @@ def build_replay_parser() -> argparse.ArgumentParser:
         parents=[input_options(), settings_options(), common_options()],
     )
     parser.add_argument("--version", action="version", version=f"replay {_version()}")
-    parser.add_argument("drive", type=Path, help="the drive: .mcap file, rosbag2 directory or .bag file")
+    parser.add_argument("drives", nargs="+", metavar="DRIVE", help="the drive: .mcap file, rosbag2 directory "
+                        "or .bag file; or several (folders, quoted globs, @list.txt, s3:// URLs), each "
+                        "written beside its drive")
     parser.add_argument("-o", "--output", type=Path, help="output .rrd (default: DRIVE with suffix .rrd)")
+    parser.add_argument("--strict", action="store_true",
+                        help="with several drives: exit 2 when any fails (default: the others run, exit 3)")
+    parser.add_argument("--storage-options", default=None, metavar="JSON",
+                        help="fsspec options for object-store URLs")
     parser.add_argument("--labels", type=Path, help="ground-truth CSV (default: <drive stem>.labels.csv "
                         "beside the drive, when present)")
     view = parser.add_argument_group("viewing")

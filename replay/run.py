@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import json
 import logging
 import os
 import signal
 import sys
+import tempfile
 import threading
 import time
 from collections.abc import Iterator
@@ -20,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from replay.errors import DriveError
+from replay.errors import DriveError, UsageError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.pipeline import DrivePipeline, ResultBlock
 from replay.setup import EstimatorSetup, load_setup, map_source, output_path, truth_for
@@ -155,12 +157,42 @@ SERVE_PORT = 9876
 
 
 def replay_command(args: argparse.Namespace) -> int:
-    """`replay DRIVE [-o OUT.rrd] ...`"""
-    drive_path: Path = args.drive
-    out = output_path(drive_path, args.output)
+    """`replay DRIVE... [-o OUT.rrd] ...`: each drive into its recording (beside it by default)."""
+    from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED
+    from replay.fleet.inputs import expand_drives, materialise
+
+    storage_options = json.loads(args.storage_options) if args.storage_options else {}
+    refs = expand_drives(args.drives, storage_options)
+    if len(refs) > 1 and (args.output is not None or args.serve or args.spawn or args.labels is not None):
+        raise UsageError(f"{len(refs)} drives: -o, --labels, --serve and --spawn take one drive "
+                         "(each recording is written beside its drive)")
+    setup = load_setup(args)
+    failed = 0
+    for ref in refs:
+        with tempfile.TemporaryDirectory(prefix="replay-") as scratch:
+            try:
+                local = materialise(ref, Path(scratch), storage_options)
+                # a drive fetched from an object store is written to the current folder
+                default_out = Path(f"{ref.stem}.rrd") if ref.remote else None
+                replay_one(local, args, setup, args.output or default_out)
+            except DRIVE_ERRORS as err:
+                if len(refs) == 1:
+                    raise
+                failed += 1
+                print(f"replay: error: {err}", file=sys.stderr)
+    if failed:
+        print(f"{failed} of {len(refs)} drives failed (listed above)", file=sys.stderr)
+        return 2 if getattr(args, "strict", False) else EXIT_SOME_FAILED
+    return 0
+
+
+def replay_one(
+    drive_path: Path, args: argparse.Namespace, setup: EstimatorSetup, output: Path | None
+) -> None:
+    """One drive into its recording."""
+    out = output_path(drive_path, output)
     with open_drive(drive_path, dict(args.topic)) as drive:
         require_gps_or_can(drive)
-        setup = load_setup(args)
         truth = truth_for(args.labels, drive_path)
         road_map = map_source(args.map, drive_path)
         pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs)
@@ -180,7 +212,6 @@ def replay_command(args: argparse.Namespace) -> int:
             stream.disconnect()
     if not args.quiet:
         print_summary(out, run)
-    return 0
 
 
 def require_gps_or_can(drive: Drive) -> None:
