@@ -7,6 +7,10 @@ The seed is printed in the test header (``pytest -s`` not needed) and can be set
 from __future__ import annotations
 
 import os
+
+# Tests talk to loopback only: a Ray cluster started by a test binds 127.0.0.1 (Ray reads this at
+# import, in the test process and in every worker it starts).
+os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path

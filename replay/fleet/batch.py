@@ -286,6 +286,7 @@ def batch_command(args: argparse.Namespace) -> int:
         progress.close()
     ordered = [results[r.name] for r in refs if r.name in results]
     _write_fleet_tables(store, ordered, Path(tempfile.gettempdir()))
+    store.sweep_partials()  # what a killed worker could not remove itself
     failed = [r for r in ordered if r.error is not None]
     for r in failed:
         print(f"replay: error: {r.error}", file=sys.stderr)

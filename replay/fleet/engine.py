@@ -31,6 +31,8 @@ Shared = TypeVar("Shared")
 Result = TypeVar("Result")
 
 INSTALL_HINT = "pip install 'maneuver-replay[fleet]'"
+#: Set to 0, Ray treats the machine as a single-node, loopback-only cluster (ray_constants).
+LOOPBACK_ENV = "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,10 @@ class RayEngine:
     name = "ray"
 
     def __init__(self, workers: int | None = None, address: str | None = None) -> None:
+        if not address:
+            # A local cluster binds loopback only: Ray reads this when it is imported (here and in
+            # every worker process it starts), and then takes 127.0.0.1 as every node's address.
+            os.environ.setdefault(LOOPBACK_ENV, "0")
         import ray
 
         self._ray = ray

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import glob
 import hashlib
+import importlib.util
 import os
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -183,7 +184,7 @@ def _remote(spec: str, storage_options: Mapping[str, Any]) -> Iterable[DriveRef]
     root = spec.split("://", 1)[1].rstrip("/")
     try:
         infos = {root: fs.info(root)} if fs.isfile(root) else fs.find(root, detail=True)
-    except (OSError, ValueError) as err:
+    except storage_errors() as err:
         raise DriveError(f"{spec}: cannot list: {err}") from err
     keys = sorted(infos)
     rosbag2 = sorted({k.rsplit("/", 1)[0] for k in keys if k.endswith("/" + ROSBAG2_MARKER)})
@@ -255,6 +256,16 @@ def materialise(ref: DriveRef, workdir: Path, storage_options: Mapping[str, Any]
             fs.get(ref.uri, str(target))
         for uri in ref.beside:
             fs.get(uri, str(workdir / PurePosixPath(uri.split("://", 1)[1]).name))
-    except (OSError, ValueError) as err:
+    except storage_errors() as err:
         raise DriveError(f"{ref.uri}: cannot fetch: {err}") from err
     return target
+
+
+def storage_errors() -> tuple[type[BaseException], ...]:
+    """What an object store's client raises for a failed request (credentials, network, denied)."""
+    errors: list[type[BaseException]] = [OSError, ValueError]
+    if importlib.util.find_spec("botocore") is not None:
+        from botocore.exceptions import BotoCoreError, ClientError
+
+        errors += [BotoCoreError, ClientError]
+    return tuple(errors)

@@ -1,0 +1,267 @@
+"""`replay batch`, eval and train over fleets: real drives, a real local Ray cluster, a real S3 server.
+
+The fleet is a folder tree of bundled and simulated drives with one corrupt file among them. The
+batch runs on a local Ray cluster of two workers (started once for this module, on 127.0.0.1);
+its pooled figures must equal ``replay eval`` run in this process on the good drives; a second
+run skips everything; touching one drive redoes only it; killing a worker retries its drive
+once; Ctrl-C keeps what finished and leaves no partial file; the same batch reads from and writes
+to a real S3-compatible server (moto's server mode, on loopback).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from rrd_helpers import read_recording, short_route, write_labelled_drive
+
+from replay import entities as ep
+from replay.cli import main
+from replay.fleet.inputs import expand_drives
+
+ray = pytest.importorskip("ray", reason="the fleet extra (Ray) is not installed")
+
+RECORDINGS = Path(__file__).resolve().parents[1] / "recordings"
+T0_NS = 1_767_225_600_000_000_000
+
+
+@pytest.fixture(scope="module")
+def ray_cluster() -> Iterator[None]:
+    """A local Ray cluster of two workers on loopback, shared by this module's tests."""
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, _node_ip_address="127.0.0.1",
+             logging_level="ERROR")
+    yield
+    ray.shutdown()
+
+
+@pytest.fixture(scope="module")
+def fleet(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """city/short_city (bundled, with its map), sim/day1/a, sim/day2/b (simulated, labelled),
+    sim/day2/broken.mcap (not a drive), and an unlabelled simulated drive."""
+    root = tmp_path_factory.mktemp("fleet")
+    city = root / "city"
+    city.mkdir()
+    for name in ("short_city.mcap", "short_city.labels.csv", "helsinki_centre.osm.pbf"):
+        shutil.copy(RECORDINGS / name, city / name)
+    for folder, seed in (("sim/day1", 5), ("sim/day2", 6)):
+        (root / folder).mkdir(parents=True)
+        t0_ns = T0_NS + seed * 10**12
+        write_labelled_drive(root / folder / "drive.mcap", short_route(), seed=seed, t0_ns=t0_ns)
+    write_labelled_drive(root / "sim" / "unlabelled.mcap", short_route(), seed=7, labels=False)
+    (root / "sim" / "day2" / "broken.mcap").write_bytes(b"\x89MCAP0\r\n" + os.urandom(5000))
+    return root
+
+
+def batch(*args: object) -> int:
+    return main(["batch", *map(str, args), "-q"])
+
+
+def test_fleet_inputs_folders_globs_lists(fleet: Path, tmp_path: Path) -> None:
+    names = {r.name for r in expand_drives([fleet])}
+    assert names == {"short_city", "day1__drive", "day2__drive", "unlabelled", "broken"}
+    assert {r.name for r in expand_drives([str(fleet / "sim" / "**" / "drive.mcap")])} == {
+        "day1__drive", "day2__drive"}
+    listing = tmp_path / "drives.txt"
+    listing.write_text(f"# two drives\n{fleet / 'city' / 'short_city.mcap'}\n{fleet / 'sim' / 'day1'}\n")
+    assert sorted(r.name for r in expand_drives([f"@{listing}"])) == ["drive", "short_city"]
+    with pytest.raises(Exception, match="no drive found"):
+        expand_drives([tmp_path])
+
+
+@pytest.fixture(scope="module")
+def batch_run(fleet: Path, tmp_path_factory: pytest.TempPathFactory, ray_cluster: None) -> Path:
+    out = tmp_path_factory.mktemp("batch") / "out"
+    assert batch(fleet, "--out-dir", out, "--workers", "2") == 3  # one drive failed
+    return out
+
+
+def test_batch_outputs_and_failures(batch_run: Path) -> None:
+    good = {"short_city", "day1__drive", "day2__drive", "unlabelled"}
+    for name in good:
+        assert (batch_run / "recordings" / f"{name}.rrd").is_file(), name
+        assert (batch_run / "frames" / f"{name}.parquet").is_file(), name
+        assert (batch_run / "manifests" / f"{name}.json").is_file(), name
+    failures = pd.read_parquet(batch_run / "failures.parquet")
+    assert failures["drive"].tolist() == ["broken"]
+    assert "broken.mcap" in failures["reason"][0]
+    drives = pd.read_parquet(batch_run / "drives.parquet")
+    assert set(drives["drive"]) == good
+    assert drives.set_index("drive")["frame_accuracy"].isna().tolist().count(True) == 1  # unlabelled
+    frames = pd.read_parquet(batch_run / "frames")
+    assert set(frames["drive"]) == good
+    assert int(drives["frames"].sum()) == len(frames)
+    assert not list(batch_run.rglob("*.partial-*"))
+
+
+def test_pooled_figures_equal_eval_in_one_process(batch_run: Path, fleet: Path,
+                                                  capsys: pytest.CaptureFixture[str]) -> None:
+    labelled = [fleet / "city" / "short_city.mcap", fleet / "sim" / "day1" / "drive.mcap",
+                fleet / "sim" / "day2" / "drive.mcap"]
+    capsys.readouterr()
+    assert main(["eval", *map(str, labelled), "--json", "--workers", "1", "-q"]) == 0
+    alone = json.loads(capsys.readouterr().out)
+    pooled = json.loads((batch_run / "evaluation.json").read_text())
+    assert pooled["failed"] and pooled["failed"][0]["drive"] == "broken"
+    for key in ("drives", "frames", "frame_accuracy", "macro_f1", "events", "confusion", "per_maneuver"):
+        assert pooled[key] == alone[key], key
+
+
+def test_frames_table_matches_the_recording(batch_run: Path) -> None:
+    frames = pd.read_parquet(batch_run / "frames" / "short_city.parquet")
+    entities = read_recording(batch_run / "recordings" / "short_city.rrd")
+
+    def lane(path: str) -> list[str]:
+        changes = {row["frame"]: row["StateChange:state"][0] for row in entities[path].rows}
+        shown, current = [], None
+        for frame in frames["frame"]:
+            current = changes.get(frame, current)
+            shown.append(current)
+        return shown
+
+    assert lane(ep.DSS_ESTIMATE) == frames["estimate"].tolist()
+    assert lane(ep.TRUTH_MANEUVER) == frames["truth"].tolist()
+    speed = {row["frame"]: row["Scalars:scalars"][0] for row in entities[ep.css_path("speed")].rows}
+    finite = frames[frames["css_speed"].notna()]  # no row before the filter has a speed
+    assert set(speed) == set(finite["frame"])
+    assert [speed[f] for f in finite["frame"]] == pytest.approx(finite["css_speed"].tolist())
+
+
+def test_resume_skips_what_is_done_and_redoes_a_touched_drive(batch_run: Path, fleet: Path) -> None:
+    manifests = {p.name: p.stat().st_mtime_ns for p in (batch_run / "manifests").iterdir()}
+    assert batch(fleet, "--out-dir", batch_run, "--workers", "2") == 3  # the broken drive is tried again
+    assert {p.name: p.stat().st_mtime_ns for p in (batch_run / "manifests").iterdir()} == manifests
+    drive = fleet / "sim" / "day1" / "drive.mcap"
+    stamp = time.time() + 5
+    os.utime(drive, (stamp, stamp))
+    assert batch(fleet, "--out-dir", batch_run, "--workers", "2") == 3
+    after = {p.name: p.stat().st_mtime_ns for p in (batch_run / "manifests").iterdir()}
+    assert [n for n in after if after[n] != manifests[n]] == ["day1__drive.json"]
+
+
+def _task_workers() -> list[int]:
+    """PIDs of Ray worker processes running one of our tasks (Ray names them after the task)."""
+    pids = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                cmdline = (entry / "cmdline").read_bytes()
+            except OSError:
+                continue
+            if cmdline.startswith(b"ray::_run_task"):
+                pids.append(int(entry.name))
+    return pids
+
+
+def _kill_workers_while(run: threading.Thread, kills: int) -> int:
+    killed = 0
+    seen: set[int] = set()
+    while run.is_alive() and killed < kills:
+        for pid in _task_workers():
+            if pid not in seen:
+                seen.add(pid)
+                time.sleep(0.2)  # let it get into the drive
+                os.kill(pid, signal.SIGKILL)
+                killed += 1
+                break
+        time.sleep(0.05)
+    return killed
+
+
+@pytest.mark.parametrize("kills, expected", [(1, 0), (2, 3)])
+def test_a_killed_worker_retries_its_drive_once(fleet: Path, tmp_path: Path, ray_cluster: None,
+                                                kills: int, expected: int) -> None:
+    out = tmp_path / "out"
+    drive = RECORDINGS / "demo_helsinki.mcap"  # a few seconds of work: time to find its worker
+    codes: list[int] = []
+    # --address auto: the module's cluster, and Ray even for one drive
+    run = threading.Thread(target=lambda: codes.append(batch(drive, "--out-dir", out, "--address", "auto")))
+    run.start()
+    killed = _kill_workers_while(run, kills)
+    run.join(timeout=300)
+    assert killed == kills
+    assert codes == [expected]
+    if expected == 0:
+        assert (out / "recordings" / "demo_helsinki.rrd").is_file()
+    else:
+        reason = pd.read_parquet(out / "failures.parquet")["reason"][0]
+        assert "worker died" in reason
+    assert not list(out.rglob("*.partial-*"))
+
+
+def test_ctrl_c_keeps_what_finished_and_no_partial_file(fleet: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    drives = [fleet / "sim" / "day1", fleet / "sim" / "day2" / "drive.mcap", fleet / "city",
+              fleet / "sim" / "unlabelled.mcap"]
+    env = {**os.environ, "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}
+    command = [sys.executable, "-m", "replay.cli", "batch", *map(str, drives), "--out-dir", str(out),
+               "--workers", "1"]
+    proc = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.time() + 120
+    while time.time() < deadline and not list((out / "manifests").glob("*.json")):
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err.decode()
+    done = {p.stem for p in (out / "manifests").glob("*.json")}
+    assert 1 <= len(done) < 4
+    assert not list(out.rglob("*.partial-*"))
+    again = subprocess.run([*command, "-q"], env=env, capture_output=True, timeout=300)
+    assert again.returncode == 0, again.stderr.decode()
+    assert {p.stem for p in (out / "manifests").glob("*.json")} == {"day1__drive", "day2__drive",
+                                                                     "short_city", "unlabelled"}
+
+
+# ---- object storage: a real S3-compatible server on loopback -------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def s3_server() -> Iterator[str]:
+    moto_server = pytest.importorskip("moto.server")
+    pytest.importorskip("s3fs")
+    server = moto_server.ThreadedMotoServer(ip_address="127.0.0.1", port=0)
+    server.start()
+    host, port = server.get_host_and_port()
+    os.environ.update(AWS_ACCESS_KEY_ID="test", AWS_SECRET_ACCESS_KEY="test", AWS_DEFAULT_REGION="us-east-1")
+    yield f"http://{host}:{port}"
+    server.stop()
+
+
+def test_batch_from_and_to_s3(fleet: Path, s3_server: str, ray_cluster: None, tmp_path: Path) -> None:
+    import s3fs
+
+    # credentials in the options: the workers (started before this test) do not see its environment
+    options = {"key": "test", "secret": "test", "client_kwargs": {"endpoint_url": s3_server}}
+    fs = s3fs.S3FileSystem(**options)
+    fs.mkdir("drives")
+    fs.mkdir("results")
+    for name in ("short_city.mcap", "short_city.labels.csv", "helsinki_centre.osm.pbf"):
+        fs.put_file(str(fleet / "city" / name), f"drives/city/{name}")
+    fs.put_file(str(fleet / "sim" / "day1" / "drive.mcap"), "drives/sim/day1/drive.mcap")
+    fs.put_file(str(fleet / "sim" / "day1" / "drive.labels.csv"), "drives/sim/day1/drive.labels.csv")
+    code = batch("s3://drives/", "--out-dir", "s3://results/run1", "--workers", "2",
+                 "--storage-options", json.dumps(options))
+    assert code == 0
+    keys = set(fs.find("results/run1"))
+    for name in ("short_city", "drive"):
+        assert f"results/run1/recordings/{name}.rrd" in keys
+        assert f"results/run1/frames/{name}.parquet" in keys
+    local = tmp_path / "local"
+    assert batch(fleet / "city" / "short_city.mcap", fleet / "sim" / "day1", "--out-dir", local,
+                 "--workers", "1") == 0
+    remote = json.loads(fs.cat_file("results/run1/evaluation.json"))
+    assert remote["frame_accuracy"] == json.loads((local / "evaluation.json").read_text())["frame_accuracy"]
+    frames = pd.read_parquet("s3://results/run1/frames", storage_options=options)
+    assert set(frames["drive"]) == {"short_city", "drive"}
+    # a second run finds everything done in the bucket
+    assert batch("s3://drives/", "--out-dir", "s3://results/run1", "--workers", "2",
+                 "--storage-options", json.dumps(options)) == 0
