@@ -31,6 +31,7 @@ from typing import Literal, NamedTuple
 
 import numpy as np
 
+from estimator import accel
 from estimator.errors import EstimatorError
 from estimator.forward import ForwardBank
 from estimator.fsm import MetastateFsm
@@ -306,7 +307,7 @@ class Dss:
             posterior={m: w / total for m, w in zip(members, weights, strict=True)},
         )
 
-    def step_block(self, features: np.ndarray) -> DssBlock:
+    def step_block(self, features: np.ndarray, *, compiled: bool = True) -> DssBlock:
         """:meth:`step` for each row of *features* (n, F), the DSS membership fixed meanwhile.
 
         The emissions of the whole block are one matrix product (:meth:`ForwardBank.step_block`);
@@ -333,18 +334,18 @@ class Dss:
                 posterior[t:end] = held_post
                 estimate[t:end] = [self._estimate] * (end - t)
             else:
-                self._score_run(x[t:end], loglik[t:end], posterior[t:end], estimate, t)
+                self._score_run(x[t:end], loglik[t:end], posterior[t:end], estimate, t, compiled)
             t = end
         predicted = [self._next_of[e] for e in estimate]
         return DssBlock(members, loglik, posterior, estimate, predicted, scored)
 
     def _score_run(self, x: np.ndarray, loglik: np.ndarray, posterior: np.ndarray,
-                   estimate: list[str], offset: int) -> None:
+                   estimate: list[str], offset: int, compiled: bool) -> None:
         """Score consecutive finite rows *x*; fill *loglik*, *posterior* and *estimate* from *offset*."""
         if self._rescore_frames:
             for row in x:
                 self._buffer.append(row.copy())
-        all_ll, all_inc = self._bank.step_block(x)
+        all_ll, all_inc = self._bank.step_block(x, compiled=compiled)
         members = self._members
         if self._members_are_all:
             member_ll, evidence = all_ll, all_inc
@@ -364,6 +365,18 @@ class Dss:
         margins = [self.entry_margins.get(mm, self.switch_margin) for mm in members]
         index_of = {mm: i for i, mm in enumerate(members)}
         current = self._estimate
+        if compiled and accel.kernels is not None:
+            chosen_index = np.empty(len(x), dtype=np.int64)
+            log_post = np.ascontiguousarray(self._member_log_post, dtype=np.float64)
+            last = accel.kernels.carry_block(
+                np.ascontiguousarray(evidence), log_post, np.ascontiguousarray(self._member_trans),
+                self.evidence_scale, _TINY, np.asarray(margins, dtype=np.float64),
+                index_of.get(current, -1), posterior, chosen_index,
+            )
+            self._member_log_post = log_post
+            estimate[offset:offset + len(x)] = [members[i] for i in chosen_index.tolist()]
+            self._estimate = members[last]
+            return
         for t in range(len(x)):
             # log P(m_t | o_1..t) = log sum_m' P(m' | o_1..t-1) T[m', m] + log P(o_t | window, m)
             log_post = self._carry_prior()

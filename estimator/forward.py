@@ -45,6 +45,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from estimator import accel
 from estimator.errors import EstimatorError
 from estimator.models import MetastateModels
 
@@ -87,6 +88,7 @@ class ForwardBank:
         kn = self._k * self._n
         self._p = np.zeros((n_slots, kn))  # normalised forward variable per slot and metastate
         self._cum = np.zeros((n_slots, self._k))  # log-likelihood accumulated since each slot's start
+        self._mant = np.ones((n_slots, self._k))  # scratch of the compiled kernel
         self._fresh = np.ones(self._k, dtype=bool)  # metastates whose next frame is a first frame
         self._any_fresh = True
         self._t = 0
@@ -161,6 +163,10 @@ class ForwardBank:
         self._const = const.reshape(m * k * n)
         self._startprob = startprob.reshape(k * n)
         self._trans = trans
+        # the same transitions per metastate (K, N, N), as the compiled kernel reads them
+        self._trans3 = np.ascontiguousarray(
+            np.stack([trans[i * n:(i + 1) * n, i * n:(i + 1) * n] for i in range(k)])
+        )
 
     # -- state --------------------------------------------------------------------------------
     @property
@@ -213,14 +219,32 @@ class ForwardBank:
         u = np.concatenate([centred * centred, centred], axis=1)  # [(x-mean)^2, x-mean], (B, 2F)
         comp = u @ self._w
         comp += self._const
-        b = len(x)
-        return np.logaddexp.reduce(comp.reshape(b, self._m, -1), axis=1)
+        comp = comp.reshape(len(x), self._m, -1)  # (B, M, K*N): the M mixtures of each state
+        # log sum_m exp(comp_m) = top + log sum_m exp(comp_m - top): one exp per component
+        top = comp.max(axis=1)
+        np.subtract(comp, top[:, None, :], out=comp)
+        np.exp(comp, out=comp)
+        return top + np.log(comp.sum(axis=1))
 
-    def step_block(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`step` for each row of *features* (B, F): ``(loglik (B, K), increment (B, K))``."""
+    def step_block(self, features: np.ndarray, *, compiled: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`step` for each row of *features* (B, F): ``(loglik (B, K), increment (B, K))``.
+
+        The emissions of the whole block are one matrix product; the recursion then runs frame by
+        frame in the compiled kernel (:func:`estimator._kernels.forward_block`), or in numpy
+        (``compiled=False``, the reference) when the kernel is not built.
+        """
         logb_block = self.emission_block(features)
         loglik = np.empty((len(logb_block), self._k))
         increment = np.empty_like(loglik)
+        if compiled and accel.kernels is not None and len(logb_block):
+            self._t = accel.kernels.forward_block(
+                logb_block, self._p, self._cum, self._trans3, self._startprob, self._fresh.view(np.uint8),
+                self._t, bool(self.window_frames), self._mant, loglik, increment,
+            )
+            self._any_fresh = False
+            self._loglik[:] = loglik[-1]
+            self._increment[:] = increment[-1]
+            return loglik, increment
         logb = self._logb
         for t, row in enumerate(logb_block):
             logb[:] = row

@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import logging
 import math
+import os
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -294,8 +295,17 @@ COMMANDS: dict[str, Callable[[Sequence[str]], int]] = {
 }
 
 
+def single_threaded_blas() -> None:
+    """One BLAS thread: the estimator's matrices are tiny (8 metastates x 4 states), and a
+    multi-threaded BLAS only adds thread hand-offs to every small product (measured: emissions 10x
+    slower on two busy cores). Must run before numpy is imported; a user's own setting wins."""
+    for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(variable, "1")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the `replay` console script."""
+    single_threaded_blas()
     from estimator.errors import EstimatorError
     from geo.errors import GeoError
     from replay.errors import ReplayError

@@ -190,3 +190,33 @@ def test_imu_fills_the_signals_the_can_map_lacks(tmp_path: Path) -> None:
     with_can_yaw = list(aligner.frames(records))
     assert math.isnan(with_can_yaw[5].observation.signals["yaw_rate"])
     assert aligner.stats.imu_overridden == 40
+
+
+# ---- the compiled kernels against their numpy references -----------------------------------------
+
+
+@pytest.mark.skipif(__import__("estimator.accel").accel.kernels is None, reason="kernels not built")
+@pytest.mark.parametrize("mode, window", [("reset", None), ("reset", 30), ("carry", None), ("carry", 30)])
+def test_compiled_kernels_equal_the_numpy_reference(rng: np.random.Generator, mode: str,
+                                                    window: int | None) -> None:
+    models = setup().models
+    x = models.feature_mean + 0.6 * models.feature_std * rng.normal(size=(2500, models.n_features))
+    x[100:104] *= 40.0  # frames every state explains ~1000 nats worse: the log-space fallback
+    x[[7, 8, 900]] = np.nan
+    reference = Dss(models, mode=mode, window_frames=window)  # type: ignore[arg-type]
+    compiled = Dss(models, mode=mode, window_frames=window)  # type: ignore[arg-type]
+    sizes = [1, 7, 600, 33]
+    start = 0
+    ref_blocks, blocks = [], []
+    while start < len(x):
+        size = sizes[len(blocks) % len(sizes)]
+        ref_blocks.append(reference.step_block(x[start:start + size], compiled=False))
+        blocks.append(compiled.step_block(x[start:start + size], compiled=True))
+        if start == 1000:  # a graft and a prune in between, as the pipeline does
+            for dss in (reference, compiled):
+                dss.configure(("Straight", "Stop", "LeftTurn"), 0, start, {}, {})
+        start += size
+    assert [e for b in blocks for e in b.estimate] == [e for b in ref_blocks for e in b.estimate]
+    for got, want in zip(blocks, ref_blocks, strict=True):
+        np.testing.assert_allclose(got.loglik, want.loglik, rtol=1e-13, atol=1e-9)
+        np.testing.assert_allclose(got.posterior, want.posterior, rtol=0, atol=1e-9)

@@ -91,8 +91,12 @@ class RayEngine:
         import ray
 
         self._ray = ray
-        options: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False,
-                                   "logging_level": logging.ERROR, "ignore_reinit_error": True}
+        options: dict[str, Any] = {
+            "include_dashboard": False, "log_to_driver": False, "logging_level": logging.ERROR,
+            "ignore_reinit_error": True,
+            # one BLAS thread per worker, as in the CLI (replay.cli.single_threaded_blas)
+            "runtime_env": {"env_vars": {v: "1" for v in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}},
+        }
         if address:
             self._owned = not ray.is_initialized()
             ray.init(address=address, **options)
