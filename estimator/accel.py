@@ -7,6 +7,7 @@ instead: the same results (the tests pin the two together), only slower.
 
 from __future__ import annotations
 
+import importlib
 import logging
 import os
 from types import ModuleType
@@ -14,16 +15,18 @@ from types import ModuleType
 log = logging.getLogger(__name__)
 
 
-def _load() -> ModuleType | None:
+def _load(name: str) -> ModuleType | None:
     if os.environ.get("REPLAY_PURE_PYTHON"):
         return None
     try:
-        from estimator import _kernels
+        return importlib.import_module(f"estimator.{name}")
     except ModuleNotFoundError:
-        log.warning("the compiled estimator kernels are not built (pip install -e .): the numpy "
-                    "reference path runs instead, same results, slower")
+        log.warning("the compiled estimator kernel %s is not built (pip install -e .): the numpy "
+                    "reference path runs instead, same results, slower", name)
         return None
-    return _kernels
 
 
-kernels: ModuleType | None = _load()
+#: The forward recursion and the carry posterior (estimator/_kernels.pyx).
+kernels: ModuleType | None = _load("_kernels")
+#: The CSS filter (estimator/_css_kernel.pyx).
+css_kernel: ModuleType | None = _load("_css_kernel")

@@ -54,9 +54,12 @@ import functools
 import logging
 import math
 from dataclasses import dataclass, replace
+from typing import Any
 
 import numpy as np
 
+from estimator import accel
+from estimator.errors import EstimatorError
 from estimator.observation import (
     SIGNAL_NAMES,
     CssBlock,
@@ -283,10 +286,16 @@ class CssFilter:
         self._first_t_ns: int | None = None
         self._last_fix_t_ns: int | None = None
         self._rejections_in_row = 0
+        self._core: Any = None  # the compiled filter, once run_block has used it
 
     @property
     def stats(self) -> CssStats:
         """A snapshot of the counters (fixes used/rejected, dropouts, resets)."""
+        core = self._core
+        if core is not None:
+            return CssStats(core.frames, core.fixes_seen, core.fixes_used, core.fixes_rejected,
+                            core.can_speed_used, core.can_yaw_rate_used, core.dropouts,
+                            core.longest_gps_gap_s, core.resets)
         return replace(self._stats)
 
     def step(self, obs: Observation, projection: LocalProjection | None = None) -> CssState:
@@ -304,10 +313,20 @@ class CssFilter:
             return self._state(obs.t_ns, used, rejected)
         return self._unknown_state(obs.t_ns, obs.gps if kind == _UNKNOWN_AT_FIX else None)
 
-    def run_block(self, block: ObservationBlock, projection: LocalProjection | None = None) -> CssBlock:
-        """:meth:`step` for every frame of *block*, as one :class:`CssBlock` (the same values)."""
+    def run_block(self, block: ObservationBlock, projection: LocalProjection | None = None, *,
+                  compiled: bool = True) -> CssBlock:
+        """:meth:`step` for every frame of *block*, as one :class:`CssBlock` (the same values).
+
+        The frames run in the compiled filter (:class:`estimator._css_kernel.CssCore`, the same
+        logic on C doubles) when it is built and this filter has not stepped in Python before;
+        else in Python, frame by frame (the reference).
+        """
         if projection is not None:
             self.projection = projection
+        if compiled and accel.css_kernel is not None and (self._core is not None or self._stats.frames == 0):
+            return self._run_compiled(block)
+        if self._core is not None:
+            raise EstimatorError("this CSS filter runs compiled; it cannot continue frame by frame")
         n = len(block)
         states = np.full((n, _DIM_X), np.nan)
         variances = np.full((n, _DIM_X), np.inf)
@@ -343,6 +362,61 @@ class CssFilter:
             yaw_rate=states[:, IYAW], variances=variances, gps_used=flags[:, 0],
             gps_rejected=flags[:, 1], initialised=flags[:, 2],
         )
+
+    def _run_compiled(self, block: ObservationBlock) -> CssBlock:
+        core = self._core
+        if core is None:
+            assert accel.css_kernel is not None
+            core = self._core = accel.css_kernel.CssCore(self.config)
+        n = len(block)
+        states = np.full((n, _DIM_X), np.nan)
+        variances = np.full((n, _DIM_X), np.inf)
+        flags = np.zeros((n, 3), dtype=np.uint8)  # GPS used, GPS rejected, relative frame
+        kind = np.zeros(n, dtype=np.int8)
+        speed_col, yaw_col = SIGNAL_NAMES.index("speed"), SIGNAL_NAMES.index("yaw_rate")
+        gps = block.gps
+        before = (core.older_frames, core.lockouts, core.relative_starts, core.resets)
+        column = np.ascontiguousarray
+        core.run(
+            column(block.t_ns, dtype=np.int64),
+            column(block.signals[:, speed_col]), column(block.ages_s[:, speed_col]),
+            column(block.signals[:, yaw_col]), column(block.ages_s[:, yaw_col]),
+            gps.has_fix.view(np.uint8), np.ascontiguousarray(gps.t_ns, dtype=np.int64), gps.x, gps.y,
+            np.ascontiguousarray(gps.covariance), states, variances, flags, kind,
+        )
+        self._log_core_events(before, core)
+        lat, lon = np.full(n, np.nan), np.full(n, np.nan)
+        at_fix = kind == _UNKNOWN_AT_FIX
+        if at_fix.any():  # before initialisation: the raw fix, with its own variance
+            states[at_fix, IX], states[at_fix, IY] = gps.x[at_fix], gps.y[at_fix]
+            lat[at_fix], lon[at_fix] = gps.lat[at_fix], gps.lon[at_fix]
+            for i in np.flatnonzero(at_fix).tolist():
+                fix = gps.measurement(i)
+                assert fix is not None
+                variances[i, IX] = variances[i, IY] = self._gps_sigma(fix) ** 2
+        initialised = kind == _STATE
+        project = initialised & (flags[:, 2] == 0)
+        if project.any() and self.projection is not None:
+            lat[project], lon[project] = self.projection.to_geodetic(states[project, IX], states[project, IY])
+        return CssBlock(
+            t_ns=block.t_ns.copy(), x=states[:, IX], y=states[:, IY], lat=lat, lon=lon,
+            heading=states[:, IHEAD], speed=states[:, ISPEED], accel=states[:, IACCEL],
+            yaw_rate=states[:, IYAW], variances=variances, gps_used=flags[:, 0].astype(bool),
+            gps_rejected=flags[:, 1].astype(bool), initialised=initialised,
+        )
+
+    @staticmethod
+    def _log_core_events(before: tuple[int, int, int, int], core: Any) -> None:
+        older, lockouts, relative, resets = before
+        if core.older_frames > older:
+            logger.warning("CSS: %d frame(s) older than the previous one; not fused",
+                           core.older_frames - older)
+        if core.lockouts > lockouts:
+            logger.warning("CSS rejected %d fixes in a row; re-acquiring the pose", core.max_rejections)
+        if core.relative_starts > relative:
+            logger.info("no GPS fix: CSS dead-reckons from CAN in a relative frame (lat/lon NaN)")
+        if core.resets > resets:
+            logger.info("CSS pose re-acquired from GPS")
 
     def _advance(
         self, index: int, t_ns: int, can_speed: float, speed_age: float, can_yaw: float, yaw_age: float,

@@ -82,7 +82,7 @@ def test_css_block_equals_per_frame_steps() -> None:
     for a in aligned:
         for i in range(len(a)):
             states.append(per_frame.step(a.observations.frame(i), a.projection))
-    rows = [block.run_block(a.observations, a.projection) for a in aligned]
+    rows = [block.run_block(a.observations, a.projection, compiled=False) for a in aligned]
     got = [r.frame(i) for r in rows for i in range(len(r))]
     assert len(got) == len(states) > 400
     for g, s in zip(got, states, strict=True):
@@ -220,3 +220,28 @@ def test_compiled_kernels_equal_the_numpy_reference(rng: np.random.Generator, mo
     for got, want in zip(blocks, ref_blocks, strict=True):
         np.testing.assert_allclose(got.loglik, want.loglik, rtol=1e-13, atol=1e-9)
         np.testing.assert_allclose(got.posterior, want.posterior, rtol=0, atol=1e-9)
+
+
+@pytest.mark.skipif(__import__("estimator.accel").accel.css_kernel is None, reason="kernels not built")
+@pytest.mark.parametrize("stem", DRIVES)
+def test_compiled_css_equals_the_python_filter(stem: str) -> None:
+    """The same initialisation, gating and re-acquisition frames; states equal to rounding."""
+    with open_drive(RECORDINGS / f"{stem}.mcap") as drive:
+        aligned = list(Aligner(CanDecoder.from_files(), 10.0, 37).blocks(drive.records()))
+    reference, compiled = CssFilter(), CssFilter()
+    want = [reference.run_block(a.observations, a.projection, compiled=False) for a in aligned]
+    got = [compiled.run_block(a.observations, a.projection, compiled=True) for a in aligned]
+
+    def column(blocks: list, name: str) -> np.ndarray:
+        return np.concatenate([getattr(b, name) for b in blocks])
+
+    for name in ("initialised", "gps_used", "gps_rejected"):
+        assert np.array_equal(column(got, name), column(want, name)), name
+    for name, tolerance in (("x", 1e-6), ("y", 1e-6), ("heading", 1e-9), ("speed", 1e-9), ("accel", 1e-8),
+                            ("yaw_rate", 1e-9), ("lat", 1e-11), ("lon", 1e-11)):
+        np.testing.assert_allclose(column(got, name), column(want, name), rtol=0, atol=tolerance,
+                                   equal_nan=True, err_msg=name)
+    np.testing.assert_allclose(column(got, "variances"), column(want, "variances"), rtol=1e-7, equal_nan=True)
+    assert compiled.stats == reference.stats
+    with pytest.raises(Exception, match="runs compiled"):
+        compiled.run_block(aligned[0].observations, aligned[0].projection, compiled=False)
