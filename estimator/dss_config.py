@@ -1,4 +1,4 @@
-"""The DSS configuration file: metastate lists and FSMs per RC (and optionally ECS/TCS) state.
+"""The DSS configuration file: the metastate list per RC (and optionally ECS/TCS) state.
 
 Format (the shipped ``estimator/data/dss.toml`` documents it in its header)::
 
@@ -8,9 +8,6 @@ Format (the shipped ``estimator/data/dss.toml`` documents it in its header)::
 
     [rc.Road]
     members = ["Straight", "Stop", "LeftLaneChange", "RightLaneChange"]
-    fsm = "learned"                      # or a table, one row per member:
-    # [rc.Road.fsm]
-    # Straight = { Straight = 0.9, Stop = 0.1 }
 
     [[override]]                         # rc / ecs / tcs each optional
     rc = "Highway"
@@ -20,19 +17,22 @@ Format (the shipped ``estimator/data/dss.toml`` documents it in its header)::
 ``DssConfiguration.load(path)`` reads the shipped file, then (when *path* is given) the user's
 file over it: an ``[rc.X]`` table of the user replaces the shipped one, the user's overrides are
 appended after the shipped ones. Every error is a :class:`ConfigError` naming the file and line.
+
+Required RC tables: Intersection, Road, Highway, OnRamp, OffRamp, Unknown. Two keys of the first
+release are errors that say why: an ``[rc.Ramp]`` table (or an override naming ``Ramp``), since the
+single ramp state became ``OnRamp`` and ``OffRamp``; and an ``fsm`` key (in an ``[rc.X]`` table or
+an override), since those per-roadway FSM tables were parsed but never used by the DSS: the
+metastate FSM is learned from labelled drives and stored in the model file (``replay train``).
 """
 
 from __future__ import annotations
 
-import math
 import re
 import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
-
-import numpy as np
+from typing import Any
 
 from estimator.errors import ConfigError
 from estimator.vocabulary import (
@@ -40,24 +40,28 @@ from estimator.vocabulary import (
     DEFAULT_ECS,
     DEFAULT_TCS,
     MANEUVERS,
+    RC_RAMP_REMOVED,
     RC_UNKNOWN,
     STRAIGHT,
 )
 
 SHIPPED_PATH = Path(__file__).with_name("data") / "dss.toml"
 FORMAT_VERSION = 1
-_PROBABILITY_TOLERANCE = 1e-6
-
-#: A metastate FSM: from-state -> {to-state: probability}; or "learned" from labelled drives.
-Fsm = Mapping[str, Mapping[str, float]] | Literal["learned"]
+FSM_REMOVED = (
+    "the per-roadway 'fsm' setting was removed (the DSS never used it: the metastate FSM is learned "
+    "from labelled drives by `replay train` and stored in the model file); delete this key"
+)
+RAMP_REMOVED = (
+    f"RC state {RC_RAMP_REMOVED!r} was replaced by 'OnRamp' (a link that leads onto a motorway) and "
+    "'OffRamp' (a link that leaves it); give [rc.OnRamp] and [rc.OffRamp] tables instead"
+)
 
 
 @dataclass(frozen=True)
 class RcConfiguration:
-    """The metastate list and FSM for one RC state."""
+    """The metastate list for one RC state."""
 
     members: tuple[str, ...]  # in MANEUVERS order
-    fsm: Fsm
     source: str  # "file:line" of its table, for messages
 
 
@@ -71,7 +75,6 @@ class Override:
     members: tuple[str, ...] | None
     add: tuple[str, ...]
     remove: tuple[str, ...]
-    fsm: Fsm | None
     source: str
 
     def matches(self, rc: str, ecs: str, tcs: str) -> bool:
@@ -86,7 +89,7 @@ class Override:
 
 @dataclass(frozen=True)
 class DssConfiguration:
-    """Validated DSS configurations; look them up with :meth:`members_for` and :meth:`fsm_for`."""
+    """Validated DSS configurations; look them up with :meth:`members_for`."""
 
     rc: Mapping[str, RcConfiguration]
     overrides: tuple[Override, ...] = ()
@@ -137,35 +140,6 @@ class DssConfiguration:
         members = set(override.members if override.members is not None else base.members)
         members = (members | set(override.add)) - set(override.remove)
         return _ordered(members)
-
-    def fsm_for(self, rc: str, ecs: str = DEFAULT_ECS, tcs: str = DEFAULT_TCS) -> Fsm:
-        """The metastate FSM: "learned", or from -> {to: probability} restricted to the members.
-
-        A table restricted to fewer members (an override removed some) is renormalised per row;
-        a row whose every target was removed goes to Straight with probability 1.
-        """
-        override = self._override(rc, ecs, tcs)
-        fsm = override.fsm if override is not None and override.fsm is not None else self._rc(rc).fsm
-        if isinstance(fsm, str):
-            return fsm
-        members = self.members_for(rc, ecs, tcs)
-        table: dict[str, dict[str, float]] = {}
-        for origin in members:
-            row = {to: p for to, p in fsm.get(origin, {}).items() if to in members}
-            total = sum(row.values())
-            table[origin] = {to: p / total for to, p in row.items()} if total > 0 else {STRAIGHT: 1.0}
-        return table
-
-
-def log_transition_matrix(fsm: Mapping[str, Mapping[str, float]], members: Sequence[str]) -> np.ndarray:
-    """(M, M) log transition probabilities in the order of *members*; -inf where not allowed."""
-    index = {m: i for i, m in enumerate(members)}
-    matrix = np.full((len(members), len(members)), -np.inf)
-    for origin, row in fsm.items():
-        for to, p in row.items():
-            if origin in index and to in index and p > 0:
-                matrix[index[origin], index[to]] = math.log(p)
-    return matrix
 
 
 def impossible_frames(
@@ -278,6 +252,8 @@ def _parse_file(path: Path) -> _ParsedFile:
     rc_tables = data.get("rc", {})
     if not isinstance(rc_tables, dict):
         raise loc.error("'rc' must be a table of RC states ([rc.Road] ...)", None, "rc")
+    if RC_RAMP_REMOVED in rc_tables:
+        raise loc.error(f"[rc.{RC_RAMP_REMOVED}]: {RAMP_REMOVED}", f"rc.{RC_RAMP_REMOVED}")
     rc = {name: _parse_rc(name, table, loc) for name, table in rc_tables.items()}
     raw_overrides = data.get("override", [])
     if not isinstance(raw_overrides, list):
@@ -290,10 +266,12 @@ def _parse_rc(name: str, table: Any, loc: _Locator) -> RcConfiguration:
     where = f"rc.{name}"
     if not isinstance(table, dict):
         raise loc.error(f"[{where}] must be a table", None, name)
-    unknown = set(table) - {"members", "fsm"}
+    if "fsm" in table:
+        raise loc.error(f"[{where}] fsm: {FSM_REMOVED}", where, "fsm")
+    unknown = set(table) - {"members"}
     if unknown:
         raise loc.error(
-            f"[{where}]: unknown key {sorted(unknown)[0]!r} (expected members, fsm)",
+            f"[{where}]: unknown key {sorted(unknown)[0]!r} (expected members)",
             where,
             sorted(unknown)[0],
         )
@@ -304,14 +282,15 @@ def _parse_rc(name: str, table: Any, loc: _Locator) -> RcConfiguration:
         raise loc.error(
             f"[{where}] members lack {STRAIGHT!r}, which every configuration must hold", where, "members"
         )
-    fsm = _parse_fsm(table.get("fsm", "learned"), members, loc, where)
-    return RcConfiguration(members, fsm, f"{loc.path}:{loc.line(where)}")
+    return RcConfiguration(members, f"{loc.path}:{loc.line(where)}")
 
 
 def _parse_override(index: int, table: Any, loc: _Locator) -> Override:
     if not isinstance(table, dict):
         raise loc.error("[[override]] must be a table", "override", occurrence=index)
-    allowed = {"rc", "ecs", "tcs", "members", "add", "remove", "fsm"}
+    if "fsm" in table:
+        raise loc.error(f"[[override]] fsm: {FSM_REMOVED}", "override", "fsm", index)
+    allowed = {"rc", "ecs", "tcs", "members", "add", "remove"}
     unknown = set(table) - allowed
     if unknown:
         key = sorted(unknown)[0]
@@ -320,6 +299,8 @@ def _parse_override(index: int, table: Any, loc: _Locator) -> Override:
     for key, value in selectors.items():
         if value is not None and not isinstance(value, str):
             raise loc.error(f"[[override]] {key} must be a string", "override", key, index)
+    if selectors["rc"] == RC_RAMP_REMOVED:
+        raise loc.error(f"[[override]] rc: {RAMP_REMOVED}", "override", "rc", index)
     if all(v is None for v in selectors.values()):
         raise loc.error("[[override]] needs at least one of rc, ecs, tcs", "override", occurrence=index)
     members = _members(table["members"], loc, "override", "members", index) if "members" in table else None
@@ -329,7 +310,6 @@ def _parse_override(index: int, table: Any, loc: _Locator) -> Override:
         raise loc.error(f"[[override]] cannot remove {STRAIGHT!r}", "override", "remove", index)
     if members is not None and STRAIGHT not in members:
         raise loc.error(f"[[override]] members lack {STRAIGHT!r}", "override", "members", index)
-    fsm = _parse_fsm(table["fsm"], None, loc, "override", index) if "fsm" in table else None
     return Override(
         selectors["rc"],
         selectors["ecs"],
@@ -337,53 +317,8 @@ def _parse_override(index: int, table: Any, loc: _Locator) -> Override:
         members,
         add,
         remove,
-        fsm,
         f"{loc.path}:{loc.line('override', occurrence=index)}",
     )
-
-
-def _parse_fsm(
-    value: Any, members: tuple[str, ...] | None, loc: _Locator, where: str, occurrence: int = 0
-) -> Fsm:
-    if value == "learned":
-        return "learned"
-    if not isinstance(value, dict):
-        raise loc.error(f'[{where}] fsm must be "learned" or a table of rows', where, "fsm", occurrence)
-    # Rows live in a [<where>.fsm] sub-table when there is one, else inline after "fsm =".
-    sub = f"{where}.fsm"
-    in_sub = where != "override" and loc.table_line(sub) is not None
-    row_table = sub if in_sub else where
-
-    def row_error(message: str, origin: str | None) -> ConfigError:
-        if origin is None or not in_sub:
-            return loc.error(f"[{where}] {message}", where, "fsm", occurrence)
-        return loc.error(f"[{where}] {message}", row_table, origin, as_key=True)
-
-    table: dict[str, dict[str, float]] = {}
-    for origin, row in value.items():
-        if origin not in MANEUVERS:
-            raise row_error(f"fsm: unknown maneuver {origin!r}", origin)
-        if not isinstance(row, dict):
-            raise row_error(f"fsm row {origin!r} must be an inline table {{ To = p }}", origin)
-        for to, p in row.items():
-            if to not in MANEUVERS:
-                raise row_error(f"fsm {origin} -> {to}: unknown maneuver {to!r}", origin)
-            if isinstance(p, bool) or not isinstance(p, int | float) or not 0.0 <= p <= 1.0:
-                raise row_error(f"fsm {origin} -> {to}: probability {p!r} not in [0, 1]", origin)
-            if members is not None and to not in members:
-                raise row_error(f"fsm {origin} -> {to}: {to!r} is not a member", origin)
-        total = sum(row.values())
-        if abs(total - 1.0) > _PROBABILITY_TOLERANCE:
-            raise row_error(f"fsm row {origin!r} sums to {total:.6g}, not 1", origin)
-        table[origin] = {to: float(p) for to, p in row.items()}
-    if members is not None:
-        missing = [m for m in members if m not in table]
-        if missing:
-            raise row_error(f"fsm has no row for member {missing[0]!r}", None)
-        stray = [m for m in table if m not in members]
-        if stray:
-            raise row_error(f"fsm row {stray[0]!r} is not a member", stray[0])
-    return table
 
 
 def _members(value: Any, loc: _Locator, where: str, key: str, occurrence: int = 0) -> tuple[str, ...]:

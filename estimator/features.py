@@ -28,7 +28,37 @@ yaw_rate_log              1        sign(w) log1p(|w| / 2 deg/s): the heavy-taile
                                    compressed so that turns (20+ deg/s) do not swamp the small
                                    lane-change signature (1-3 deg/s) in a Gaussian mixture.
 steering_log              1        sign(d) log1p(|d| / 10 deg), the same for the steering wheel.
+------------------------  -------  --------------------------------------------------------------
+*map-relative* (from the frame's RC decision, ``road``; feature set 2)
+------------------------  -------  --------------------------------------------------------------
+road_heading_rel          deg      heading relative to the matched way in the direction of travel
+                                   (wrapped): a few degrees while changing lanes, tens at a turn,
+                                   ~0 on a curve, which the CSS heading change cannot tell apart.
+road_lateral_shift        m        sideways motion relative to the road over ``lateral_window_s``:
+                                   the sum of speed * sin(road_heading_rel) * dt. About +-3.5 m
+                                   after a lane change and ~0 on a curve, whatever the GPS bias.
+road_curvature            1/km     curvature of the road ahead (heading change over the next
+                                   RcsConfig.curvature_lookahead_m, positive left): a bend ahead.
+junction_ahead            m        along the road to the next urban junction node ahead, at most
+                                   ``JUNCTION_CAP_M``: a blinker near a junction announces a turn,
+                                   one far from it a lane change; braking towards it a stop.
+diverge_ahead             m        along the road to the next diverge (off-ramp start), at most
+                                   ``RAMP_CAP_M``: ExitHighway begins before it.
+merge_ahead               m        along the road to the next merge (on-ramp end), at most
+                                   ``RAMP_CAP_M``: an on-ramp ends there.
+merge_behind              m        along the road back to the last merge passed, at most
+                                   ``RAMP_CAP_M``: EnterHighway ends after it.
+stop_vs_junction          1        log((v^2 / 2b + 5 m) / (junction_ahead + 5 m)), clipped to +-3,
+                                   b = max(-long_accel, 0.1 m/s^2): 0 when the braking would end
+                                   at the junction ahead, negative when it ends well before
+                                   (a queue), positive when it would not stop there.
 ========================  =======  ==============================================================
+
+Without a map, or where RC is Unknown (no road matched), the map-relative features take the
+values of "no information": relative heading, shift and curvature 0, distances at their caps.
+Models trained on feature set 1 (the first fourteen) still load and run: they select their
+features by name (:meth:`FeatureExtractor.select`); a model naming a feature this version does not
+compute is a :class:`~estimator.errors.ModelFileError`.
 
 Missing values (a signal never received, the CSS not yet initialised): the fill is the neutral
 value of the component, 0 for everything (no acceleration, straight, pedal and lamps off, no
@@ -44,13 +74,16 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 
-from estimator.observation import CssState, Observation
+from estimator.errors import ModelFileError
+from estimator.observation import SIGNAL_NAMES, CssBlock, CssState, Observation, ObservationBlock
 
 #: Bump when the meaning, order or scaling of any component changes (model files record it).
-FEATURE_SET_VERSION = "css-features/1"
+#: Version 2 adds the map-relative features after the fourteen of version 1 (unchanged).
+FEATURE_SET_VERSION = "css-features/2"
 
 _COMPONENTS: tuple[tuple[str, str], ...] = (
     ("speed", "m/s"),
@@ -67,7 +100,27 @@ _COMPONENTS: tuple[tuple[str, str], ...] = (
     ("blinker_right_time", "1"),
     ("yaw_rate_log", "1"),
     ("steering_log", "1"),
+    ("road_heading_rel", "deg"),
+    ("road_lateral_shift", "m"),
+    ("road_curvature", "1/km"),
+    ("junction_ahead", "m"),
+    ("diverge_ahead", "m"),
+    ("merge_ahead", "m"),
+    ("merge_behind", "m"),
+    ("stop_vs_junction", "1"),
 )
+#: The feature set of the first release (models trained on it select these).
+FEATURE_SET_1: tuple[str, ...] = tuple(name for name, _ in _COMPONENTS[:14])
+#: The map-relative features (feature set 2).
+MAP_FEATURES: tuple[str, ...] = tuple(name for name, _ in _COMPONENTS[14:])
+
+#: Caps of the along-road distances (m): "nothing near" beyond them, and without a map.
+JUNCTION_CAP_M = 150.0
+RAMP_CAP_M = 400.0
+#: stop_vs_junction: the braking deceleration floor (m/s^2), the distance offset (m), the clip
+STOP_MIN_DECEL = 0.1
+STOP_OFFSET_M = 5.0
+STOP_CLIP = 3.0
 
 #: A frame-to-frame jump of the CSS position larger than this (m) is a re-acquisition, not motion.
 _POSE_JUMP_M = 10.0
@@ -127,8 +180,23 @@ class _Blinker:
         return self.active_s
 
 
+def _road_values(road: Any) -> tuple[float, float, float, float, float, float, float]:
+    """(heading_rel rad, curvature 1/m, junction, diverge, merge ahead, merge behind m, matched)
+    of an RC decision (None, or no road matched: the values of "no information")."""
+    if road is None or getattr(road, "way_id", None) is None:
+        return 0.0, 0.0, math.inf, math.inf, math.inf, math.inf, 0.0
+    rel = road.heading_rel_rad if math.isfinite(road.heading_rel_rad) else 0.0
+    curv = road.curvature_ahead if math.isfinite(road.curvature_ahead) else 0.0
+    return (rel, curv, road.junction_ahead_m, road.diverge_ahead_m, road.merge_ahead_m,
+            road.merge_behind_m, 1.0)
+
+
 class FeatureExtractor:
-    """Per-frame HMM features; one instance per drive (or :meth:`reset` between drives)."""
+    """Per-frame HMM features; one instance per drive (or :meth:`reset` between drives).
+
+    ``names`` selects (and orders) the features to return, e.g. a model file's: every feature is
+    computed, the selection is returned; None = all of this version (``ALL_NAMES``).
+    """
 
     def __init__(
         self,
@@ -138,6 +206,7 @@ class FeatureExtractor:
         lateral_window_s: float = 3.0,
         blinker_hold_s: float = 1.0,
         blinker_tau_s: float = 2.0,
+        names: Sequence[str] | None = None,
     ):
         if rate_hz <= 0.0 or heading_window_s <= 0.0 or lateral_window_s <= 0.0 or blinker_tau_s <= 0.0:
             raise ValueError(
@@ -149,11 +218,27 @@ class FeatureExtractor:
         self.lateral_window_s = lateral_window_s
         self.blinker_hold_s = blinker_hold_s
         self.blinker_tau_s = blinker_tau_s
-        self.names: tuple[str, ...] = tuple(name for name, _ in _COMPONENTS)
-        self.units: tuple[str, ...] = tuple(unit for _, unit in _COMPONENTS)
+        self._columns = self.select(names if names is not None else ALL_NAMES)
+        self.names: tuple[str, ...] = tuple(ALL_NAMES[i] for i in self._columns)
+        self.units: tuple[str, ...] = tuple(ALL_UNITS[i] for i in self._columns)
         self._heading_frames = max(1, round(heading_window_s * rate_hz))
         self._lateral_frames = max(1, round(lateral_window_s * rate_hz))
         self.reset()
+
+    @staticmethod
+    def select(names: Sequence[str]) -> np.ndarray:
+        """Column indices of *names* among all features; an unknown name is a ModelFileError."""
+        unknown = [n for n in names if n not in ALL_NAMES]
+        if unknown:
+            raise ModelFileError(
+                f"the models use feature(s) {unknown} that this version ({FEATURE_SET_VERSION}) cannot "
+                f"compute (it knows {list(ALL_NAMES)}); retrain with `replay train`")
+        return np.array([ALL_NAMES.index(n) for n in names], dtype=np.intp)
+
+    @property
+    def uses_map(self) -> bool:
+        """Whether any selected feature is map-relative."""
+        return any(n in MAP_FEATURES for n in self.names)
 
     def reset(self) -> None:
         """Forget all history (start of a new drive)."""
@@ -162,9 +247,14 @@ class FeatureExtractor:
         self._history = _History(max(self._heading_frames, self._lateral_frames) + 1)
         self._left = _Blinker(hold, dt)
         self._right = _Blinker(hold, dt)
+        self._shift = np.zeros(self._lateral_frames)  # per-frame sideways motion relative to the road
+        self._shift_count = 0
 
-    def step(self, obs: Observation, css: CssState) -> np.ndarray:
-        """The feature vector (F,) float64 for this frame; always finite."""
+    def step(self, obs: Observation, css: CssState, road: Any = None) -> np.ndarray:
+        """The feature vector (F,) float64 for this frame; always finite.
+
+        *road*: the frame's :class:`geo.rcs.RcDecision` (None without a map or a position).
+        """
         sig = obs.signals
         can_speed = _signal(sig, "speed")
         css_speed = css.speed if css.initialised else math.nan
@@ -179,6 +269,14 @@ class FeatureExtractor:
         heading_change, lateral_offset = self._context(css)
         left_s = self._left.step(turn_left)
         right_s = self._right.step(turn_right)
+        rel, curv, junction, diverge, merge, behind, matched = _road_values(road)
+        dt = 1.0 / self.rate_hz
+        # (no fall back to CAN speed here: speed is finite by construction above)
+        self._shift[self._shift_count % len(self._shift)] = speed * math.sin(rel) * dt * matched
+        self._shift_count += 1
+        junction_m = min(junction, JUNCTION_CAP_M)
+        decel = max(-long_accel, STOP_MIN_DECEL)
+        stop_ratio = math.log((speed * speed / (2.0 * decel) + STOP_OFFSET_M) / (junction_m + STOP_OFFSET_M))
         vector = np.array(
             [
                 speed,
@@ -195,10 +293,18 @@ class FeatureExtractor:
                 math.tanh(right_s / self.blinker_tau_s),
                 signed_log(yaw_rate, YAW_RATE_LOG_SCALE_DEG_S),
                 signed_log(steering, STEERING_LOG_SCALE_DEG),
+                math.degrees(rel),
+                float(np.sum(self._shift)),
+                curv * 1000.0,
+                junction_m,
+                min(diverge, RAMP_CAP_M),
+                min(merge, RAMP_CAP_M),
+                min(behind, RAMP_CAP_M),
+                min(max(stop_ratio, -STOP_CLIP), STOP_CLIP),
             ]
         )
         # a CAN value of +-inf would survive the fills above; the contract is a finite vector
-        return np.where(np.isfinite(vector), vector, 0.0)
+        return np.where(np.isfinite(vector), vector, 0.0)[self._columns]
 
     def _context(self, css: CssState) -> tuple[float, float]:
         """Heading change (deg) and lateral offset (m) over their windows, 0 while unknown."""
@@ -224,6 +330,137 @@ class FeatureExtractor:
             lateral_offset = -math.sin(h0) * (css.x - x0) + math.cos(h0) * (css.y - y0)
         return heading_change, lateral_offset
 
+    # ---- blocks of frames ----------------------------------------------------------------------
+
+    def extract_block(self, obs: ObservationBlock, css: CssBlock, road: Any = None) -> np.ndarray:
+        """Features (B, F) of B consecutive frames, equal to :meth:`step` frame by frame (to
+        rounding, 1e-12), carrying the history across blocks. *road*: the frames'
+        :class:`geo.rcs.RoadBlock` (None without a map; its rows without an update count as None).
+        """
+        n = len(obs)
+        if len(css) != n or (road is not None and len(road) != n):
+            raise ValueError(f"extract_block needs blocks of one length: {n} observations, {len(css)} "
+                             f"CSS states, {len(road) if road is not None else '-'} road rows")
+        sig = {name: obs.signals[:, j] for j, name in enumerate(SIGNAL_NAMES)}
+        init = np.asarray(css.initialised, dtype=bool)
+        nan = np.full(n, math.nan)
+
+        def first_finite(*cols: np.ndarray) -> np.ndarray:
+            out = np.zeros(n)
+            for col in reversed(cols):
+                out = np.where(np.isfinite(col), col, out)
+            return out
+
+        speed = first_finite(np.where(init, css.speed, nan), sig["speed"])
+        yaw_rate = first_finite(sig["yaw_rate"], np.where(init, np.degrees(css.yaw_rate), nan))
+        steering = first_finite(sig["steering_wheel_angle"])
+        long_accel = first_finite(sig["long_accel"], np.where(init, css.accel, nan))
+        lat_accel = first_finite(sig["lat_accel"], speed * np.radians(yaw_rate))
+        turn_left = first_finite(sig["turn_left"])
+        turn_right = first_finite(sig["turn_right"])
+        heading_change, lateral_offset = self._context_block(css, init)
+        left_s = self._blinker_block(self._left, turn_left)
+        right_s = self._blinker_block(self._right, turn_right)
+        rel, curv, junction, diverge, merge, behind, matched = self._road_block(road, n)
+        shift = self._shift_block(speed * np.sin(rel) * (1.0 / self.rate_hz) * matched)
+        junction_m = np.minimum(junction, JUNCTION_CAP_M)
+        decel = np.maximum(-long_accel, STOP_MIN_DECEL)
+        with np.errstate(invalid="ignore", over="ignore"):
+            stopping_m = speed * speed / (2.0 * decel) + STOP_OFFSET_M
+            stop_ratio = np.log(stopping_m / (junction_m + STOP_OFFSET_M))
+        columns = [
+            speed, long_accel, lat_accel, yaw_rate, steering, first_finite(sig["brake"]), turn_left,
+            turn_right, heading_change, lateral_offset, np.tanh(left_s / self.blinker_tau_s),
+            np.tanh(right_s / self.blinker_tau_s),
+            np.sign(yaw_rate) * np.log1p(np.abs(yaw_rate) / YAW_RATE_LOG_SCALE_DEG_S),
+            np.sign(steering) * np.log1p(np.abs(steering) / STEERING_LOG_SCALE_DEG),
+            np.degrees(rel), shift, curv * 1000.0, junction_m, np.minimum(diverge, RAMP_CAP_M),
+            np.minimum(merge, RAMP_CAP_M), np.minimum(behind, RAMP_CAP_M),
+            np.clip(stop_ratio, -STOP_CLIP, STOP_CLIP),
+        ]  # fmt: skip
+        if not n:
+            return np.empty((0, len(self._columns)))
+        matrix = np.column_stack([columns[i] for i in self._columns])
+        return np.where(np.isfinite(matrix), matrix, 0.0)
+
+    def _context_block(self, css: CssBlock, init: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """heading_change (deg) and lateral_offset (m) of a block, carrying the history."""
+        hist = self._history
+        size = len(hist.data)
+        kept = min(hist.count, size)
+        old = hist.data[[(hist.count - kept + j) % size for j in range(kept)]] if kept else np.empty((0, 3))
+        known = init & np.isfinite(css.heading)
+        new = np.column_stack([np.where(known, css.heading, np.nan), np.where(known, css.x, np.nan),
+                               np.where(known, css.y, np.nan)])
+        rows = np.vstack([old, new])
+        g = np.arange(kept, len(rows))
+        known_all = np.concatenate([np.zeros(kept, bool), known])
+        jump = np.zeros(len(rows), bool)
+        if len(rows) > 1:
+            with np.errstate(invalid="ignore"):
+                step = np.hypot(np.diff(rows[:, 1]), np.diff(rows[:, 2]))
+                jump[1:] = known_all[1:] & (step > _POSE_JUMP_M)
+        start = np.maximum.accumulate(np.where(jump, np.arange(len(rows)), 0))
+        then = rows[np.maximum(g - self._heading_frames, start[g])]
+        base = rows[np.maximum(g - self._lateral_frames, start[g])]
+        h, x, y = new[:, 0], new[:, 1], new[:, 2]
+        with np.errstate(invalid="ignore"):
+            dh = np.degrees(math.pi - np.remainder(math.pi - (h - then[:, 0]), 2.0 * math.pi))
+            lat = -np.sin(base[:, 0]) * (x - base[:, 1]) + np.cos(base[:, 0]) * (y - base[:, 2])
+        heading_change = np.where(known & np.isfinite(then[:, 0]), dh, 0.0)
+        lateral_offset = np.where(known & np.isfinite(base[:, 0]), lat, 0.0)
+        # carry: the rows since the last restart, at most the ring's length
+        last_start = int(start[-1]) if len(rows) else 0
+        tail = rows[max(last_start, len(rows) - size):]
+        fresh = _History(size)  # count <= size: back() clamps to the rows kept, as before
+        for row in tail:
+            fresh.push(float(row[0]), float(row[1]), float(row[2]))
+        self._history = fresh
+        return heading_change, lateral_offset
+
+    @staticmethod
+    def _blinker_block(blinker: _Blinker, lamp: np.ndarray) -> np.ndarray:
+        """Active time of an indicator per frame (plain floats: exactly the per-frame recursion)."""
+        out = np.empty(len(lamp))
+        hold, dt = blinker.hold_frames, blinker.dt
+        off, active = blinker.off_frames, blinker.active_s
+        for i, value in enumerate(lamp.tolist()):
+            off = 0 if value > 0.5 else off + 1
+            active = active + dt if off <= hold else 0.0
+            out[i] = active
+        blinker.off_frames, blinker.active_s = off, active
+        return out
+
+    def _shift_block(self, increments: np.ndarray) -> np.ndarray:
+        """road_lateral_shift: the sum of the last ``lateral_window_s`` increments, carried."""
+        size = len(self._shift)
+        count = self._shift_count
+        kept = min(count, size)
+        old = self._shift[[(count - kept + j) % size for j in range(kept)]]
+        seq = np.concatenate([np.zeros(size - kept), old, increments])
+        windows = np.lib.stride_tricks.sliding_window_view(seq, size)[len(seq) - size + 1 - len(increments):]
+        total = count + len(increments)
+        last = seq[len(seq) - min(size, total):]
+        for j, value in enumerate(last.tolist()):  # the ring as the per-frame path leaves it
+            self._shift[(total - len(last) + j) % size] = value
+        self._shift_count = total
+        return windows.sum(axis=1)
+
+    @staticmethod
+    def _road_block(road: Any, n: int) -> tuple[np.ndarray, ...]:
+        if road is None:
+            zeros, inf = np.zeros(n), np.full(n, math.inf)
+            return zeros, zeros, inf, inf, inf, inf, zeros
+        matched = np.asarray(road.updated, bool) & (np.asarray(road.way_id) >= 0)
+        rel = np.where(matched & np.isfinite(road.heading_rel_rad), road.heading_rel_rad, 0.0)
+        curv = np.where(matched & np.isfinite(road.curvature_ahead), road.curvature_ahead, 0.0)
+
+        def dist(values: np.ndarray) -> np.ndarray:
+            return np.where(matched, values, math.inf)
+
+        return (rel, curv, dist(road.junction_ahead_m), dist(road.diverge_ahead_m), dist(road.merge_ahead_m),
+                dist(road.merge_behind_m), matched.astype(float))
+
     def extract_batch(
         self, observations: Sequence[Observation], css_states: Sequence[CssState]
     ) -> np.ndarray:
@@ -248,4 +485,8 @@ class FeatureExtractor:
         return out
 
 
-__all__ = ["FEATURE_SET_VERSION", "FeatureExtractor", "signed_log"]
+ALL_NAMES: tuple[str, ...] = tuple(name for name, _ in _COMPONENTS)
+ALL_UNITS: tuple[str, ...] = tuple(unit for _, unit in _COMPONENTS)
+
+__all__ = ["ALL_NAMES", "FEATURE_SET_1", "FEATURE_SET_VERSION", "MAP_FEATURES", "FeatureExtractor",
+           "signed_log"]

@@ -381,6 +381,7 @@ def train_metastates(
     drives: Sequence[str] = (),
     fsm: MetastateFsm | None = None,
     label_sequences: Sequence[Sequence[str]] | None = None,
+    feature_set: str | None = None,
 ) -> MetastateModels:
     """Train one GMM-HMM per maneuver on its segments (raw features, normalised here).
 
@@ -428,6 +429,7 @@ def train_metastates(
 
     params: dict[str, MetastateParams] = {}
     provenance: dict[str, Any] = {"drives": list(drives), "random_state": random_state, "segments": {},
+                                  "feature_set": feature_set,
                                   "frames": {}, "loglik_history": {}, "converged": {}, "hit_n_iter": {},
                                   "restart_final_loglik": {}, "seconds": {}}
     for maneuver, segs in segments.items():

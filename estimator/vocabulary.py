@@ -22,8 +22,15 @@ MANEUVERS: Final[tuple[str, ...]] = (
     "ExitHighway",
 )
 
-#: Roadway-condition states every configuration must know; a DSS file may define more (e.g. Ramp).
-CORE_RC_STATES: Final[tuple[str, ...]] = ("Intersection", "Road", "Highway")
+#: Roadway-condition states every configuration must know; a DSS file may define more.
+#: ``OnRamp`` is a link that leads onto a motorway (and the motorway just after its merge),
+#: ``OffRamp`` a link that leaves it (and the motorway just before its diverge); they replace the
+#: first release's single ``Ramp``.
+CORE_RC_STATES: Final[tuple[str, ...]] = ("Intersection", "Road", "Highway", "OnRamp", "OffRamp")
+RC_ON_RAMP: Final = "OnRamp"
+RC_OFF_RAMP: Final = "OffRamp"
+#: The first release's ramp state, no longer known (a DSS file naming it gets an error saying so).
+RC_RAMP_REMOVED: Final = "Ramp"
 
 #: RC when there is no map: the paper's original HSS+HMM with every metastate in the DSS.
 RC_UNKNOWN: Final = "Unknown"
@@ -47,8 +54,11 @@ RC_COLORS: Final[dict[str, tuple[int, int, int]]] = {
     "Intersection": (230, 90, 60),
     "Road": (120, 120, 120),
     "Highway": (50, 120, 220),
-    "Ramp": (60, 180, 90),
+    "OnRamp": (60, 180, 90),
+    "OffRamp": (170, 80, 200),
     "Unknown": (200, 200, 200),
+    # Not an RC state any more: the colour replay/sink.py gives the map's ramp merge nodes.
+    "Ramp": (60, 180, 90),
 }
 
 

@@ -8,6 +8,7 @@ totals (the contract's JSON shape, or a readable table).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import logging
 import sys
@@ -22,7 +23,7 @@ from replay.evaluation import (
 )
 from replay.pipeline import DrivePipeline
 from replay.run import require_gps_or_can, run_drive
-from replay.setup import load_settings, map_source, truth_for
+from replay.setup import decoder_for, load_settings, map_source, truth_for
 from replay.sink import NullSink
 from replay.sources import open_drive
 
@@ -40,7 +41,8 @@ def eval_command(args: argparse.Namespace) -> int:
         with open_drive(path, dict(args.topic)) as drive:
             require_gps_or_can(drive)
             road_map = shared_map or map_source(None, path)
-            pipeline = DrivePipeline(drive, settings, road_map=road_map, truth=truth,
+            drive_settings = dataclasses.replace(settings, decoder=decoder_for(args, path, settings.decoder))
+            pipeline = DrivePipeline(drive, drive_settings, road_map=road_map, truth=truth,
                                      ecs=args.ecs, tcs=args.tcs)
             run = run_drive(pipeline, NullSink(maneuvers=settings.models.maneuvers), quiet=True)
         assert run.evaluation is not None

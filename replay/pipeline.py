@@ -101,16 +101,19 @@ class ContinuousFront:
     features the estimator sees.
     """
 
-    def __init__(self, decoder: CanDecoder, rate_hz: float) -> None:
+    def __init__(
+        self, decoder: CanDecoder, rate_hz: float, feature_names: tuple[str, ...] | None = None
+    ) -> None:
         self.aligner = Aligner(decoder, rate_hz=rate_hz)
         self.css_filter = CssFilter()
-        self.feature_extractor = FeatureExtractor(rate_hz=rate_hz)
+        # the models' features, selected by name (ModelFileError for one this version cannot compute)
+        self.feature_extractor = FeatureExtractor(rate_hz=rate_hz, names=feature_names)
 
     def estimate_css(self, obs: Observation) -> CssState:
         return self.css_filter.step(obs, self.aligner.projection)
 
-    def extract_features(self, obs: Observation, css: CssState) -> np.ndarray:
-        return self.feature_extractor.step(obs, css)
+    def extract_features(self, obs: Observation, css: CssState, road: RcDecision | None = None) -> np.ndarray:
+        return self.feature_extractor.step(obs, css, road)
 
 
 class DrivePipeline:
@@ -130,7 +133,7 @@ class DrivePipeline:
         self.settings = settings
         self.truth = truth
         settings.decoder.stats = CanStats()  # counted per drive (the decoder is shared by a run)
-        self.front = ContinuousFront(settings.decoder, settings.rate_hz)
+        self.front = ContinuousFront(settings.decoder, settings.rate_hz, tuple(settings.models.feature_names))
         self.aligner = self.front.aligner
         self.feature_extractor = self.front.feature_extractor
         self._check_feature_names()
@@ -167,7 +170,7 @@ class DrivePipeline:
         rc = self.classify_roadway(css)
         external = self.external_states(bundle, rc)
         events = self.reconfigure_dss(obs, external)
-        features = self.extract_features(obs, css)
+        features = self.extract_features(obs, css, rc)
         step = self.estimate_metastate(features)
         truth = self.truth.truth_at([obs.t_ns])[0] if self.truth is not None else None
         return FrameResult(
@@ -208,8 +211,8 @@ class DrivePipeline:
             return []
         return self.dss.configure(target, obs.t_ns, obs.index, dict(before), dict(external))
 
-    def extract_features(self, obs: Observation, css: CssState) -> np.ndarray:
-        return self.front.extract_features(obs, css)
+    def extract_features(self, obs: Observation, css: CssState, road: RcDecision | None = None) -> np.ndarray:
+        return self.front.extract_features(obs, css, road)
 
     def estimate_metastate(self, features: np.ndarray) -> DssStep:
         return self.dss.step(features)

@@ -35,9 +35,41 @@ def shipped_models_path() -> Path:
     return Path(str(resources.files("estimator") / "data" / "models.npz"))
 
 
+#: A vehicle description beside drives (used when --dbc / --signals are not given).
+VEHICLE_DBC = "vehicle.dbc"
+VEHICLE_SIGNALS = "vehicle.signals.toml"
+
+
+def vehicle_beside(drive_path: Path) -> tuple[Path, Path] | None:
+    """``vehicle.dbc`` + ``vehicle.signals.toml`` in the drive's folder, if both are there."""
+    folder = drive_path.parent
+    dbc, signals = folder / VEHICLE_DBC, folder / VEHICLE_SIGNALS
+    return (dbc, signals) if dbc.is_file() and signals.is_file() else None
+
+
+@functools.lru_cache(maxsize=8)
+def _decoder_from(dbc: Path, signals: Path) -> CanDecoder:
+    return CanDecoder.from_files(dbc, signals)
+
+
+def decoder_for(args: argparse.Namespace, drive_path: Path, default: CanDecoder) -> CanDecoder:
+    """The drive's CAN decoder: ``--dbc``/``--signals`` when given (*default*), else the vehicle
+    description beside the drive (:func:`vehicle_beside`), else *default* (the reference vehicle)."""
+    if getattr(args, "dbc", None) is not None or getattr(args, "signals", None) is not None:
+        return default
+    beside = vehicle_beside(drive_path)
+    if beside is None:
+        return default
+    log.info("%s: CAN decoded with %s and %s beside it", drive_path, *beside)
+    return _decoder_from(beside[0].resolve(), beside[1].resolve())
+
+
 def load_settings(args: argparse.Namespace) -> EstimatorSettings:
     """Decoder, models, DSS configuration and estimator options from a parsed command line."""
     decoder = CanDecoder.from_files(args.dbc, args.signals)
+    drive = getattr(args, "drive", None)
+    if isinstance(drive, Path):
+        decoder = decoder_for(args, drive, decoder)
     models_path = args.models if args.models is not None else shipped_models_path()
     if not models_path.exists():
         raise UsageError(f"{models_path}: model file not found (train one with `replay train`)")

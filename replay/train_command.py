@@ -11,20 +11,23 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import logging
+import math
 from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
 
-from estimator.features import FeatureExtractor
+from estimator.features import FEATURE_SET_VERSION, FeatureExtractor
 from estimator.fsm import learn_fsm
 from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates
 from estimator.vocabulary import MANEUVERS
+from geo.osm_map import RoadMap
+from geo.rcs import RcsConfig, RoadwayClassifier
 from replay.can import CanDecoder
 from replay.errors import DriveError
 from replay.labels import Labels
-from replay.pipeline import ContinuousFront
-from replay.setup import truth_for
+from replay.pipeline import ContinuousFront, MapResolver
+from replay.setup import decoder_for, map_source, truth_for
 from replay.sources import open_drive
 
 log = logging.getLogger(__name__)
@@ -40,21 +43,36 @@ class LabelledDrive:
 
 
 def feature_frames(
-    drive_path: Path, decoder: CanDecoder, rate_hz: float, topics: dict[str, str] | None = None
+    drive_path: Path, decoder: CanDecoder, rate_hz: float, topics: dict[str, str] | None = None,
+    road_map: RoadMap | MapResolver | None = None,
 ) -> Iterator[tuple[int, np.ndarray]]:
-    """(t_ns, feature vector) per frame: the replay's CSS and feature steps, without the DSS."""
+    """(t_ns, feature vector) per frame: the replay's CSS, RC (with the map beside the drive, for
+    the map-relative features) and feature steps, without the DSS."""
     with open_drive(drive_path, topics) as drive:
         front = ContinuousFront(decoder, rate_hz)
+        classifier: RoadwayClassifier | None = None
+        source = road_map
         for bundle in front.aligner.frames(drive.records()):
             obs = bundle.observation
-            yield obs.t_ns, front.extract_features(obs, front.estimate_css(obs))
+            css = front.estimate_css(obs)
+            projection = front.aligner.projection
+            if classifier is None and projection is not None and source is not None:
+                found = source(projection.origin_lat, projection.origin_lon) if callable(source) else source
+                source = found
+                if found is not None:
+                    classifier = RoadwayClassifier(found, projection, RcsConfig())
+            road = None
+            if classifier is not None and css.initialised and math.isfinite(css.x) and math.isfinite(css.y):
+                road = classifier.update(css.t_ns, css.x, css.y, css.heading)
+            yield obs.t_ns, front.extract_features(obs, css, road)
 
 
 def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, rate_hz: float,
-                   topics: dict[str, str] | None = None) -> LabelledDrive:
+                   topics: dict[str, str] | None = None,
+                   road_map: RoadMap | MapResolver | None = None) -> LabelledDrive:
     times: list[int] = []
     rows: list[np.ndarray] = []
-    for t_ns, features in feature_frames(drive_path, decoder, rate_hz, topics):
+    for t_ns, features in feature_frames(drive_path, decoder, rate_hz, topics, road_map):
         times.append(t_ns)
         rows.append(features)
     if not rows:
@@ -68,7 +86,8 @@ def train_command(args: argparse.Namespace) -> int:
     overrides = {"n_states": args.states, "n_mix": args.mix, "min_examples": args.min_examples}
     hyper = dataclasses.replace(hyper, **{k: v for k, v in overrides.items() if v is not None})
     drives = [
-        labelled_drive(path, truth_for(None, path, required=True), decoder, args.rate, dict(args.topic))  # type: ignore[arg-type]
+        labelled_drive(path, truth_for(None, path, required=True), decoder_for(args, path, decoder),  # type: ignore[arg-type]
+                       args.rate, dict(args.topic), map_source(getattr(args, "map", None), path))
         for path in args.drives
     ]
     segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments) for d in drives))
@@ -81,7 +100,7 @@ def train_command(args: argparse.Namespace) -> int:
     extractor = FeatureExtractor(rate_hz=args.rate)
     models = train_metastates(
         segments, extractor.names, extractor.units, hyper, random_state=args.seed,
-        drives=[str(d.path) for d in drives], fsm=fsm,
+        drives=[str(d.path) for d in drives], fsm=fsm, feature_set=FEATURE_SET_VERSION,
     )
     args.output.parent.mkdir(parents=True, exist_ok=True)
     models.save(args.output)

@@ -46,10 +46,12 @@ def encode_message(
     message_name: str,
     t_ns: np.ndarray,
     values: Mapping[str, np.ndarray],
+    counter_signal: str = COUNTER_SIGNAL,
 ) -> EncodedFrames:
     """Encode physical *values* (signal name -> (N,) array) of one message at times *t_ns*.
 
-    A ``COUNTER`` signal, if the message has one and no value is given, counts frames modulo its range.
+    A ``COUNTER`` signal (*counter_signal*), if the message has one and no value is given, counts
+    frames modulo its range.
     Signals of the message that are not in *values* are sent as raw 0.
     """
     message = db.get_message_by_name(message_name)
@@ -63,7 +65,7 @@ def encode_message(
             lo = signal.minimum if signal.minimum is not None else -np.inf
             hi = signal.maximum if signal.maximum is not None else np.inf
             raw = np.round((np.clip(physical, lo, hi) - signal.offset) / signal.scale).astype(np.int64)
-        elif signal.name == COUNTER_SIGNAL:
+        elif signal.name == counter_signal:
             raw = np.arange(n, dtype=np.int64) % (1 << signal.length)
         else:
             continue

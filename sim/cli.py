@@ -76,12 +76,18 @@ def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
     group = parser.add_mutually_exclusive_group()
     group.add_argument(
         "--corpus",
-        choices=("train", "heldout"),
-        help="generate a whole seeded corpus instead of --egos drives on --map",
+        choices=("train", "heldout", "fleet-train", "fleet-heldout"),
+        help="generate a whole seeded corpus instead of --egos drives on --map (fleet-*: five map "
+        "areas, varied drivers, two vehicles; vehicle B's drives go to OUT_DIR/vehicle_b)",
     )
     group.add_argument(
         "--recordings", action="store_true", help="regenerate the bundled demo and test drives (recordings/)"
     )
+    parser.add_argument("--vehicle", choices=("reference", "vehicle_b"), default="reference",
+                        help="the simulated car whose CAN bus is written (default: the reference vehicle)")
+    parser.add_argument("--label-convention", choices=("braking-merge", "standing-link"),
+                        default="braking-merge",
+                        help="convention of <stem>.labels.csv; the other goes to <stem>.labels.<name>.csv")
     parser.add_argument("--min-route-m", type=float, default=None, help="shortest ego route in metres")
     parser.add_argument("--max-route-m", type=float, default=None, help="longest ego route in metres")
     parser.add_argument("-v", "--verbose", action="store_true", help="log each simulation and drive")
@@ -94,7 +100,8 @@ def run_simulate(args: argparse.Namespace) -> int:
     from sim.simulate import Scenario, maneuver_totals, simulate
 
     camera = args.camera if args.camera is not None else args.corpus is None
-    options = DriveOptions(fmt=args.drive_format, camera=camera, gps=GpsErrorModel(sigma_m=args.gps_sigma))
+    options = DriveOptions(fmt=args.drive_format, camera=camera, gps=GpsErrorModel(sigma_m=args.gps_sigma),
+                           vehicle=args.vehicle, convention=args.label_convention)
     if args.corpus:
         summaries = generate_corpus(CORPUS_PLANS[args.corpus], args.seed, args.out_dir, options)
     elif args.recordings:
@@ -108,6 +115,10 @@ def run_simulate(args: argparse.Namespace) -> int:
         scenario = Scenario(args.map, args.seed, args.egos, route, max_duration_s=args.duration)
         with tempfile.TemporaryDirectory(prefix="replay-sumo-") as cache:
             summaries = simulate(scenario, args.out_dir, options, Path(cache))
+        if args.vehicle != "reference":
+            from sim.corpus import copy_vehicle_files
+
+            copy_vehicle_files(args.vehicle, args.out_dir)
     out = sys.stdout
     for s in summaries:
         labels = ", ".join(f"{k} {v}" for k, v in sorted(s.maneuvers.items()))

@@ -31,12 +31,26 @@ HIGHWAY_ROUTE = RouteRequirements(2500.0, 7000.0, 4, min_left_turns=0, min_right
 #: The generated motorway: on at one interchange, off at another, overtaking on the way.
 MOTORWAY_ROUTE = RouteRequirements(3000.0, 9000.0, 3, min_left_turns=0, min_right_turns=0, motorway=True)
 
+#: Central Braunschweig (SUMO's OSM-derived network): a smaller city network, fewer junctions.
+SMALL_CITY_ROUTE = RouteRequirements(min_length_m=1000.0, max_length_m=3000.0, min_junctions=6)
+#: The A10 at Königs Wusterhausen (SUMO's OSM-derived network): on at one ramp, off at another.
+#: It has one interchange, so each route uses one ramp, to or from the motorway's end.
+A10_ROUTE = RouteRequirements(800.0, 5000.0, 2, min_left_turns=0, min_right_turns=0, motorway=True,
+                              one_ramp=True)
+
 #: The route requirements ``replay simulate --map NAME`` uses by default.
 DEFAULT_ROUTES: dict[str, RouteRequirements] = {
     "helsinki": CITY_ROUTE,
     "e18": HIGHWAY_ROUTE,
     GENERATED_MOTORWAY: MOTORWAY_ROUTE,
+    "braunschweig": SMALL_CITY_ROUTE,
+    "a10-kw": A10_ROUTE,
 }
+
+#: The map areas of the corpora (leave-one-area-out evaluates each one unseen).
+AREAS: tuple[str, ...] = ("helsinki", "e18", GENERATED_MOTORWAY, "braunschweig", "a10-kw")
+#: Where the drives of the second vehicle go inside a corpus folder (with its DBC and signal map).
+VEHICLE_B_DIR = "vehicle_b"
 
 
 @dataclass(frozen=True)
@@ -50,28 +64,52 @@ class CorpusPlan:
     city_egos: int = 4
     interchange_egos: int = 4
     motorway_egos: int = 6
+    braunschweig_seeds: tuple[int, ...] = ()  # central Braunschweig (SUMO's OSM-derived network)
+    a10_seeds: tuple[int, ...] = ()  # the A10 at Königs Wusterhausen (SUMO's OSM-derived network)
+    other_egos: int = 4
+    drivers: str = "keen"  #: "varied": every ego its own driver (sim.traffic.driver_vtypes)
+    #: every this many scenarios (counted in plan order) one is driven by vehicle B; 0 = never
+    vehicle_b_every: int = 0
 
     def scenarios(self, base_seed: int) -> list[Scenario]:
         def plan(
             map_name: str, seeds: tuple[int, ...], egos: int, route: RouteRequirements, period: float
         ) -> list[Scenario]:
             return [
-                Scenario(map_name, base_seed + s, egos, route, period, name_prefix=self.name) for s in seeds
+                Scenario(map_name, base_seed + s, egos, route, period, name_prefix=self.name,
+                         drivers=self.drivers)
+                for s in seeds
             ]
 
         return [
             *plan("helsinki", self.city_seeds, self.city_egos, CITY_ROUTE, 2.0),
             *plan("e18", self.interchange_seeds, self.interchange_egos, HIGHWAY_ROUTE, 3.0),
             *plan(GENERATED_MOTORWAY, self.motorway_seeds, self.motorway_egos, MOTORWAY_ROUTE, 1.5),
+            *plan("braunschweig", self.braunschweig_seeds, self.other_egos, SMALL_CITY_ROUTE, 3.0),
+            *plan("a10-kw", self.a10_seeds, self.other_egos, A10_ROUTE, 2.0),
         ]
+
+    def vehicle_of(self, index: int) -> str:
+        """The vehicle that drives scenario *index* of :meth:`scenarios`."""
+        every = self.vehicle_b_every
+        return "vehicle_b" if every and index % every == every - 1 else "reference"
 
 
 #: Seed offsets per corpus; ``--seed`` is added, and train/heldout offsets never collide.
+#: "train" / "heldout" are the first release's plans (three maps, one car, one driver type);
+#: "fleet-train" / "fleet-heldout" add the two SUMO-shipped areas, varied drivers and vehicle B.
 CORPUS_PLANS: dict[str, CorpusPlan] = {
     "train": CorpusPlan("train", city_seeds=(100, 101, 102, 103), interchange_seeds=(200, 201),
                         motorway_seeds=(300, 301, 302)),
     "heldout": CorpusPlan("heldout", city_seeds=(500, 501), interchange_seeds=(600,),
                           motorway_seeds=(700, 701, 702, 703), city_egos=3, motorway_egos=5),
+    "fleet-train": CorpusPlan("fleet", city_seeds=(100, 101, 102, 103), interchange_seeds=(200, 201),
+                              motorway_seeds=(300, 301, 302), braunschweig_seeds=(400, 401),
+                              a10_seeds=(450, 451), drivers="varied", vehicle_b_every=2),
+    "fleet-heldout": CorpusPlan("fleetheld", city_seeds=(500, 501), interchange_seeds=(600,),
+                                motorway_seeds=(700, 701, 702), braunschweig_seeds=(800,),
+                                a10_seeds=(850, 851), city_egos=3, motorway_egos=5, other_egos=3,
+                                drivers="varied", vehicle_b_every=2),
 }  # fmt: skip
 
 
@@ -84,13 +122,32 @@ def generate_corpus(
     simulation and ``replay`` finds each drive's map beside it.
     """
     scenarios = plan.scenarios(base_seed)
+    vehicles = [plan.vehicle_of(i) for i in range(len(scenarios))]
     copy_maps([s.map_name for s in scenarios], out_dir)
+    if "vehicle_b" in vehicles:
+        copy_maps([s.map_name for s in scenarios], out_dir / VEHICLE_B_DIR)
+        copy_vehicle_files("vehicle_b", out_dir / VEHICLE_B_DIR)
     summaries: list[DriveSummary] = []
     with tempfile.TemporaryDirectory(prefix="replay-sumo-") as cache:
-        for scenario in scenarios:
-            summaries.extend(simulate(scenario, out_dir, options, Path(cache), copy_map=False))
+        for scenario, vehicle in zip(scenarios, vehicles, strict=True):
+            where = out_dir / VEHICLE_B_DIR if vehicle == "vehicle_b" else out_dir
+            summaries.extend(simulate(scenario, where, replace(options, vehicle=vehicle), Path(cache),
+                                      copy_map=False))
     write_manifest(out_dir / "corpus.json", plan.name, base_seed, summaries)
     return summaries
+
+
+def copy_vehicle_files(vehicle: str, out_dir: Path) -> tuple[Path, Path]:
+    """The vehicle's DBC and signal map into *out_dir* as ``vehicle.dbc`` / ``vehicle.signals.toml``,
+    where ``replay`` finds them for the drives beside them (``replay.setup.vehicle_beside``)."""
+    from sim.vehicle_signals import VEHICLES
+
+    profile = VEHICLES[vehicle]
+    out_dir.mkdir(parents=True, exist_ok=True)
+    dbc, signals = out_dir / "vehicle.dbc", out_dir / "vehicle.signals.toml"
+    shutil.copyfile(profile.dbc_path, dbc)
+    shutil.copyfile(profile.signals_path, signals)
+    return dbc, signals
 
 
 def copy_maps(map_names: Sequence[str], out_dir: Path) -> list[Path]:
@@ -106,7 +163,8 @@ def write_manifest(path: Path, name: str, seed: int, summaries: Sequence[DriveSu
         "minutes": round(sum(s.duration_s for s in summaries) / 60.0, 1),
         "maneuvers": maneuver_totals(summaries),
         "files": [
-            {"drive": s.drive_path.name, "labels": s.labels_path.name, "seconds": round(s.duration_s, 1),
+            {"drive": str(s.drive_path.relative_to(path.parent)), "labels": s.labels_path.name,
+             "seconds": round(s.duration_s, 1),
              "maneuvers": dict(s.maneuvers)}
             for s in summaries
         ],

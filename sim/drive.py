@@ -20,7 +20,7 @@ from replay.records import CameraImage, GpsFix
 from sim.can_encoding import EncodedFrames
 from sim.gps_model import GpsErrorModel, gps_fixes
 from sim.kinematics import Kinematics, kinematics_from_trace
-from sim.labels import drive_labels, intersections_passed, to_labels
+from sim.labels import CONVENTIONS, DEFAULT_CONVENTION, drive_labels, intersections_passed, to_labels
 from sim.network import Network
 from sim.run import NO_SURROUNDINGS, EgoTrace, LaneChangeEvent, Surroundings
 from sim.vehicle_signals import can_frames
@@ -42,6 +42,15 @@ class DriveOptions:
     fmt: DriveFormat = "mcap"
     camera: bool = False
     gps: GpsErrorModel = field(default_factory=GpsErrorModel)
+    vehicle: str = "reference"  #: a key of sim.vehicle_signals.VEHICLES
+    #: the convention of ``<stem>.labels.csv``; every other one goes to ``<stem>.labels.<name>.csv``
+    convention: str = DEFAULT_CONVENTION
+    other_conventions: bool = True
+
+
+def alternative_labels_path(labels_path: Path, convention: str) -> Path:
+    """``<stem>.labels.<convention>.csv`` beside ``<stem>.labels.csv``."""
+    return labels_path.with_name(labels_path.name.removesuffix(".labels.csv") + f".labels.{convention}.csv")
 
 
 @dataclass(frozen=True)
@@ -74,11 +83,11 @@ def write_drive(
     """Write ``<out_stem><suffix>`` and ``<out_stem>.labels.csv`` for one ego."""
     kin = kinematics_from_trace(trace)
     t_ns = t_base_ns + np.round(trace.t_s * 1e9).astype(np.int64)
-    _raw, intervals = drive_labels(network.net, trace, kin, changes)
+    _raw, intervals = drive_labels(network.net, trace, kin, changes, options.convention)
     labels = to_labels(intervals, t_ns)
 
     fixes = _gps(network, kin, t_ns, rng, options.gps)
-    frames = can_frames(kin, t_base_ns, db, rng)
+    frames = can_frames(kin, t_base_ns, db, rng, vehicle=options.vehicle)
     images: Iterator[CameraImage] = iter(())
     if options.camera:
         from sim.camera import camera_images  # Pillow only when a camera is asked for
@@ -89,6 +98,11 @@ def write_drive(
     labels_path = out_stem.with_name(out_stem.name + ".labels.csv")
     _write_streams(drive_path, options.fmt, fixes, frames, images, streams=3 if options.camera else 2)
     write_labels(labels_path, labels)
+    if options.other_conventions:
+        for name in CONVENTIONS:
+            if name != options.convention:
+                _raw, other = drive_labels(network.net, trace, kin, changes, name)
+                write_labels(alternative_labels_path(labels_path, name), to_labels(other, t_ns))
     duration = float(trace.t_s[-1] - trace.t_s[0])
     counts = Counter(lab.maneuver for lab in labels)
     logger.info("%s: %.0f s, labels %s", drive_path, duration, dict(counts))

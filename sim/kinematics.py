@@ -53,7 +53,7 @@ def kinematics_from_trace(trace: EgoTrace, vehicle_length_m: float = 4.9) -> Kin
     # SUMO's x, y is the front bumper; the reference point (GPS antenna, IMU) is mid-vehicle.
     x = trace.x - 0.5 * vehicle_length_m * np.cos(heading)
     y = trace.y - 0.5 * vehicle_length_m * np.sin(heading)
-    steering = _steering_wheel_deg(speed, yaw_rate)
+    steering = steering_wheel_deg(speed, yaw_rate)
     return Kinematics(
         t_s=trace.t_s,
         x=x,
@@ -70,8 +70,10 @@ def kinematics_from_trace(trace: EgoTrace, vehicle_length_m: float = 4.9) -> Kin
     )
 
 
-def _steering_wheel_deg(speed: np.ndarray, yaw_rate: np.ndarray) -> np.ndarray:
-    """Bicycle model: kappa = psi_dot / v, delta = atan(L kappa), wheel = ratio * delta."""
+def steering_wheel_deg(
+    speed: np.ndarray, yaw_rate: np.ndarray, wheelbase_m: float = WHEELBASE_M, ratio: float = STEERING_RATIO
+) -> np.ndarray:
+    """Bicycle model: kappa = psi_dot / v, delta = atan(L kappa), wheel = ratio * delta (yaw rate rad/s)."""
     moving = speed >= STEERING_MIN_SPEED
     curvature = np.zeros_like(speed)
     curvature[moving] = yaw_rate[moving] / speed[moving]  # kappa = psi_dot / v
@@ -80,6 +82,6 @@ def _steering_wheel_deg(speed: np.ndarray, yaw_rate: np.ndarray) -> np.ndarray:
     np.maximum.accumulate(idx, out=idx)
     curvature = curvature[idx]
     road_wheel = np.clip(
-        np.degrees(np.arctan(WHEELBASE_M * curvature)), -MAX_ROAD_WHEEL_DEG, MAX_ROAD_WHEEL_DEG
+        np.degrees(np.arctan(wheelbase_m * curvature)), -MAX_ROAD_WHEEL_DEG, MAX_ROAD_WHEEL_DEG
     )
-    return STEERING_RATIO * road_wheel
+    return ratio * road_wheel

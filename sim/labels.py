@@ -23,6 +23,12 @@ The exact definitions (also in sim/README.md); t is simulation time, steps are 0
 * **ExitHighway** — the reverse: from ``HIGHWAY_TAIL_S`` before the last motorway step (or the start
   of a lane change onto the exit lane if earlier) to the last step on the ramp.
 
+Two **label conventions** (:data:`CONVENTIONS`; a labeller has to choose, and the models learn the
+choice): ``braking-merge`` (the default, the shipped models' convention) is the above;
+``standing-link`` labels **Stop only while standing** (speed < ``STOP_SPEED``, no braking before it)
+and **EnterHighway / ExitHighway only on the link** (EnterHighway ends at the last ramp step, where
+the link merges; ExitHighway starts at the first ramp step, at the diverge): no motorway part.
+
 Overlaps are resolved per step by priority, highest first: Enter/ExitHighway, Stop, Left/RightTurn,
 Left/RightLaneChange; steps no label covers are ``Straight``. After that, label runs shorter than
 ``MIN_LABEL_S`` are dropped (become Straight).
@@ -64,6 +70,23 @@ PRIORITY = (
     "EnterHighway",
     "ExitHighway",
 )
+
+
+@dataclass(frozen=True)
+class LabelConvention:
+    """How a labeller draws the edges of Stop and of the ramp maneuvers."""
+
+    name: str
+    stop_includes_braking: bool  #: Stop starts where the braking into the standstill starts
+    ramp_includes_motorway: bool  #: Enter/Exit include the merge / diverge part on the motorway
+
+
+#: The shipped models follow ``braking-merge``; ``standing-link`` is the other labeller's.
+CONVENTIONS: dict[str, LabelConvention] = {
+    "braking-merge": LabelConvention("braking-merge", True, True),
+    "standing-link": LabelConvention("standing-link", False, False),
+}
+DEFAULT_CONVENTION = "braking-merge"
 
 
 @dataclass(frozen=True)
@@ -176,23 +199,26 @@ def lane_change_intervals(trace: EgoTrace, changes: Sequence[LaneChangeEvent]) -
     return [iv for iv in intervals if iv is not None]
 
 
-def stop_intervals(kin: Kinematics) -> list[StepInterval]:
-    """Standstills of at least STOP_MIN_S, with the braking that led into them."""
+def stop_intervals(kin: Kinematics, include_braking: bool = True) -> list[StepInterval]:
+    """Standstills of at least STOP_MIN_S, with the braking that led into them (*include_braking*)."""
     braking = kin.long_accel < STOP_BRAKE_ACCEL
     limit = round(STOP_MAX_BRAKING_S / STEP_S)
     out = []
     for a, b in _runs(kin.speed < STOP_SPEED):
         if (b - a + 1) * STEP_S < STOP_MIN_S:
             continue
-        start = _extend_while(braking, a, -1, limit) if a > 0 and braking[a - 1] else a
+        start = _extend_while(braking, a, -1, limit) if include_braking and a > 0 and braking[a - 1] else a
         out.append(StepInterval(start, b, "Stop", f"standstill {kin.t_s[a]:.1f}-{kin.t_s[b]:.1f} s"))
     return out
 
 
 def highway_intervals(
-    net: sumolib.net.Net, trace: EgoTrace, changes: Sequence[LaneChangeEvent]
+    net: sumolib.net.Net, trace: EgoTrace, changes: Sequence[LaneChangeEvent], include_motorway: bool = True
 ) -> list[StepInterval]:
-    """EnterHighway / ExitHighway from ramp edges joining or leaving motorway edges."""
+    """EnterHighway / ExitHighway from ramp edges joining or leaving motorway edges.
+
+    Without *include_motorway* each spans its link only (first to last ramp step).
+    """
     kind = np.array([_edge_kind(net, e) for e in trace.edge])  # "m", "l" (link), "o", "" internal
     normal = np.flatnonzero(kind != "")
     tail = round(HIGHWAY_TAIL_S / STEP_S)
@@ -210,7 +236,11 @@ def highway_intervals(
         before, ramp, after = segments[k - 1], segments[k], segments[k + 1]
         if ramp[0] != "l":
             continue
-        if before[0] == "o" and after[0] == "m":
+        if before[0] == "o" and after[0] == "m" and not include_motorway:
+            out.append(StepInterval(ramp[1], ramp[2], "EnterHighway", "on-ramp (link only)"))
+        elif before[0] == "m" and after[0] == "o" and not include_motorway:
+            out.append(StepInterval(ramp[1], ramp[2], "ExitHighway", "off-ramp (link only)"))
+        elif before[0] == "o" and after[0] == "m":
             end = after[1] + tail
             for step, ch in lc_steps:
                 window = after[1] <= step <= after[1] + HIGHWAY_LANE_CHANGE_WINDOW_S / STEP_S
@@ -250,14 +280,19 @@ def resolve(intervals: Sequence[StepInterval], n_steps: int) -> list[StepInterva
 
 
 def drive_labels(
-    net: sumolib.net.Net, trace: EgoTrace, kin: Kinematics, changes: Sequence[LaneChangeEvent]
+    net: sumolib.net.Net,
+    trace: EgoTrace,
+    kin: Kinematics,
+    changes: Sequence[LaneChangeEvent],
+    convention: str = DEFAULT_CONVENTION,
 ) -> tuple[list[StepInterval], list[StepInterval]]:
     """(raw intervals of every source, resolved non-overlapping intervals) for one ego."""
+    conv = CONVENTIONS[convention]
     raw = [
         *turn_intervals(net, trace, kin),
         *lane_change_intervals(trace, changes),
-        *stop_intervals(kin),
-        *highway_intervals(net, trace, changes),
+        *stop_intervals(kin, conv.stop_includes_braking),
+        *highway_intervals(net, trace, changes, conv.ramp_includes_motorway),
     ]
     return raw, resolve(raw, len(trace.t_s))
 

@@ -87,9 +87,12 @@ def run_tool(cmd: list[str], what: str, cwd: Path) -> None:
 def network_for(map_name: str, work_dir: Path) -> Network:
     """The network of a ``--map`` value: a bundled extract, an OSM file, or the generated motorway."""
     from sim.highway import GENERATED_MOTORWAY, build_generated_motorway
+    from sim.sumo_areas import SUMO_AREAS, build_sumo_area
 
     if map_name == GENERATED_MOTORWAY:
         return build_generated_motorway(work_dir)
+    if map_name in SUMO_AREAS:
+        return build_sumo_area(map_name, work_dir)
     return build_network(resolve_map(map_name), work_dir)
 
 
@@ -97,7 +100,7 @@ def resolve_map(name_or_path: str) -> Path:
     """A bundled map name (``helsinki``, ``e18``) or a path to an OSM file."""
     path = BUNDLED_MAPS.get(name_or_path, Path(name_or_path))
     if not path.exists():
-        names = ", ".join([*BUNDLED_MAPS, "e18-motorway"])
+        names = ", ".join([*BUNDLED_MAPS, "e18-motorway", "braunschweig", "a10-kw"])
         raise SimError(f"{path}: map not found (not a file, nor one of the maps {names})")
     return path
 

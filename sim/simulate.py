@@ -22,9 +22,11 @@ from sim.traffic import (
     EgoRoute,
     RouteRequirements,
     choose_ego_routes,
+    driver_vtypes,
     write_background_routes,
     write_ego_routes,
 )
+from sim.vehicle_signals import VEHICLES
 
 logger = logging.getLogger(__name__)
 
@@ -57,6 +59,7 @@ class Scenario:
     background_period_s: float = 2.0  # one background vehicle departs every this many seconds
     max_duration_s: float = 1200.0
     name_prefix: str = "drive"
+    drivers: str = "keen"  #: "keen": every ego the one keen driver type; "varied": sim.traffic.driver_vtypes
 
 
 def simulate(
@@ -95,7 +98,9 @@ def _run_sumo(
         background = write_background_routes(
             network, work / "background.rou.xml", scenario.seed, end_s, scenario.background_period_s, types
         )
-        egos = write_ego_routes(routes, work / "egos.rou.xml")
+        varied = scenario.drivers == "varied"
+        vtypes = driver_vtypes(len(routes), random.Random(scenario.seed * 7919)) if varied else []
+        egos = write_ego_routes(routes, work / "egos.rou.xml", vtypes)
         return run_simulation(
             network, [background, egos], [r.vehicle_id for r in routes], work, scenario.seed, end_s,
             surroundings_radius_m=CAMERA_RANGE_M if with_surroundings else 0.0,
@@ -113,7 +118,7 @@ def _write_drives(
     options: DriveOptions,
 ) -> list[DriveSummary]:
     """One drive per ego that SUMO drove without teleporting it."""
-    db = load_dbc()
+    db = load_dbc(VEHICLES[options.vehicle].dbc_path)
     summaries = []
     for i, route in enumerate(routes):
         trace = record.traces.get(route.vehicle_id)
@@ -135,6 +140,10 @@ def _write_drives(
 def map_file_for(map_name: str) -> Path:
     """The OpenStreetMap file of a ``--map`` value: the extract itself, or the generated
     motorway's export (``recordings/e18_motorway.osm``)."""
+    from sim.sumo_areas import SUMO_AREAS
+
+    if map_name in SUMO_AREAS:
+        return SUMO_AREAS[map_name].osm_path
     return GENERATED_MOTORWAY_OSM if map_name == GENERATED_MOTORWAY else resolve_map(map_name)
 
 

@@ -36,6 +36,33 @@ EGO_VTYPE = (
 )
 
 
+#: Other drivers (``Scenario.drivers = "varied"``): each ego gets its own vType, drawn from these
+#: ranges with the scenario's seed: SUMO's Krauss or IDM car-following model, desired speed,
+#: acceleration, braking, imperfection (sigma), headway (tau) and lane-change eagerness.
+DRIVER_MODELS = ("Krauss", "IDM")
+DRIVER_RANGES: dict[str, tuple[float, float]] = {
+    "speedFactor": (0.95, 1.2),
+    "accel": (1.8, 3.2),
+    "decel": (3.5, 5.5),
+    "sigma": (0.1, 0.6),
+    "tau": (0.8, 1.6),
+    "lcSpeedGain": (0.8, 3.0),
+    "lcAssertive": (0.8, 1.6),
+    "lcKeepRight": (0.5, 1.5),
+}
+
+
+def driver_vtypes(count: int, rng: random.Random) -> list[str]:
+    """*count* ego vType elements (ids ``ego_0``...), each a different driver (see DRIVER_RANGES)."""
+    out = []
+    for i in range(count):
+        model = DRIVER_MODELS[rng.randrange(len(DRIVER_MODELS))]
+        attrs = " ".join(f'{k}="{rng.uniform(lo, hi):.3f}"' for k, (lo, hi) in DRIVER_RANGES.items())
+        out.append(f'<vType id="{EGO_TYPE_ID}_{i}" vClass="passenger" length="4.9" width="1.85" '
+                   f'carFollowModel="{model}" speedDev="0" {attrs}/>')
+    return out
+
+
 @dataclass(frozen=True)
 class JunctionPassage:
     """One junction on a route: the connection from one normal edge to the next and its direction."""
@@ -74,6 +101,9 @@ class RouteRequirements:
     min_right_turns: int = 1
     motorway: bool = False  # must enter a motorway by a ramp and leave it by a ramp
     ramp_to_ramp: bool = False  # start just before an on-ramp and end just after an off-ramp
+    #: one ramp only, to or from the network's edge on the motorway (a map with one interchange):
+    #: local roads -> on-ramp -> motorway to its end, or motorway from its start -> off-ramp -> local
+    one_ramp: bool = False
 
 
 def junction_passages(net: sumolib.net.Net, edges: Sequence[str]) -> tuple[JunctionPassage, ...]:
@@ -96,12 +126,18 @@ def _shortest(net: sumolib.net.Net, a: sumolib.net.edge.Edge, b: sumolib.net.edg
     return [e.getID() for e in path] if path else []
 
 
-def _motorway_ok(net: sumolib.net.Net, edges: Sequence[str]) -> bool:
-    """True if the route goes non-motorway -> ramp -> motorway -> ramp -> non-motorway."""
+def _motorway_ok(net: sumolib.net.Net, edges: Sequence[str], one_ramp: bool = False) -> bool:
+    """True if the route goes non-motorway -> ramp -> motorway -> ramp -> non-motorway
+    (*one_ramp*: non-motorway -> ramp -> motorway, or motorway -> ramp -> non-motorway)."""
     kinds = [net.getEdge(e).getType() for e in edges]
-    if MOTORWAY not in kinds or kinds[0] in (MOTORWAY, MOTORWAY_LINK):
+    highway = (MOTORWAY, MOTORWAY_LINK)
+    if MOTORWAY not in kinds or MOTORWAY_LINK not in kinds:
         return False
-    return kinds[-1] not in (MOTORWAY, MOTORWAY_LINK)
+    if one_ramp:
+        return (kinds[0] not in highway) != (kinds[-1] not in highway)
+    if kinds[0] in highway:
+        return False
+    return kinds[-1] not in highway
 
 
 def _candidate(net: sumolib.net.Net, rng: random.Random, req: RouteRequirements) -> list[str]:
@@ -113,6 +149,16 @@ def _candidate(net: sumolib.net.Net, rng: random.Random, req: RouteRequirements)
         raise RouteError("the network has no motorway edges")
     if req.ramp_to_ramp:
         return _ramp_to_ramp(net, rng, local)
+    if req.one_ramp:
+        starts = [e for e in motorway if not any(i.getType() == MOTORWAY for i in e.getIncoming())]
+        ends = [e for e in motorway if not e.getOutgoing()]
+        if rng.random() < 0.5 and ends:
+            pair = (rng.choice(local), rng.choice(ends))
+        elif starts:
+            pair = (rng.choice(starts), rng.choice(local))
+        else:
+            return []
+        return _shortest(net, *pair)
     stops = [rng.choice(local)]
     for _ in range(rng.randint(1, 3)):
         stops.append(rng.choice(motorway) if req.motorway and len(stops) == 1 else rng.choice(local))
@@ -163,7 +209,7 @@ def choose_ego_routes(
         length = sum(net.getEdge(e).getLength() for e in edges)
         if not req.min_length_m <= length <= req.max_length_m:
             continue
-        if req.motorway and not _motorway_ok(net, edges):
+        if req.motorway and not _motorway_ok(net, edges, req.one_ramp):
             continue
         passages = junction_passages(net, edges)
         route = EgoRoute(f"{id_prefix}{len(chosen)}", tuple(edges), first_depart_s, passages)
@@ -188,12 +234,17 @@ def choose_ego_routes(
     return chosen
 
 
-def write_ego_routes(routes: Sequence[EgoRoute], path: Path) -> Path:
-    """Write the egos as SUMO vehicles with explicit routes (sorted by departure, as SUMO requires)."""
-    lines = ["<routes>", f"    {EGO_VTYPE}"]
+def write_ego_routes(routes: Sequence[EgoRoute], path: Path, vtypes: Sequence[str] = ()) -> Path:
+    """Write the egos as SUMO vehicles with explicit routes (sorted by departure, as SUMO requires).
+
+    With *vtypes* (one per route, :func:`driver_vtypes`) ego i drives as vType ``ego_i``.
+    """
+    lines = ["<routes>", f"    {EGO_VTYPE}", *(f"    {v}" for v in vtypes)]
+    type_of = {r.vehicle_id: (f"{EGO_TYPE_ID}_{i}" if vtypes else EGO_TYPE_ID) for i, r in enumerate(routes)}
     for r in sorted(routes, key=lambda r: r.depart_s):
         lines.append(
-            f'    <vehicle id={quoteattr(r.vehicle_id)} type="{EGO_TYPE_ID}" depart="{r.depart_s:.1f}" '
+            f'    <vehicle id={quoteattr(r.vehicle_id)} type="{type_of[r.vehicle_id]}" '
+            f'depart="{r.depart_s:.1f}" '
             'departLane="best" departSpeed="max" departPos="base">'
         )
         lines.append(f'        <route edges="{" ".join(r.edges)}"/>')

@@ -111,3 +111,34 @@ def make_small_drive(rng: np.random.Generator) -> Callable[..., SmallDrive]:
         return random_small_drive(rng, seconds, t0_ns)
 
     return make
+
+
+# ---- hand-made OpenStreetMap files (real XML read by the real osmium reader) ----------------------
+
+#: Origin of the hand-made maps: a local frame in metres (x east, y north) around it.
+HAND_MAP_ORIGIN = (60.0, 25.0)
+
+
+def write_hand_map(
+    path: Path,
+    nodes: dict[int, tuple[float, float]],
+    ways: list[tuple[int, list[int], dict[str, str]]],
+    origin: tuple[float, float] = HAND_MAP_ORIGIN,
+) -> Path:
+    """An OSM XML file of *nodes* (id -> local x, y metres around *origin*) and *ways*
+    (id, node ids, tags), projected with the same LocalProjection the classifier uses."""
+    from geo.projection import LocalProjection
+
+    proj = LocalProjection(*origin)
+    lines = ["<?xml version='1.0' encoding='UTF-8'?>", '<osm version="0.6" generator="tests">']
+    for nid, (x, y) in nodes.items():
+        lat, lon = proj.point_to_geodetic(x, y)
+        lines.append(f'  <node id="{nid}" version="1" lat="{lat:.9f}" lon="{lon:.9f}"/>')
+    for wid, refs, tags in ways:
+        lines.append(f'  <way id="{wid}" version="1">')
+        lines += [f'    <nd ref="{r}"/>' for r in refs]
+        lines += [f'    <tag k="{k}" v="{v}"/>' for k, v in tags.items()]
+        lines.append("  </way>")
+    lines.append("</osm>")
+    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return path

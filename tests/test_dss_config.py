@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import math
 import re
 from pathlib import Path
 
-import numpy as np
 import pytest
 
-from estimator.dss_config import SHIPPED_PATH, DssConfiguration, impossible_frames, log_transition_matrix
+from estimator.dss_config import SHIPPED_PATH, DssConfiguration, impossible_frames
 from estimator.errors import ConfigError
 from estimator.vocabulary import CORE_RC_STATES, MANEUVERS, RC_UNKNOWN, STRAIGHT
 
@@ -22,16 +20,20 @@ def write(tmp_path: Path, text: str, name: str = "user.toml") -> Path:
 
 def test_shipped_file_validates_and_follows_the_paper() -> None:
     config = DssConfiguration.load()
-    assert set(CORE_RC_STATES) | {RC_UNKNOWN, "Ramp"} <= set(config.rc_states)
+    assert set(CORE_RC_STATES) | {RC_UNKNOWN} == set(config.rc_states)
+    assert {"OnRamp", "OffRamp"} <= set(CORE_RC_STATES) and "Ramp" not in config.rc_states
     for rc in config.rc_states:
         members = config.members_for(rc)
         assert STRAIGHT in members
         assert list(members) == [m for m in MANEUVERS if m in members]  # vocabulary order
-        assert config.fsm_for(rc) == "learned"
     assert config.members_for(RC_UNKNOWN) == MANEUVERS  # the paper's original HSS+HMM
     assert {"LeftTurn", "RightTurn", "Stop"} <= set(config.members_for("Intersection"))
     assert not {"LeftTurn", "RightTurn"} & set(config.members_for("Highway"))
-    assert {"EnterHighway", "ExitHighway"} <= set(config.members_for("Ramp"))
+    # ramp direction from the map decides which ramp maneuver is possible
+    on, off = config.members_for("OnRamp"), config.members_for("OffRamp")
+    assert "EnterHighway" in on and "ExitHighway" not in on
+    assert "ExitHighway" in off and "EnterHighway" not in off
+    assert not re.search(r"^\s*fsm\s*=|\.fsm\]", SHIPPED_PATH.read_text(), re.MULTILINE)
     assert not {"EnterHighway", "ExitHighway"} & set(config.members_for("Road"))
     assert config.ecs_states[0] == "Dry" and config.tcs_states[0] == "FreeFlow"
 
@@ -44,12 +46,6 @@ tcs_states = ["Congested"]
 
 [rc.Road]
 members = ["Straight", "RightTurn", "LeftTurn", "Stop"]
-
-[rc.Road.fsm]
-Straight = { Straight = 0.8, LeftTurn = 0.1, RightTurn = 0.1 }
-LeftTurn = { Straight = 1.0 }
-RightTurn = { Straight = 0.5, RightTurn = 0.5 }
-Stop = { Straight = 0.5, Stop = 0.5 }
 
 [[override]]
 tcs = "Congested"
@@ -67,17 +63,22 @@ remove = ["LeftTurn"]
     # The more specific override (rc + tcs) wins over the tcs-only one on Road.
     assert config.members_for("Road", tcs="Congested") == ("Straight", "Stop", "RightTurn")
     # Elsewhere the tcs-only override applies.
-    assert "Stop" in config.members_for("Ramp", tcs="Congested")
+    assert "Stop" in config.members_for("OnRamp", tcs="Congested")
     assert config.members_for("Highway", ecs="Dry", tcs="Congested") == config.members_for("Highway")
-    fsm = config.fsm_for("Road", tcs="Congested")
-    assert fsm != "learned"
-    assert fsm["Straight"] == pytest.approx({"Straight": 0.8 / 0.9, "RightTurn": 0.1 / 0.9})
-    for row in fsm.values():
-        assert sum(row.values()) == pytest.approx(1.0)
-    matrix = log_transition_matrix(fsm, config.members_for("Road", tcs="Congested"))
-    assert matrix.shape == (3, 3)
-    assert np.allclose(np.logaddexp.reduce(matrix, axis=1), 0.0)  # rows normalise in log space
-    assert matrix[0, 1] == -math.inf  # Straight -> Stop not allowed
+
+
+def test_first_release_ramp_state_and_fsm_tables_are_errors_that_say_why(tmp_path: Path) -> None:
+    message = error_of(tmp_path, '\n[rc.Ramp]\nmembers = ["Straight", "EnterHighway"]\n')
+    assert "OnRamp" in message and "OffRamp" in message and line_of(message) == 2
+    message = error_of(tmp_path, '[[override]]\nrc = "Ramp"\nadd = ["Stop"]\n')
+    assert "replaced by 'OnRamp'" in message
+    message = error_of(tmp_path, '[rc.Road]\nmembers = ["Straight"]\nfsm = "learned"\n')
+    assert "removed" in message and "never used" in message and line_of(message) == 3
+    text = '[rc.Road]\nmembers = ["Straight"]\n[rc.Road.fsm]\nStraight = { Straight = 1 }\n'
+    message = error_of(tmp_path, text)
+    assert "removed" in message
+    message = error_of(tmp_path, '[[override]]\nrc = "Road"\nfsm = "learned"\n')
+    assert "removed" in message
 
 
 def error_of(tmp_path: Path, text: str) -> str:
@@ -98,7 +99,7 @@ def line_of(message: str) -> int:
 def test_unknown_maneuver_names_file_and_line(tmp_path: Path) -> None:
     message = error_of(
         tmp_path,
-        '[rc.Road]\nfsm = "learned"\n# naming UTurn in a comment is not the error\n'
+        '[rc.Road]\n\n# naming UTurn in a comment is not the error\n'
         'members = ["Straight", "UTurn"]\n',
     )
     assert "UTurn" in message and line_of(message) == 4
@@ -117,14 +118,6 @@ def test_syntax_error_line(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("text", "needle", "line"),
     [
-        ('[rc.Road]\nmembers = ["Straight"]\n[rc.Road.fsm]\nStraight = { Straight = 0.7 }\n', "sums to", 4),
-        ('[rc.Road]\nmembers = ["Straight"]\n[rc.Road.fsm]\nStraight = { Straight = 1.5 }\n', "[0, 1]", 4),
-        (
-            '[rc.Road]\nmembers = ["Straight", "Stop"]\n[rc.Road.fsm]\nStraight = { Straight = 1.0 }\n',
-            "row",
-            3,
-        ),
-        ('[rc.Road]\nmembers = ["Straight"]\n[rc.Road.fsm]\nStraight = { Stop = 1.0 }\n', "not a member", 4),
         ('[rc.Road]\nmembers = ["Straight"]\ncolour = "red"\n', "colour", 3),
         ('[rc.Road]\nmembers = ["Straight", "Straight"]\n', "twice", 2),
         ('\n[[override]]\nmembers = ["Straight"]\n', "at least one", 2),
@@ -150,7 +143,7 @@ def test_missing_file_and_missing_rc_state(tmp_path: Path) -> None:
 
 def test_impossible_frames_counts_labels_outside_the_dss() -> None:
     config = DssConfiguration.load()
-    rc = ["Road", "Road", "Intersection", "Intersection", "Highway", "Highway", "Unknown", "Ramp"]
+    rc = ["Road", "Road", "Intersection", "Intersection", "Highway", "Highway", "Unknown", "OnRamp"]
     truth = [
         "Straight",
         "RightTurn",
@@ -169,7 +162,7 @@ def test_impossible_frames_counts_labels_outside_the_dss() -> None:
     assert {m: counts[m] for m in MANEUVERS} == expected
     assert counts["RightTurn"] == 1  # on Road only; possible at the Intersection
     assert counts["LeftTurn"] == 1  # on the Highway
-    assert counts["ExitHighway"] == 0  # Unknown holds everything, Ramp holds it
+    assert counts["ExitHighway"] == 1  # Unknown holds everything, an on-ramp does not hold it
     assert counts["total"] == sum(expected.values())
     # With all eight everywhere nothing is impossible.
     assert impossible_frames(config, ["Unknown"] * len(truth), truth)["total"] == 0

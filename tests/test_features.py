@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -150,3 +151,112 @@ def test_signed_log_is_odd_monotonic_and_linear_near_zero() -> None:
 def test_invalid_windows_are_rejected() -> None:
     with pytest.raises(ValueError, match="rate_hz=0"):
         FeatureExtractor(rate_hz=0.0)
+
+
+# ---- feature set 2: map-relative features, selection by name, blocks -----------------------------
+
+RECORDINGS = Path(__file__).resolve().parents[1] / "recordings"
+
+
+def test_models_of_feature_set_1_select_their_features_and_unknown_names_fail() -> None:
+    from estimator.errors import ModelFileError
+    from estimator.features import FEATURE_SET_1, MAP_FEATURES
+
+    assert FEATURE_SET_VERSION == "css-features/2"
+    full = FeatureExtractor()
+    first = len(FEATURE_SET_1)
+    assert full.names[:first] == FEATURE_SET_1 and full.names[first:] == MAP_FEATURES
+    old = FeatureExtractor(names=FEATURE_SET_1)
+    assert old.names == FEATURE_SET_1 and not old.uses_map
+    reordered = FeatureExtractor(names=("brake", "junction_ahead"))
+    assert reordered.units == ("1", "m")
+    with pytest.raises(ModelFileError, match="tyre_pressure"):
+        FeatureExtractor(names=("speed", "tyre_pressure"))
+
+
+@pytest.fixture(scope="module")
+def highway_frames() -> tuple[list, list, list]:
+    """The bundled short highway drive through the replay's aligner and CSS filter, with the RC
+    of the map beside it: (observations, CSS states, per-frame RC decisions)."""
+    from estimator.css import CssFilter
+    from geo.osm_map import RoadMap
+    from geo.rcs import RoadwayClassifier
+    from replay.align import Aligner
+    from replay.can import CanDecoder
+    from replay.sources import open_drive
+
+    observations, states, decisions = [], [], []
+    with open_drive(RECORDINGS / "short_highway.mcap") as drive:
+        aligner = Aligner(CanDecoder.from_files())
+        css_filter = CssFilter()
+        classifier = None
+        for bundle in aligner.frames(drive.records()):
+            obs = bundle.observation
+            css = css_filter.step(obs, aligner.projection)
+            if classifier is None and aligner.projection is not None:
+                classifier = RoadwayClassifier(RoadMap.load(RECORDINGS / "e18_interchange.osm.pbf"),
+                                               aligner.projection)
+            ok = classifier is not None and css.initialised and math.isfinite(css.x)
+            decisions.append(classifier.update(css.t_ns, css.x, css.y, css.heading) if ok else None)
+            observations.append(obs)
+            states.append(css)
+    return observations, states, decisions
+
+
+def _observation_block(observations: list) -> object:
+    from estimator.observation import SIGNAL_NAMES, GpsBlock, ObservationBlock
+
+    s = len(SIGNAL_NAMES)
+    return ObservationBlock(
+        np.array([o.index for o in observations]), np.array([o.t_ns for o in observations]),
+        np.array([[o.signals.get(n, math.nan) for n in SIGNAL_NAMES] for o in observations]).reshape(-1, s),
+        np.array([[o.ages_s.get(n, math.inf) for n in SIGNAL_NAMES] for o in observations]).reshape(-1, s),
+        GpsBlock.empty(len(observations)),
+    )
+
+
+@pytest.mark.parametrize("size", [1, 7, 600])
+def test_extract_block_equals_step_frame_by_frame(highway_frames: tuple[list, list, list], size: int) -> None:
+    from estimator.observation import CssBlock
+    from geo.rcs import RoadBlock
+
+    observations, states, decisions = highway_frames
+    assert sum(d is None for d in decisions) >= 1 and sum(d is not None for d in decisions) > 500
+    reference = FeatureExtractor()
+    frames = zip(observations, states, decisions, strict=True)
+    expected = np.array([reference.step(o, s, d) for o, s, d in frames])
+    blocked = FeatureExtractor()
+    parts = []
+    for start in range(0, len(observations), size):
+        sl = slice(start, start + size)
+        held = [d.state if d is not None else "Unknown" for d in decisions[sl]]
+        road = RoadBlock.from_decisions(decisions[sl], held)
+        obs = _observation_block(observations[sl])
+        parts.append(blocked.extract_block(obs, CssBlock.from_states(states[sl]), road))
+    got = np.vstack(parts)
+    assert got.shape == expected.shape
+    np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-12)
+    # the map features moved: the drive has an on-ramp, a motorway and an off-ramp
+    assert np.ptp(column(expected, "merge_ahead")) > 100 and np.ptp(column(expected, "junction_ahead")) > 100
+    # without a road (no map) the block path equals the per-frame path as well
+    plain = FeatureExtractor()
+    no_map = np.array([plain.step(o, s) for o, s in zip(observations, states, strict=True)])
+    all_obs = _observation_block(observations)
+    again = FeatureExtractor().extract_block(all_obs, CssBlock.from_states(states), None)
+    np.testing.assert_allclose(again, no_map, rtol=1e-12, atol=1e-12)
+
+
+def test_map_features_are_the_road_decisions_values(highway_frames: tuple[list, list, list]) -> None:
+    from estimator.features import JUNCTION_CAP_M, RAMP_CAP_M
+
+    observations, states, decisions = highway_frames
+    extractor = FeatureExtractor()
+    for o, s, d in zip(observations, states, decisions, strict=True):
+        v = dict(zip(extractor.names, extractor.step(o, s, d), strict=True))
+        if d is None or d.way_id is None:
+            assert v["junction_ahead"] == JUNCTION_CAP_M and v["road_heading_rel"] == 0.0
+            continue
+        assert v["road_heading_rel"] == pytest.approx(math.degrees(d.heading_rel_rad))
+        assert v["road_curvature"] == pytest.approx(1000.0 * d.curvature_ahead)
+        assert v["junction_ahead"] == pytest.approx(min(d.junction_ahead_m, JUNCTION_CAP_M))
+        assert v["merge_ahead"] == pytest.approx(min(d.merge_ahead_m, RAMP_CAP_M))

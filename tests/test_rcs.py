@@ -94,26 +94,42 @@ def test_motorway_is_highway_and_heading_picks_the_carriageway(e18: RoadwayClass
     assert out["way_id"].tolist() == [37952515, 33042885]
 
 
-def test_link_and_merge_zone_are_ramp(e18: RoadwayClassifier) -> None:
-    # Mid-link of motorway_link 39699618.
+def test_link_and_diverge_zone_are_off_ramp_and_the_merge_zone_on_ramp(e18: RoadwayClassifier) -> None:
+    # Mid-link of motorway_link 39699618, which leaves motorway 37952515 at node 372554172.
     out = e18.classify_many(*local(e18, 60.5311174, 26.9610794), math.radians(52))
-    assert (out["state"][0], out["way_id"][0]) == ("Ramp", 39699618)
-    # On motorway 37952515, 40 m from merge node 372554172 (where link 39699618 leaves it): Ramp.
-    merge = e18.road_map.intersection_by_id(372554172)
-    mx, my = local(e18, merge.lat, merge.lon)
+    assert (out["state"][0], out["way_id"][0]) == ("OffRamp", 39699618)
+    decision = e18.update(0, *local(e18, 60.5311174, 26.9610794), math.radians(52))
+    e18.reset()
+    assert (decision.ramp_node_id, decision.ramp_way_id) == (372554172, 39699618)
+    assert "39699618" in decision.basis and "leaves the highway" in decision.basis
+    # On motorway 37952515, 40 m and 170 m (along the road) before that diverge: OffRamp.
+    diverge = e18.road_map.intersection_by_id(372554172)
+    mx, my = local(e18, diverge.lat, diverge.lon)
     way = next(w for w in e18.road_map.ways if w.id == 37952515)
     wx, wy = e18.projection.to_local(way.lat, way.lon)
     i = int(np.argmin(np.hypot(wx - mx, wy - my)))
     ux, uy = wx[i] - wx[i - 1], wy[i] - wy[i - 1]
     norm = math.hypot(ux, uy)
     heading = math.atan2(uy, ux)
-    near = e18.update(0, mx - ux / norm * 40, my - uy / norm * 40, heading)
+    for before in (40.0, 170.0):
+        near = e18.update(0, mx - ux / norm * before, my - uy / norm * before, heading)
+        e18.reset()
+        assert (near.state, near.way_id, near.ramp_node_id, near.ramp_way_id) == (
+            "OffRamp", 37952515, 372554172, 39699618)
+        assert near.diverge_ahead_m == pytest.approx(before, abs=0.5)
+        assert "before diverge node 372554172" in near.basis
+    # 290 m before it the car is 135 m past merge node 372554142 (link 33042891 joins): OnRamp
+    # wins, the nearer node; with a 100 m merge zone it is OffRamp again (diverge zone 300 m).
+    weave = e18.update(0, mx - ux / norm * 290, my - uy / norm * 290, heading)
     e18.reset()
-    assert (near.state, near.way_id, near.ramp_node_id) == ("Ramp", 37952515, 372554172)
-    # 170 m before it (and > 150 m from the previous merge, 372554142): beyond the zone.
-    far = e18.update(0, mx - ux / norm * 170, my - uy / norm * 170, heading)
+    assert (weave.state, weave.ramp_node_id, weave.ramp_way_id) == ("OnRamp", 372554142, 33042891)
+    assert weave.merge_behind_m == pytest.approx(134.8, abs=1.0)
+    short = RoadwayClassifier(e18.road_map, e18.projection, RcsConfig(merge_zone_m=100.0))
+    assert short.update(0, mx - ux / norm * 290, my - uy / norm * 290, heading).state == "OffRamp"
+    # Past the diverge, far from any merge behind: Highway.
+    past = e18.update(0, mx + ux / norm * 30, my + uy / norm * 30, heading)
     e18.reset()
-    assert (far.way_id, far.state, far.ramp_node_id) == (37952515, "Highway", None)
+    assert (past.state, past.ramp_node_id) == ("Highway", None)
 
 
 def test_motorway_past_a_ramp_terminal_is_not_intersection(e18: RoadwayClassifier) -> None:
@@ -239,8 +255,8 @@ def test_config_validation() -> None:
         RcsConfig(hysteresis_band_m=-1)
 
 
-def test_a_link_at_its_terminal_junction_is_ramp(e18: RoadwayClassifier) -> None:
-    """EnterHighway starts / ExitHighway ends on the link at its terminal: Ramp wins there."""
+def test_a_link_at_its_terminal_junction_is_a_ramp_state(e18: RoadwayClassifier) -> None:
+    """EnterHighway starts / ExitHighway ends on the link at its terminal: the ramp state wins there."""
     node = e18.road_map.intersection_by_id(477826225)  # a link meeting Hiidenkirnuntie
     link = next(w for w in e18.road_map.ways if w.id in node.way_ids and w.highway == "motorway_link")
     wx, wy = e18.projection.to_local(link.lat, link.lon)
@@ -253,7 +269,9 @@ def test_a_link_at_its_terminal_junction_is_ramp(e18: RoadwayClassifier) -> None
     decision = e18.update(0, x, y, heading)
     e18.reset()
     assert RcsConfig().link_beats_intersection
-    assert (decision.state, decision.way_id) == ("Ramp", link.id)
+    assert decision.state in ("OnRamp", "OffRamp") and decision.way_id == link.id
+    kind = e18.graph.ramp_kind(e18.road_map.ways.index(link), 1)
+    assert kind is not None and decision.state == ("OnRamp" if kind[0] == "on" else "OffRamp")
     assert decision.intersection_distance_m < 30.5  # within the radius: the rule is what decides
     plain = RoadwayClassifier(e18.road_map, e18.projection, RcsConfig(link_beats_intersection=False))
     assert plain.update(0, x, y, heading).state == "Intersection"

@@ -308,7 +308,8 @@ def test_simulate_command(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     assert len(drives) == 1
     written = sorted(p.name for p in tmp_path.iterdir())
     map_name = resolve_map("helsinki").name  # the map goes beside the drive, for replay's map_source
-    assert written == sorted([drives[0].name, f"{drives[0].stem}.labels.csv", map_name])  # no scratch left
+    other = f"{drives[0].stem}.labels.standing-link.csv"  # the other label convention (sim/README.md)
+    assert written == sorted([drives[0].name, f"{drives[0].stem}.labels.csv", other, map_name])  # no scratch
     assert (tmp_path / map_name).read_bytes() == resolve_map("helsinki").read_bytes()
     with open_drive(drives[0]) as drive:
         assert not drive.streams["camera"]
@@ -439,8 +440,9 @@ def test_generated_motorway_osm_gives_highway_ramp_and_intersection() -> None:
     cases = {
         "Highway": [at("E_start", "E_off0", 800.0, 3.0), at("W_off0", "W_on1", 900.0, 3.0),
                     at("E_on1", "E_off2", 650.0, 1.5)],
-        "Ramp": [at("E_off0", "S0", 180.0, 1.0), at("N2", "W_on2", 100.0, 1.0),
-                 at("E_start", "E_off0", 1550.0, 3.0), at("E_on1", "E_off2", 120.0, 3.0)],
+        # the off-ramp and the motorway 100 m before its diverge; an on-ramp and 120 m past its merge
+        "OffRamp": [at("E_off0", "S0", 180.0, 1.0), at("E_start", "E_off0", 1550.0, 3.0)],
+        "OnRamp": [at("N2", "W_on2", 100.0, 1.0), at("E_on1", "E_off2", 120.0, 3.0)],
         # on the local roads at the ramp terminals (S0, S1, N3) and at a service-road T junction
         "Intersection": [at("S0", "N0", 12.0, 2.0), at("S1", "SS1", 15.0, 2.0), at("NN3", "N3", 365.0, 2.0),
                          at("SS2", "SS3", 12.0, 2.0)],
