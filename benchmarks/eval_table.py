@@ -1,4 +1,4 @@
-"""The held-out table of issue 7: `replay eval` for both DSS modes and several scored-sequence limits.
+"""The held-out table (issues 7 and 13): `replay eval` for both DSS modes and several scored-sequence limits.
 
 For every combination of ``--dss-mode`` (reset: the paper's reset at each graft and prune; carry:
 keep the evidence) and ``--window`` (0 = the scored sequence runs since the last reset, as in the
@@ -7,8 +7,14 @@ labelled drive of a folder and print one markdown row: frame accuracy, macro F1,
 of any maneuver present (and which), events detected / total, false events, mean detection latency,
 whether the issue's goals are met, then every maneuver's recall.
 
-    python benchmarks/eval_table.py /work/corpus/heldout
+    python benchmarks/eval_table.py corpus/heldout
     python benchmarks/eval_table.py recordings --windows 0,3 --modes carry --models my.npz --json-out raw.json
+    python benchmarks/eval_table.py corpus/heldout --labels standing-link   # the other label convention
+
+A corpus folder's ``vehicle_b/`` subfolder (drives of the simulator's second car, with its
+``vehicle.dbc`` and ``vehicle.signals.toml``) is evaluated too, decoded with that car's files.
+``--labels NAME`` scores against ``<stem>.labels.NAME.csv`` (another labeller's convention, written
+by the simulator beside the default ``<stem>.labels.csv``) instead of the default labels.
 
 Maps: `replay eval` uses the map beside each drive whose area contains the drive's first fix. A
 corpus folder usually holds drives only, so unless the folder has maps of its own (or ``--map`` is
@@ -43,11 +49,12 @@ from estimator.vocabulary import MANEUVERS  # noqa: E402
 DRIVE_SUFFIXES = (".mcap", ".bag")
 MAP_SUFFIXES = (".osm.pbf", ".osm", ".osm.xml")
 BUNDLED_MAPS = REPO / "recordings"
-#: The goals of issue 7 on held-out drives.
-GOAL_FRAME_ACCURACY = 0.90
-GOAL_MACRO_F1 = 0.85
-GOAL_MIN_RECALL = 0.80
-GOAL_LATENCY_S = 1.0
+#: The goals of issue 13 on held-out drives with a map.
+GOAL_FRAME_ACCURACY = 0.93
+GOAL_MACRO_F1 = 0.88
+GOAL_MIN_RECALL = 0.85
+GOAL_LATENCY_S = 0.8
+VEHICLE_FILES = ("vehicle.dbc", "vehicle.signals.toml")
 MAX_WORKERS = 2
 
 
@@ -71,13 +78,17 @@ class Row:
 
 
 def labelled_drives(folder: Path) -> list[Path]:
-    """Drives in *folder* with ``<stem>.labels.csv`` beside them (files and rosbag2 directories)."""
+    """Drives in *folder* (and its ``vehicle_b/``) with ``<stem>.labels.csv`` beside them (files and
+    rosbag2 directories)."""
     found = []
-    for path in sorted(folder.iterdir()):
-        is_drive = path.suffix in DRIVE_SUFFIXES or (path.is_dir() and (path / "metadata.yaml").is_file())
-        stem = path.name[: -len(path.suffix)] if path.suffix else path.name
-        if is_drive and (folder / f"{stem}.labels.csv").is_file():
-            found.append(path)
+    for sub in (folder, folder / "vehicle_b"):
+        if not sub.is_dir():
+            continue
+        for path in sorted(sub.iterdir()):
+            is_drive = path.suffix in DRIVE_SUFFIXES or (path.is_dir() and (path / "metadata.yaml").is_file())
+            stem = path.name[: -len(path.suffix)] if path.suffix else path.name
+            if is_drive and (sub / f"{stem}.labels.csv").is_file():
+                found.append(path)
     return found
 
 
@@ -85,16 +96,28 @@ def maps_in(folder: Path) -> list[Path]:
     return sorted(p for p in folder.iterdir() if p.is_file() and p.name.endswith(MAP_SUFFIXES))
 
 
-def stage_with_maps(drives: Sequence[Path], maps: Sequence[Path], staging: Path) -> list[Path]:
-    """Links to *drives*, their labels and *maps* in *staging*; the linked drives' paths."""
+def stage_with_maps(drives: Sequence[Path], maps: Sequence[Path] | None, staging: Path,
+                    labels: str | None = None) -> list[Path]:
+    """Links to *drives*, their labels (``<stem>.labels.<labels>.csv`` linked as the default
+    ``<stem>.labels.csv`` when *labels* is given) and *maps* in *staging*, one subfolder per source
+    folder (so each keeps its own vehicle files and maps; *maps* None: no map at all); the linked
+    drives' paths."""
     staged = []
+    folders: dict[Path, Path] = {}
     for drive in drives:
+        source = drive.parent.resolve()
+        if source not in folders:
+            folders[source] = staging / f"d{len(folders)}"
+            folders[source].mkdir()
+            use = [] if maps is None else (maps_in(source) or list(maps))
+            for path in [*use, *(source / n for n in VEHICLE_FILES if (source / n).is_file())]:
+                (folders[source] / path.name).symlink_to(path.resolve())
+        where = folders[source]
         stem = drive.name[: -len(drive.suffix)] if drive.suffix else drive.name
-        for path in (drive, drive.with_name(f"{stem}.labels.csv")):
-            (staging / path.name).symlink_to(path.resolve())
-        staged.append(staging / drive.name)
-    for road_map in maps:
-        (staging / road_map.name).symlink_to(road_map.resolve())
+        label = drive.with_name(f"{stem}.labels.csv" if labels is None else f"{stem}.labels.{labels}.csv")
+        (where / drive.name).symlink_to(drive.resolve())
+        (where / f"{stem}.labels.csv").symlink_to(label.resolve())
+        staged.append(where / drive.name)
     return staged
 
 
@@ -197,6 +220,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--dss-config", type=Path, help="DSS configuration (default: the shipped one)")
     parser.add_argument("--workers", type=int, default=MAX_WORKERS, help="worker processes (at most 2)")
     parser.add_argument("--json-out", type=Path, help="also write every configuration's full report here")
+    parser.add_argument("--labels", help="score against <stem>.labels.LABELS.csv (another label convention)")
     args = parser.parse_args(argv)
     drives = labelled_drives(args.folder)
     if not drives:
@@ -206,14 +230,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         if value is not None:
             extra += [flag, str(value)]
     configs = [Config(mode, w) for mode in args.modes.split(",") for w in args.windows]
-    maps = [] if args.map_dir == "none" else maps_in(Path(args.map_dir))
+    maps = None if args.map_dir == "none" else maps_in(Path(args.map_dir))
     started = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="eval_table_") as staging:
-        if maps and args.map is None and not maps_in(args.folder):
-            drives = stage_with_maps(drives, maps, Path(staging))
+        if args.labels is not None or maps is None or args.map is None:
+            drives = stage_with_maps(drives, maps, Path(staging), args.labels)
         rows = run_configs(configs, drives, extra, args.workers)
     frames = rows[0].report["frames"]
-    where = f"maps from {args.map_dir}" if maps and args.map is None else f"map {args.map or 'none'}"
+    where = f"maps beside the drives or from {args.map_dir}" if maps is not None and args.map is None \
+        else f"map {args.map or 'none'}"
     print(f"{len(drives)} drives from {args.folder} ({where}), {frames} frames ({frames / 600:.1f} min at "
           f"10 Hz); {len(rows)} configurations in {time.perf_counter() - started:.0f} s\n")
     print(markdown_table(rows))

@@ -49,6 +49,16 @@ class SegmentConfig:
     windowed: tuple[str, ...] = (STRAIGHT, "Stop")  #: long, stationary maneuvers
     context_frames: int = 0  #: frames before a maneuver's start prepended (measured: 0 is best)
     max_frames: int = 600  #: any longer run is also cut into windows of ``window_frames``
+    #: Stop in two phases (:data:`STOP_BRAKING` whole, :data:`STOP_STANDING` windowed), split where
+    #: the speed first drops below ``stop_speed``; needs the speed column (``cut_segments(speed=)``)
+    stop_phases: bool = False
+    stop_speed: float = 0.5
+
+
+#: The two phases of a Stop when ``SegmentConfig.stop_phases``: trained apart, composed into one
+#: left-to-right Stop metastate (braking states first, then standing states).
+STOP_BRAKING = "Stop/braking"
+STOP_STANDING = "Stop/standing"
 
 
 @dataclass(frozen=True)
@@ -75,6 +85,8 @@ class TrainingConfig:
     segments: SegmentConfig = field(default_factory=SegmentConfig)
 
     def states_for(self, maneuver: str) -> int:
+        if maneuver in (STOP_BRAKING, STOP_STANDING):  # a phase: half a maneuver's states
+            return max(1, int(self.n_states_by_maneuver.get("Stop", self.n_states)) // 2)
         return int(self.n_states_by_maneuver.get(maneuver, self.n_states))
 
     def to_json(self) -> dict[str, Any]:
@@ -100,6 +112,7 @@ def cut_segments(
     labels: Sequence[str],
     *,
     config: SegmentConfig = SegmentConfig(),
+    speed: np.ndarray | None = None,
 ) -> dict[str, list[np.ndarray]]:
     """Cut one drive's (T, F) features into training segments per maneuver.
 
@@ -116,9 +129,21 @@ def cut_segments(
         raise TrainingError(f"features of shape {x.shape} do not match {len(labels)} labels")
     out: dict[str, list[np.ndarray]] = {}
     for label, start, stop in _label_runs(labels):
-        if label not in MANEUVERS:
+        if label not in MANEUVERS and label not in (STOP_BRAKING, STOP_STANDING):
             raise TrainingError(f"label {label!r} is not a maneuver of the vocabulary")
         if stop - start < config.min_len:
+            continue
+        if label == "Stop" and config.stop_phases:
+            if speed is None:
+                raise TrainingError("SegmentConfig.stop_phases needs the speed of every frame")
+            slow = np.flatnonzero(np.asarray(speed[start:stop]) < config.stop_speed)
+            split = start + (int(slow[0]) if len(slow) else stop - start)
+            if split - start >= config.min_len:
+                out.setdefault(STOP_BRAKING, []).append(x[start:split].copy())
+            w = config.window_frames
+            for lo in range(split, stop, w):
+                if min(lo + w, stop) - lo >= config.min_len:
+                    out.setdefault(STOP_STANDING, []).append(x[lo:min(lo + w, stop)].copy())
             continue
         if label in config.windowed or stop - start > config.max_frames:
             w = config.window_frames
@@ -399,7 +424,9 @@ def train_metastates(
         raise TrainingError(f"no {STRAIGHT} segments: it is in every DSS and must be trained")
     rng = np.random.default_rng(random_state)
     segments: dict[str, list[np.ndarray]] = {}
-    for maneuver in (m for m in MANEUVERS if m in segments_by_maneuver):
+    phased = STOP_BRAKING in segments_by_maneuver and STOP_STANDING in segments_by_maneuver
+    order = [*MANEUVERS, STOP_BRAKING, STOP_STANDING] if phased else MANEUVERS
+    for maneuver in (m for m in order if m in segments_by_maneuver):
         segs = [np.asarray(s, dtype=float) for s in segments_by_maneuver[maneuver]]
         if len(segs) < hyper.min_examples and hyper.on_too_few == "skip" and maneuver != STRAIGHT:
             _log.warning("%s: %d training segment(s), fewer than %d; not trained", maneuver, len(segs),
@@ -416,7 +443,7 @@ def train_metastates(
             keep = np.sort(rng.choice(len(segs), size=hyper.max_segments, replace=False))
             segs = [segs[i] for i in keep]
         segments[maneuver] = segs
-    unknown = sorted(set(segments_by_maneuver) - set(MANEUVERS))
+    unknown = sorted(set(segments_by_maneuver) - set(MANEUVERS) - {STOP_BRAKING, STOP_STANDING})
     if unknown:
         raise TrainingError(f"unknown maneuver(s) {unknown}")
 
@@ -452,6 +479,11 @@ def train_metastates(
         provenance["seconds"][maneuver] = round(time.perf_counter() - started, 3)
         _log.info("%s: %d segments, %d iterations, log-likelihood %.1f", maneuver, len(segs),
                   report.iterations, report.history[-1])
+    if STOP_BRAKING in params and STOP_STANDING in params:
+        braking_frames = float(np.mean([len(s) for s in segments[STOP_BRAKING]]))
+        params["Stop"] = compose_phases(params.pop(STOP_BRAKING), params.pop(STOP_STANDING), braking_frames)
+        provenance["stop_phases"] = {"braking_states": int(params["Stop"].n_states // 2),
+                                     "mean_braking_frames": round(braking_frames, 1)}
     if label_sequences is not None and fsm is None:
         trained = set(params)
         fsm = _learn_fsm(([m if m in trained else STRAIGHT for m in labels] for labels in label_sequences),
@@ -461,6 +493,38 @@ def train_metastates(
     return MetastateModels(params=params, feature_names=tuple(feature_names),
                            feature_units=tuple(feature_units), feature_mean=mean, feature_std=std,
                            hyperparameters=hyper.to_json(), provenance=provenance, fsm=fsm)
+
+
+def compose_phases(first: MetastateParams, second: MetastateParams, first_frames: float) -> MetastateParams:
+    """One left-to-right HMM: the states of *first* (braking), then those of *second* (standing).
+
+    The last state of *first* leaves for the first state of *second* with the rate that gives its
+    share of the mean phase length (*first_frames*); a window may also start in the standing phase
+    (a stop already under way): start probability 0.7 on the first phase, 0.3 on the second.
+    Both parts keep their own trained emissions (mixtures padded with zero-weight components when
+    their numbers differ).
+    """
+    n1, n2 = first.n_states, second.n_states
+    m = max(first.n_mix, second.n_mix)
+
+    def pad(p: MetastateParams) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        extra = m - p.n_mix
+        w = np.pad(p.weights, ((0, 0), (0, extra)))
+        mu = np.pad(p.means, ((0, 0), (0, extra), (0, 0)))
+        cov = np.pad(p.covars, ((0, 0), (0, extra), (0, 0)), constant_values=1.0)
+        return w, mu, cov
+
+    w1, mu1, c1 = pad(first)
+    w2, mu2, c2 = pad(second)
+    trans = np.zeros((n1 + n2, n1 + n2))
+    trans[:n1, :n1] = first.transmat
+    trans[n1:, n1:] = second.transmat
+    leave = float(np.clip(n1 / max(first_frames, 1.0), 0.02, 0.5))
+    trans[n1 - 1, n1 - 1] = 1.0 - leave
+    trans[n1 - 1, n1] = leave
+    start = np.concatenate([0.7 * first.startprob, 0.3 * second.startprob])
+    return MetastateParams(start / start.sum(), trans, np.vstack([w1, w2]), np.vstack([mu1, mu2]),
+                           np.vstack([c1, c2]))
 
 
 # The FSM is learned from the same labels; re-exported here so training has one import.

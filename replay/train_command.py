@@ -90,7 +90,9 @@ def train_command(args: argparse.Namespace) -> int:
                        args.rate, dict(args.topic), map_source(getattr(args, "map", None), path))
         for path in args.drives
     ]
-    segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments) for d in drives))
+    speed = FeatureExtractor(rate_hz=args.rate).names.index("speed")
+    segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments,
+                                             speed=d.features[:, speed]) for d in drives))
     if not args.quiet:
         counts = ", ".join(f"{m} {len(segments.get(m, []))}" for m in MANEUVERS)
         frames = sum(len(d.labels) for d in drives)

@@ -139,3 +139,36 @@ def test_rare_maneuvers_can_be_skipped_and_the_fsm_learned_alongside() -> None:
     assert models.fsm is not None and models.fsm.maneuvers == ("Straight", "Stop")
     # the RightTurn run counts as Straight: runs Straight 30, Stop 10, Straight 17
     assert models.fsm.mean_duration_frames.tolist() == pytest.approx([(30 + 17) / 2, 10.0])
+
+
+def test_stop_in_two_phases_is_cut_at_the_standstill_and_composed_left_to_right() -> None:
+    """SegmentConfig.stop_phases: braking and standing trained apart (real Baum-Welch), one Stop."""
+    rng = np.random.default_rng(SEED)
+    frames, labels, speed = [], [], []
+    for k in range(12):  # straight driving, then braking from 10 m/s into a 4 s standstill
+        n_brake, n_stand, n_drive = 25 + k, 40, 60
+        v = np.concatenate([np.full(n_drive, 10.0), np.linspace(10.0, 0.6, n_brake), np.zeros(n_stand)])
+        a = np.concatenate([np.zeros(n_drive), np.full(n_brake, -2.0), np.zeros(n_stand)])
+        frames.append(np.column_stack([v, a, rng.normal(size=len(v))]) + rng.normal(0, 0.1, (len(v), 3)))
+        labels += ["Straight"] * n_drive + ["Stop"] * (n_brake + n_stand)
+        speed.append(v)
+    x, v_all = np.vstack(frames), np.concatenate(speed)
+    config = SegmentConfig(stop_phases=True)
+    segments = cut_segments(x, labels, config=config, speed=v_all)
+    assert "Stop" not in segments and len(segments["Stop/braking"]) == 12
+    assert all(np.all(s[:, 0] >= 0.2) for s in segments["Stop/braking"])  # 0.6 m/s and more, + noise
+    assert all(np.all(s[:, 0] < 0.5) for s in segments["Stop/standing"])
+    with pytest.raises(TrainingError, match="speed"):
+        cut_segments(x, labels, config=config)
+    hyper = TrainingConfig(n_mix=2, restarts=1, segments=config)
+    models = train_metastates(segments, NAMES, UNITS, hyper, random_state=SEED)
+    stop = models.params["Stop"]
+    assert models.maneuvers == ("Straight", "Stop") and stop.n_states == 4
+    half = stop.n_states // 2
+    assert np.all(stop.transmat[half:, :half] == 0.0)  # standing never returns to braking
+    assert stop.transmat[half - 1, half] > 0.0  # braking's last state leads into standing
+    assert np.allclose(stop.transmat.sum(axis=1), 1.0) and stop.startprob.sum() == pytest.approx(1.0)
+    # the braking states describe moving frames, the standing states standing ones (in z units)
+    moving_z = (5.0 - models.feature_mean[0]) / models.feature_std[0]
+    assert np.all(stop.means[:half, :, 0].max(axis=1) > moving_z - 1.0)
+    assert np.all(stop.means[half:, :, 0].min(axis=1) < (0.5 - models.feature_mean[0]) / models.feature_std[0])

@@ -1,0 +1,271 @@
+"""Tuning and transfer harness: the replay's own steps with the per-drive work cached.
+
+Every drive of a corpus is run once through the replay's aligner, Kalman filter, roadway
+classifier (map beside the drive, ``update`` with hysteresis, exactly as ``DrivePipeline``) and
+feature extractor (all features of this version); the per-frame features, RC state and truth (both
+label conventions) are cached in ``<cache>/<drive>.npz``. Training (``train_metastates`` on
+``cut_segments`` of the cached features) and evaluation (``Dss.configure`` per frame as
+``DrivePipeline.reconfigure_dss``, ``Dss.step``, ``replay.evaluation.DriveEvaluator``) then take
+seconds to minutes instead of re-reading drives. Same figures as ``replay eval`` (a test of the
+harness: ``python benchmarks/tune.py check``).
+
+    python benchmarks/tune.py cache corpus/train corpus/val ...        # once per corpus
+    python benchmarks/tune.py train --train corpus/train -o m.npz       # like `replay train`
+    python benchmarks/tune.py eval --models m.npz corpus/val            # like `replay eval`
+    python benchmarks/tune.py loao --train corpus/train corpus/train2 --test corpus/heldout
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from estimator.dss import Dss  # noqa: E402
+from estimator.dss_config import DssConfiguration  # noqa: E402
+from estimator.features import ALL_NAMES, ALL_UNITS, FEATURE_SET_VERSION, FeatureExtractor  # noqa: E402
+from estimator.fsm import learn_fsm  # noqa: E402
+from estimator.models import MetastateModels  # noqa: E402
+from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates  # noqa: E402
+from estimator.vocabulary import MANEUVERS, RC_UNKNOWN  # noqa: E402
+from geo.rcs import RcsConfig, RoadwayClassifier  # noqa: E402
+from replay.evaluation import DriveEvaluator, combine, report  # noqa: E402
+from replay.labels import load_labels  # noqa: E402
+from replay.pipeline import ContinuousFront  # noqa: E402
+from replay.setup import decoder_for, map_source  # noqa: E402
+from replay.sources import open_drive  # noqa: E402
+
+CACHE = REPO / "corpus" / "cache"
+CONVENTIONS = ("braking-merge", "standing-link")
+AREAS = ("helsinki", "e18-motorway", "e18", "braunschweig", "a10-kw")
+
+
+def area_of(name: str) -> str:
+    """The map area of a corpus drive from its file name (``<prefix>_<area>_s<seed>_<ego>``)."""
+    for area in AREAS:  # e18-motorway before e18
+        if f"_{area}_s" in name:
+            return area
+    return "other"
+
+
+def drives_in(folders: Iterable[Path]) -> list[Path]:
+    out = []
+    for folder in folders:
+        for sub in (folder, folder / "vehicle_b"):
+            if sub.is_dir():
+                out += sorted(p for p in sub.glob("*.mcap") if p.with_name(p.stem + ".labels.csv").is_file())
+    return out
+
+
+def cache_path(drive: Path, cache: Path = CACHE) -> Path:
+    return cache / f"{drive.parent.parent.name if drive.parent.name == 'vehicle_b' else drive.parent.name}" \
+        f"{'_vb' if drive.parent.name == 'vehicle_b' else ''}" / f"{drive.stem}.npz"
+
+
+def build_cache(drive: Path, rcs: RcsConfig, cache: Path = CACHE, rate_hz: float = 10.0) -> Path:
+    """Run one drive through the replay's continuous steps and the RC; cache the per-frame results."""
+    out = cache_path(drive, cache)
+    if out.is_file():
+        return out
+    from replay.can import CanDecoder
+
+    args = argparse.Namespace(dbc=None, signals=None)
+    decoder = decoder_for(args, drive, CanDecoder.from_files())
+    source = map_source(None, drive)
+    rows, times, rc_states = [], [], []
+    with open_drive(drive) as d:
+        front = ContinuousFront(decoder, rate_hz)
+        classifier: RoadwayClassifier | None = None
+        rc = RC_UNKNOWN
+        for bundle in front.aligner.frames(d.records()):
+            obs = bundle.observation
+            css = front.estimate_css(obs)
+            proj = front.aligner.projection
+            if classifier is None and proj is not None and source is not None:
+                found = source(proj.origin_lat, proj.origin_lon) if callable(source) else source
+                source = found
+                if found is not None:
+                    classifier = RoadwayClassifier(found, proj, rcs)
+            road = None
+            if classifier is not None and css.initialised and math.isfinite(css.x) and math.isfinite(css.y):
+                road = classifier.update(css.t_ns, css.x, css.y, css.heading)
+                rc = road.state
+            rows.append(front.extract_features(obs, css, road))
+            times.append(obs.t_ns)
+            rc_states.append(rc)
+    truth = {}
+    for conv in CONVENTIONS:
+        name = f"{drive.stem}.labels.csv" if conv == CONVENTIONS[0] else f"{drive.stem}.labels.{conv}.csv"
+        labels = load_labels(drive.with_name(name))
+        truth[conv] = np.array(labels.truth_at(times), dtype="U16")
+        truth[conv + "/intervals"] = np.array([(iv.start_ns, iv.end_ns, MANEUVERS.index(iv.maneuver))
+                                               for iv in labels.intervals], dtype=np.int64).reshape(-1, 3)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(out, features=np.array(rows), t_ns=np.array(times, dtype=np.int64),
+                        rc=np.array(rc_states, dtype="U16"), names=np.array(ALL_NAMES),
+                        drive=np.array(str(drive)), **truth)
+    return out
+
+
+@dataclass
+class Cached:
+    path: Path
+    drive: str
+    area: str
+    vehicle: str
+    features: np.ndarray
+    t_ns: np.ndarray
+    rc: np.ndarray
+    truth: dict[str, np.ndarray]
+    intervals: dict[str, list]
+
+    @classmethod
+    def load(cls, path: Path) -> Cached:
+        from replay.labels import LabelInterval
+
+        z = np.load(path)
+        drive = str(z["drive"])
+        intervals = {c: [LabelInterval(int(a), int(b), MANEUVERS[int(m)]) for a, b, m in z[c + "/intervals"]]
+                     for c in CONVENTIONS}
+        return cls(path, drive, area_of(Path(drive).name), "vehicle_b" if "vehicle_b" in drive else "reference",
+                   z["features"], z["t_ns"], z["rc"], {c: z[c] for c in CONVENTIONS}, intervals)
+
+
+def load_all(folders: Sequence[Path], cache: Path = CACHE) -> list[Cached]:
+    return [Cached.load(cache_path(d, cache)) for d in drives_in(folders)]
+
+
+def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig, seed: int,
+          convention: str = CONVENTIONS[0]) -> MetastateModels:
+    cols = [ALL_NAMES.index(n) for n in names]
+    units = [ALL_UNITS[i] for i in cols]
+    speed = ALL_NAMES.index("speed")
+    segs = merge_segments(*(cut_segments(d.features[:, cols], list(d.truth[convention]), config=hyper.segments,
+                                         speed=d.features[:, speed]) for d in drives))
+    labels = [list(d.truth[convention]) for d in drives]
+    fsm = learn_fsm(labels, tuple(m for m in MANEUVERS if m in segs))
+    return train_metastates(segs, names, units, hyper, random_state=seed, drives=[d.drive for d in drives],
+                            fsm=fsm, feature_set=FEATURE_SET_VERSION)
+
+
+def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "carry", window_s: float = 3.0,
+             dss_config: DssConfiguration | None = None, convention: str = CONVENTIONS[0],
+             no_map: bool = False, **dss_kwargs: Any) -> dict[str, Any]:
+    config = dss_config or DssConfiguration.load()
+    cols = FeatureExtractor.select(models.feature_names)
+    counts = []
+    for d in drives:
+        initial = tuple(m for m in config.members_for(RC_UNKNOWN) if m in models.maneuvers)
+        window = None if window_s <= 0 else max(1, round(window_s * 10))
+        dss = Dss(models, models.fsm, mode=mode, window_frames=window,  # type: ignore[arg-type]
+                  initial_members=initial, **dss_kwargs)
+        ev = DriveEvaluator(d.intervals[convention])
+        before = {"rc": RC_UNKNOWN, "ecs": "Dry", "tcs": "FreeFlow"}
+        x = d.features[:, cols]
+        truth = d.truth[convention]
+        for i in range(len(x)):
+            rc = RC_UNKNOWN if no_map else str(d.rc[i])
+            external = {"rc": rc, "ecs": "Dry", "tcs": "FreeFlow"}
+            target = config.members_for(rc)
+            if not (set(target) == set(dss.members) and before == external):
+                dss.configure(target, int(d.t_ns[i]), i, dict(before), dict(external))
+            before = external
+            step = dss.step(x[i])
+            ev.add(int(d.t_ns[i]), i, str(truth[i]), step.estimate, rc, step.members)
+        counts.append(ev.finish().counts)
+    return report(combine(counts))
+
+
+def summary(rep: dict[str, Any]) -> str:
+    per = rep["per_maneuver"]
+    present = [m for m in MANEUVERS if per.get(m, {}).get("support", 0) > 0]
+    low = min(present, key=lambda m: per[m]["recall"])
+    ev = rep["events"]
+    lat = ev["mean_latency_s"]
+    rec = " ".join(f"{m[:5]}={per[m]['recall']:.2f}/{per[m]['precision']:.2f}" for m in present)
+    return (f"acc {rep['frame_accuracy']:.3f} F1 {rep['macro_f1']:.3f} minrec {per[low]['recall']:.2f} ({low}) "
+            f"ev {ev['detected']}/{ev['total']} false {ev['false']} lat {lat if lat is None else round(lat, 2)}"
+            f" | {rec}")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="cmd", required=True)
+    c = sub.add_parser("cache")
+    c.add_argument("folders", type=Path, nargs="+")
+    t = sub.add_parser("train")
+    t.add_argument("--train", type=Path, nargs="+", required=True)
+    t.add_argument("-o", type=Path, required=True)
+    t.add_argument("--features", default="all", help="all | set1 | comma-separated names")
+    t.add_argument("--seed", type=int, default=1)
+    t.add_argument("--convention", default=CONVENTIONS[0])
+    e = sub.add_parser("eval")
+    e.add_argument("folders", type=Path, nargs="+")
+    e.add_argument("--models", type=Path, required=True)
+    e.add_argument("--mode", default="carry")
+    e.add_argument("--window", type=float, default=3.0)
+    e.add_argument("--convention", default=CONVENTIONS[0])
+    e.add_argument("--json", type=Path)
+    e.add_argument("--no-map", action="store_true", help="RC Unknown everywhere (the paper's original)")
+    lo = sub.add_parser("loao", help="leave-one-map-area-out: train without an area, test on it")
+    lo.add_argument("--train", type=Path, nargs="+", required=True)
+    lo.add_argument("--test", type=Path, nargs="+", required=True)
+    lo.add_argument("--features", default="all")
+    lo.add_argument("--seed", type=int, default=1)
+    lo.add_argument("--areas", default=",".join(AREAS))
+    lo.add_argument("--json", type=Path)
+    args = parser.parse_args(argv)
+    if args.cmd == "cache":
+        for drive in drives_in(args.folders):
+            started = time.perf_counter()
+            build_cache(drive, RcsConfig())
+            print(f"{drive}: {time.perf_counter() - started:.1f} s", flush=True)
+    elif args.cmd == "train":
+        from estimator.features import FEATURE_SET_1
+
+        names = {"all": ALL_NAMES, "set1": FEATURE_SET_1}.get(args.features) or tuple(args.features.split(","))
+        models = train(load_all(args.train), names, TrainingConfig(), args.seed, args.convention)
+        models.save(args.o)
+        print(f"wrote {args.o}")
+    elif args.cmd == "eval":
+        rep = evaluate(MetastateModels.load(args.models), load_all(args.folders), args.mode, args.window,
+                       convention=args.convention, no_map=args.no_map)
+        print(summary(rep))
+        if args.json:
+            args.json.write_text(json.dumps(rep, indent=1))
+    elif args.cmd == "loao":
+        from estimator.features import FEATURE_SET_1
+
+        names = {"all": ALL_NAMES, "set1": FEATURE_SET_1}.get(args.features) or tuple(args.features.split(","))
+        train_drives, test_drives = load_all(args.train), load_all(args.test)
+        results = {}
+        for area in args.areas.split(","):
+            kept = [d for d in train_drives if d.area != area]
+            tested = [d for d in test_drives if d.area == area]
+            started = time.perf_counter()
+            models = train(kept, names, TrainingConfig(), args.seed)
+            rep = evaluate(models, tested)
+            results[area] = {"train_drives": len(kept), "test_drives": len(tested), **rep}
+            print(f"{area}: train {len(kept)} drives, test {len(tested)} drives, {rep['frames']} frames "
+                  f"({time.perf_counter() - started:.0f} s): {summary(rep)}", flush=True)
+        if args.json:
+            args.json.write_text(json.dumps(results, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
+
+
+__all__ = ["Cached", "build_cache", "evaluate", "load_all", "replace", "train"]
