@@ -35,7 +35,7 @@ from replay.fleet.engine import TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.pipeline import DrivePipeline
 from replay.run import require_gps_or_can, run_drive
-from replay.setup import EstimatorSetup, MapResolver, load_setup, map_source, truth_for
+from replay.setup import EstimatorSetup, MapResolver, decoder_for, load_setup, map_source, truth_for
 from replay.sink import NullSink
 from replay.sources import open_drive
 
@@ -91,7 +91,7 @@ def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | 
         with open_drive(path, topics) as drive:
             require_gps_or_can(drive)
             pipeline = DrivePipeline(drive, setup, road_map=road_map or map_source(None, path), truth=truth,
-                                     ecs=ecs, tcs=tcs)
+                                     ecs=ecs, tcs=tcs, decoder=decoder_for(path, setup))
             run = run_drive(pipeline, NullSink(), quiet=True)
     except DRIVE_ERRORS as err:
         return DriveOutcome(str(path), error=str(err))

@@ -25,7 +25,7 @@ from typing import Any
 from replay.errors import DriveError, UsageError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.pipeline import DrivePipeline, ResultBlock
-from replay.setup import EstimatorSetup, load_setup, map_source, output_path, truth_for
+from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink
 from replay.sources import Drive, camera_name, open_drive
 
@@ -195,7 +195,8 @@ def replay_one(
         require_gps_or_can(drive)
         truth = truth_for(args.labels, drive_path)
         road_map = map_source(args.map, drive_path)
-        pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs)
+        pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs,
+                                 decoder=decoder_for(drive_path, setup))
         with atomic_output(out) as partial:
             stream = open_recording(partial, drive, setup, have_truth=truth is not None,
                                     spawn=args.spawn, serve=args.serve, bind=args.bind)

@@ -7,6 +7,7 @@ models and the vehicle description the same way.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import functools
 import logging
 from collections.abc import Callable
@@ -45,6 +46,8 @@ class EstimatorSetup:
     dss_config: DssConfiguration
     settings: Settings = field(default_factory=Settings)
     provenance: Provenance | None = None
+    #: --dbc / --signals were given: every drive uses them (else a vehicle.dbc beside a drive wins)
+    explicit_vehicle: bool = False
 
     @property
     def rate_hz(self) -> float:
@@ -56,7 +59,7 @@ class EstimatorSetup:
 
     def with_provenance(self, inputs: tuple[InputFile, ...]) -> EstimatorSetup:
         provenance = Provenance(tool_version(), inputs, self.settings.to_dict(), self.settings.digest())
-        return EstimatorSetup(self.decoder, self.models, self.dss_config, self.settings, provenance)
+        return dataclasses.replace(self, provenance=provenance)
 
 
 def shipped_models_path() -> Path:
@@ -112,8 +115,43 @@ def build_setup(
         InputFile.of("dbc", dbc if dbc is not None else DEFAULT_DBC),
         InputFile.of("signals", signals if signals is not None else DEFAULT_SIGNALS),
     ]
-    setup = EstimatorSetup(decoder, loaded, dss, settings if settings is not None else Settings())
+    setup = EstimatorSetup(decoder, loaded, dss, settings if settings is not None else Settings(),
+                           explicit_vehicle=dbc is not None or signals is not None)
     return setup.with_provenance(tuple(inputs))
+
+
+#: A vehicle description beside drives (used when --dbc / --signals are not given): a fleet of
+#: several cars keeps each car's drives in a folder with its DBC and signal map.
+VEHICLE_DBC = "vehicle.dbc"
+VEHICLE_SIGNALS = "vehicle.signals.toml"
+
+
+def vehicle_beside(drive_path: Path) -> tuple[Path, Path] | None:
+    """``vehicle.dbc`` + ``vehicle.signals.toml`` in the drive's folder, if both are there."""
+    folder = drive_path.parent
+    dbc, signals = folder / VEHICLE_DBC, folder / VEHICLE_SIGNALS
+    return (dbc, signals) if dbc.is_file() and signals.is_file() else None
+
+
+@functools.lru_cache(maxsize=8)
+def _decoder_from(dbc: Path, signals: Path, mtimes: tuple[int, int]) -> CanDecoder:
+    return CanDecoder.from_files(dbc, signals)
+
+
+def decoder_for(drive_path: Path, setup: EstimatorSetup) -> CanDecoder:
+    """The drive's CAN decoder: the run's when ``--dbc``/``--signals`` were given, else the vehicle
+    description beside the drive (:func:`vehicle_beside`), else the run's default."""
+    return setup.decoder if setup.explicit_vehicle else vehicle_decoder(drive_path, setup.decoder)
+
+
+def vehicle_decoder(drive_path: Path, default: CanDecoder) -> CanDecoder:
+    """The decoder of the vehicle description beside *drive_path*, else *default*."""
+    beside = vehicle_beside(drive_path)
+    if beside is None:
+        return default
+    log.info("%s: CAN decoded with %s and %s beside it", drive_path, *beside)
+    dbc, signals = (p.resolve() for p in beside)
+    return _decoder_from(dbc, signals, (dbc.stat().st_mtime_ns, signals.stat().st_mtime_ns))
 
 
 def labels_beside(drive_path: Path) -> Path | None:

@@ -21,7 +21,6 @@ schema)::
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -140,15 +139,17 @@ class TableSink:
     def _frames_batch(self, block: ResultBlock) -> pa.RecordBatch:
         n = len(block)
         obs, css, dss = block.observations, block.css, block.dss
-        way = np.full(n, -1, np.int64)
-        inter = np.full(n, -1, np.int64)
-        distance = np.full(n, np.nan)
-        for i, decision in enumerate(block.rc):
-            if decision is not None:
-                way[i] = decision.way_id if decision.way_id is not None else -1
-                inter[i] = decision.intersection_id if decision.intersection_id is not None else -1
-                d = decision.intersection_distance_m
-                distance[i] = d if math.isfinite(d) else np.nan
+        road = block.road
+        if road is not None:
+            updated = road.updated
+            way = np.where(updated, road.way_id, -1).astype(np.int64)
+            inter = np.where(updated, road.intersection_id, -1).astype(np.int64)
+            distance = np.where(updated & np.isfinite(road.intersection_distance_m),
+                                road.intersection_distance_m, np.nan)
+        else:
+            way = np.full(n, -1, np.int64)
+            inter = np.full(n, -1, np.int64)
+            distance = np.full(n, np.nan)
         columns: dict[str, Any] = {
             "drive": pa.array([self.drive] * n, pa.string()),
             "frame": obs.index,
