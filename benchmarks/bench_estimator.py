@@ -1,6 +1,11 @@
-"""Benchmark of the online estimator: Dss.step frames/s, and the speed-up over eq. 1 done literally.
+"""Benchmark of the online estimator: frames/s per frame and in blocks, and the speed-up over eq. 1.
 
     python benchmarks/bench_estimator.py [--models models.npz] [--frames 1900] [--literal-samples 24]
+
+Steady state of the DSS (emissions + forward recursions + DSS), three ways in the same run:
+``Dss.step`` frame by frame (numpy; the baseline), ``Dss.step_block`` with the numpy reference of
+the recursions (``compiled=False``), and ``Dss.step_block`` with the compiled kernels (the
+pipeline's path), on blocks of ``--block`` frames; the ratios are against the first.
 
 With ``--models`` the shipped/trained models are used; otherwise eight synthetic metastates of the
 default training shape (Straight 3 states, others 4, 2 mixtures, diagonal) over ``--features``
@@ -66,15 +71,23 @@ def sample_drive(models: MetastateModels, frames: int, seed: int) -> np.ndarray:
     return np.concatenate(out)[:frames]
 
 
-def online_rate(models: MetastateModels, x: np.ndarray, mode: str, window: int | None, repeats: int) -> float:
-    """Best of *repeats* runs (the machine is shared: the best run is the least disturbed)."""
+def online_rate(models: MetastateModels, x: np.ndarray, mode: str, window: int | None, repeats: int,
+                block: int | None = None, compiled: bool = True) -> float:
+    """Frames/s, best of *repeats* runs (the machine is shared: the best run is the least disturbed).
+
+    *block* None: ``Dss.step`` frame by frame; else ``Dss.step_block`` on blocks of that size.
+    """
     best = np.inf
     for _ in range(repeats):
         dss = Dss(models, mode=mode, window_frames=window)  # type: ignore[arg-type]
-        start = time.perf_counter()
-        for row in x:
-            dss.step(row)
-        best = min(best, time.perf_counter() - start)
+        start = time.process_time()  # this process's CPU: other jobs on the machine do not count
+        if block is None:
+            for row in x:
+                dss.step(row)
+        else:
+            for i in range(0, len(x), block):
+                dss.step_block(x[i:i + block], compiled=compiled)
+        best = min(best, time.process_time() - start)
     return len(x) / best
 
 
@@ -100,6 +113,7 @@ def main() -> None:
     parser.add_argument("--features", type=int, default=20)
     parser.add_argument("--frames", type=int, default=1900)
     parser.add_argument("--window", type=int, default=30)
+    parser.add_argument("--block", type=int, default=100, help="frames per block (the pipeline's default)")
     parser.add_argument("--repeats", type=int, default=15)
     parser.add_argument("--literal-samples", type=int, default=24)
     parser.add_argument("--seed", type=int, default=20261212)
@@ -109,12 +123,20 @@ def main() -> None:
     sizes = {m: models.params[m].n_states for m in models.maneuvers}
     print(f"{len(models.maneuvers)} metastates {sizes}, {models.n_features} features, T = {len(x)} frames;"
           f" load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
+    from estimator import accel
+
     rates = {}
     for mode in ("reset", "carry"):
         for window in (None, args.window):
             rates[(mode, window)] = online_rate(models, x, mode, window, args.repeats)
             label = "since reset" if window is None else f"window {window}"
-            print(f"Dss.step {mode:5s} {label:12s}: {rates[(mode, window)]:9.0f} frames/s")
+            numpy_block = online_rate(models, x, mode, window, args.repeats, args.block, compiled=False)
+            line = (f"{mode:5s} {label:12s}: Dss.step {rates[(mode, window)]:9.0f} frames/s; step_block "
+                    f"({args.block}) numpy {numpy_block:9.0f} ({numpy_block / rates[(mode, window)]:.1f}x)")
+            if accel.kernels is not None:
+                compiled = online_rate(models, x, mode, window, args.repeats, args.block)
+                line += f", compiled {compiled:9.0f} ({compiled / rates[(mode, window)]:.1f}x)"
+            print(line)
     total, mean = literal_seconds(models, x, args.literal_samples)
     online = len(x) / rates[("reset", None)]
     print(f"eq. 1 literally (hmmlearn score of the whole prefix, every metastate, every frame):"

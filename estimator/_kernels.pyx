@@ -19,6 +19,17 @@ from libc.math cimport exp, log, INFINITY
 cdef double UNDERFLOW_GUARD = 1e-200
 
 
+cdef inline void matvec4(const double* p, const double* a, double* out) noexcept nogil:
+    """out[j] = sum_i p[i] a[i, j] for a row-major 4x4 *a* (the same order of additions)."""
+    cdef int i, j
+    cdef double value
+    for j in range(4):
+        value = 0.0
+        for i in range(4):
+            value = value + p[i] * a[i * 4 + j]
+        out[j] = value
+
+
 def forward_block(
     const double[:, ::1] logb,        # (B, K*N) log emission of every state of every metastate
     double[:, ::1] p,                 # (S, K*N) normalised forward variable per slot (updated)
@@ -71,6 +82,8 @@ def forward_block(
                         pred[j] = startprob[base + j]
                     cum[s, k] = 0.0
                     mant[s, k] = 1.0
+                elif n == 4:  # the usual size, unrolled by the compiler
+                    matvec4(&p[s, base], &trans[k, 0, 0], pred)
                 else:
                     for j in range(n):
                         value = 0.0
