@@ -94,12 +94,13 @@ class RayEngine:
         options: dict[str, Any] = {
             "include_dashboard": False, "log_to_driver": False, "logging_level": logging.ERROR,
             "ignore_reinit_error": True,
-            # one BLAS thread per worker, as in the CLI (replay.cli.single_threaded_blas)
-            "runtime_env": {"env_vars": {v: "1" for v in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")}},
         }
         if address:
             self._owned = not ray.is_initialized()
-            ray.init(address=address, **options)
+            # one BLAS thread per worker, as in the CLI (replay.cli.single_threaded_blas); a local
+            # cluster's workers inherit it from this process (a runtime_env would cost seconds per worker)
+            threads = {v: "1" for v in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OMP_NUM_THREADS")}
+            ray.init(address=address, runtime_env={"env_vars": threads}, **options)
         else:
             self._owned = not ray.is_initialized()
             if self._owned:
