@@ -17,6 +17,15 @@ class CanConfigError(ReplayError):
     """A DBC file or signal map that is unreadable or inconsistent."""
 
 
+class DbcError(CanConfigError):
+    """A DBC file that cannot be loaded, even leniently; names the file, the line and the cause."""
+
+
+class SignalMapError(CanConfigError):
+    """A signal map (TOML) with a bad key or value, or one the DBC cannot satisfy; names the file
+    and the line."""
+
+
 class LabelsError(ReplayError):
     """A ground-truth labels CSV that is malformed."""
 
