@@ -118,6 +118,8 @@ def load_dbc(path: str | Path) -> LoadedDbc:
     fmt = path.suffix.lower().lstrip(".")
     fmt = fmt if fmt in ("arxml", "kcd", "sym") else "dbc"
     text = _read(path, "cp1252" if fmt in ("dbc", "sym") else "utf-8")
+    if not text.strip():
+        raise DbcError(f"{path}: empty file, not a DBC file")
 
     def load(source: str, strict: bool) -> Any:
         try:
@@ -413,7 +415,8 @@ def _repair_fractions(repairs: _Repairs) -> bool:
     if not fixed:
         return False
     for i in fixed:
-        repairs.add("fraction", i, "DBC number without its leading digit ('.25')", "read as '0.25'")
+        repairs.add("fraction", i, "DBC number without its leading digit ('.25')",
+                    "read with a leading zero ('0.25')")
     return True
 
 
