@@ -250,6 +250,8 @@ def test_each_drive_counts_into_its_own_stats(rng: np.random.Generator) -> None:
     decoder.decode(batch, first)
     decoder.decode(batch, second)
     assert (first.frames, first.unknown_frames, first.decoded["speed"]) == (6, 4, 2)
+    assert not first.short and not first.out_of_range and not first.non_finite  # no zero entries
+    assert first.warnings("d.mcap") == ["d.mcap: 4 CAN frames with IDs not in the DBC skipped (0x123, 0x7FF)"]
     assert (second.frames, second.unknown_frames, second.decoded["speed"]) == (3, 2, 1)
     assert decoder.stats == CanStats()  # the legacy counter is untouched when stats are given
     merged = CanStats()

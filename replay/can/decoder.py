@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import logging
 from collections import Counter
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -109,11 +109,14 @@ class CanStats:
         if self.error_frames:
             lines.append(f"{path}: {self.error_frames} CAN error frames skipped")
         for signal, count in sorted(self.out_of_range.items()):
-            lines.append(f"{path}: CAN signal {signal}: {count} values outside the DBC range dropped")
+            if count:
+                lines.append(f"{path}: CAN signal {signal}: {count} values outside the DBC range dropped")
         for signal, count in sorted(self.non_finite.items()):
-            lines.append(f"{path}: CAN signal {signal}: {count} non-finite values (NaN, inf) dropped")
+            if count:
+                lines.append(f"{path}: CAN signal {signal}: {count} non-finite values (NaN, inf) dropped")
         for signal, count in sorted(self.short.items()):
-            lines.append(f"{path}: CAN signal {signal}: {count} frames too short to carry it dropped")
+            if count:
+                lines.append(f"{path}: CAN signal {signal}: {count} frames too short to carry it dropped")
         missing = [name for name in signals if self.decoded[name] == 0]
         if missing:
             names = ", ".join(missing)
@@ -130,7 +133,7 @@ def frame_key(can_id: np.ndarray | int, is_extended: np.ndarray | bool) -> np.nd
 class _MessagePlan:
     """The mapped signals of one message (frame key)."""
 
-    key: int
+    key: np.uint64
     specs: tuple[SignalSpec, ...]
 
 
@@ -148,7 +151,7 @@ class CanDecoder:
         plans: dict[int, list[SignalSpec]] = {}
         for spec in specs:
             plans.setdefault(message_keys[spec.message], []).append(spec)
-        self._plans = tuple(_MessagePlan(key, tuple(group)) for key, group in plans.items())
+        self._plans = tuple(_MessagePlan(np.uint64(key), tuple(group)) for key, group in plans.items())
         self._known_keys = np.array(sorted(set(message_keys.values())), dtype=np.uint64)
         self.specs: tuple[SignalSpec, ...] = tuple(specs)
         self.signals: tuple[str, ...] = tuple(spec.canonical for spec in specs)
@@ -201,22 +204,27 @@ class CanDecoder:
         stats = self.stats if stats is None else stats
         keys = frame_key(batch.can_id, batch.is_extended)
         stats.frames += len(keys)
+        if not len(keys):
+            return {}
         carries = None  # frames that carry data (not RTR, not error); None = all of them
-        if batch.is_error.any() or batch.is_rtr.any():
+        if _count(batch.is_error) or _count(batch.is_rtr):
             error = np.asarray(batch.is_error, bool)
             rtr = np.asarray(batch.is_rtr, bool) & ~error
-            stats.error_frames += int(error.sum())
-            stats.rtr_frames += int(rtr.sum())
+            stats.error_frames += _count(error)
+            stats.rtr_frames += _count(rtr)
             carries = ~(error | rtr)
-        known = np.isin(keys, self._known_keys)
-        unknown = ~known if carries is None else ~known & carries
-        if unknown.any():
+        known = self._known_keys
+        at = np.minimum(np.searchsorted(known, keys), len(known) - 1)
+        unknown = known[at] != keys
+        if carries is not None:
+            unknown &= carries
+        if _count(unknown):
             ids, counts = np.unique(batch.can_id[unknown], return_counts=True)
             stats.unknown_frames += int(counts.sum())
             stats.unknown_ids.update(dict(zip(ids.tolist(), counts.tolist(), strict=True)))
         out: dict[str, SignalSeries] = {}
         for plan in self._plans:
-            match = keys == np.uint64(plan.key)
+            match = keys == plan.key
             if carries is not None:
                 match &= carries
             rows = np.flatnonzero(match)
@@ -229,56 +237,65 @@ def _decode_message(
     plan: _MessagePlan, batch: CanBatch, rows: np.ndarray, stats: CanStats, out: dict[str, SignalSeries]
 ) -> None:
     data = batch.data[rows]
-    width = data.shape[1]
+    n, width = data.shape
     dlc = batch.dlc[rows]
     t_ns = batch.t_ns[rows]
+    shortest = int(dlc.min())
     words: dict[tuple[int, bool], np.ndarray] = {}
-
-    def word(layout: SignalLayout) -> np.ndarray:
-        key = (layout.window, layout.big_endian)
-        if key not in words:
-            words[key] = bits.window_word(data, layout.window, layout.big_endian)
-        return words[key]
-
-    def physical(layout: SignalLayout) -> np.ndarray:
-        return bits.to_physical(layout, bits.read_raw(layout, word(layout), data))
-
     for spec in plan.specs:
         layout = spec.layout
         if layout.bytes_needed > width:  # a CAN FD signal in a classic CAN batch: no frame has it
-            stats.short[spec.canonical] += len(rows)
+            stats.short[spec.canonical] += n
             continue
+        keep: np.ndarray | None  # None: every frame
         if layout.mux:
-            keep, short = _selected(layout, data, dlc, word)
+            keep, short = _selected(layout, data, dlc, words)
+            if short_count := _count(short):
+                stats.short[spec.canonical] += short_count
+        elif layout.bytes_needed <= shortest:
+            keep = None
         else:
             keep = dlc >= layout.bytes_needed
-            short = ~keep
-        value = physical(layout)
-        if short.any():
-            stats.short[spec.canonical] += int(short.sum())
-        finite = np.isfinite(value)
-        ok = bits.in_range(layout, value)
-        if not ok.all():
-            stats.non_finite[spec.canonical] += int((keep & ~finite).sum())
-            stats.out_of_range[spec.canonical] += int((keep & finite & ~ok).sum())
-            keep = keep & ok
-        if not keep.any():
-            continue
-        canonical = value[keep]
+            if short_count := n - _count(keep):
+                stats.short[spec.canonical] += short_count
+        value = bits.to_physical(layout, bits.read_raw(layout, _word(words, data, layout), data))
+        if not layout.always_valid:
+            ok = bits.in_range(layout, value)
+            if _count(ok) < n:
+                bad = ~ok if keep is None else keep & ~ok
+                non_finite = _count(bad & ~np.isfinite(value))
+                if non_finite:
+                    stats.non_finite[spec.canonical] += non_finite
+                if outside := _count(bad) - non_finite:
+                    stats.out_of_range[spec.canonical] += outside
+                keep = ok if keep is None else keep & ok
+        canonical, times = (value, t_ns) if keep is None else (value[keep], t_ns[keep])
         if spec.scale != 1 or spec.offset != 0:
             canonical = canonical * spec.scale + spec.offset
-        times = t_ns[keep].astype(np.int64)
-        overflow = ~np.isfinite(canonical)
-        if overflow.any():
-            stats.non_finite[spec.canonical] += int(overflow.sum())
-            canonical, times = canonical[~overflow], times[~overflow]
-        stats.decoded[spec.canonical] += len(canonical)
+            if not layout.always_valid and not np.isfinite(canonical).all():  # overflowed
+                finite = np.isfinite(canonical)
+                stats.non_finite[spec.canonical] += len(canonical) - _count(finite)
+                canonical, times = canonical[finite], times[finite]
         if len(canonical):
+            stats.decoded[spec.canonical] += len(canonical)
             out[spec.canonical] = times, canonical
 
 
+def _count(mask: np.ndarray) -> int:
+    return int(np.count_nonzero(mask))
+
+
+def _word(words: dict[tuple[int, bool], np.ndarray], data: np.ndarray, layout: SignalLayout) -> np.ndarray:
+    """The window word of ``layout``, computed once per message and batch."""
+    key = (layout.window, layout.big_endian)
+    word = words.get(key)
+    if word is None:
+        word = words[key] = bits.window_word(data, layout.window, layout.big_endian)
+    return word
+
+
 def _selected(
-    layout: SignalLayout, data: np.ndarray, dlc: np.ndarray, word: Callable[[SignalLayout], np.ndarray]
+    layout: SignalLayout, data: np.ndarray, dlc: np.ndarray, words: dict[tuple[int, bool], np.ndarray]
 ) -> tuple[np.ndarray, np.ndarray]:
     """(frames that carry the multiplexed signal, frames too short to tell or to hold it)."""
     alive = np.ones(len(dlc), bool)
@@ -287,7 +304,7 @@ def _selected(
         mux = condition.multiplexer
         readable = dlc >= mux.bytes_needed
         short |= alive & ~readable
-        value = bits.mux_value(mux, bits.read_raw(mux, word(mux), data))
+        value = bits.mux_value(mux, bits.read_raw(mux, _word(words, data, mux), data))
         alive &= readable & np.isin(value, _ids_like(condition.ids, value))
     readable = dlc >= layout.bytes_needed
     short |= alive & ~readable

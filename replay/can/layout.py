@@ -19,6 +19,7 @@ are computed in exact integers first, as cantools does, then rounded once to flo
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -65,6 +66,11 @@ class SignalLayout:
     minimum: float | None  # None: no range (absent, or [0|0] in any spelling)
     maximum: float | None
     mux: tuple[MuxCondition, ...] = ()  # the nearest multiplexer first
+    #: the range with its tolerance (:data:`RANGE_TOLERANCE`), -inf/inf where there is none
+    lower: float = -math.inf
+    upper: float = math.inf
+    #: every raw value gives a finite value within the range: no check needed
+    always_valid: bool = False
 
     @property
     def mask(self) -> int:
@@ -109,6 +115,11 @@ def layout_of(message: Any, signal: Any, mux: tuple[MuxCondition, ...] = ()) -> 
     conversion = signal.conversion
     scale, offset = conversion.scale, conversion.offset
     minimum, maximum = _range(signal.minimum, signal.maximum)
+    lower = -math.inf if minimum is None else minimum - RANGE_TOLERANCE * max(1.0, abs(minimum))
+    upper = math.inf if maximum is None else maximum + RANGE_TOLERANCE * max(1.0, abs(maximum))
+    bound = (1 << (length - 1)) if signal.is_signed else (1 << length) - 1
+    always_valid = (not float_bits and minimum is None and maximum is None
+                    and bound * abs(float(scale)) + abs(float(offset)) < 1e300)
     return SignalLayout(
         message=str(message.name),
         name=str(signal.name),
@@ -126,6 +137,9 @@ def layout_of(message: Any, signal: Any, mux: tuple[MuxCondition, ...] = ()) -> 
         minimum=minimum,
         maximum=maximum,
         mux=mux,
+        lower=lower,
+        upper=upper,
+        always_valid=always_valid,
     )
 
 
@@ -214,10 +228,12 @@ def mux_value(layout: SignalLayout, raw: np.ndarray) -> np.ndarray:
 
 
 def in_range(layout: SignalLayout, value: np.ndarray) -> np.ndarray:
-    """(N,) bool: within the DBC range (with :data:`RANGE_TOLERANCE`), and finite."""
-    ok = np.isfinite(value)
-    if layout.minimum is not None:
-        ok &= value >= layout.minimum - RANGE_TOLERANCE * max(1.0, abs(layout.minimum))
-    if layout.maximum is not None:
-        ok &= value <= layout.maximum + RANGE_TOLERANCE * max(1.0, abs(layout.maximum))
-    return ok
+    """(N,) bool: finite and within the DBC range (with :data:`RANGE_TOLERANCE`)."""
+    if math.isinf(layout.lower) or math.isinf(layout.upper):
+        ok = np.isfinite(value)
+        if not math.isinf(layout.lower):
+            ok &= value >= layout.lower
+        if not math.isinf(layout.upper):
+            ok &= value <= layout.upper
+        return ok
+    return (value >= layout.lower) & (value <= layout.upper)  # False for NaN and beyond for +-inf
