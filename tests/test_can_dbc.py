@@ -79,6 +79,14 @@ LENIENT_CASES = {
     # Mazda/Ford: a signal past the message's length (strict only)
     "signal past the length": (MESSAGE.replace("16|8@1+", "60|8@1+"), "BO_ 344", "does not fit",
                                "loaded without the strict checks"),
+    # a string left open: the parser errs lines later, where the string ends
+    "unbalanced quote": (MESSAGE.replace('(1,0) [0|0] ""', '(1,0) [0|0] "') + "BO_ 400 NEXT: 8 ECU\n"
+                         ' SG_ N : 0|8@1+ (1,0) [0|0] "" ECU\n\n', 'SG_ OTHER',
+                         "does not end", "signal OTHER of message ENGINE_DATA ignored"),
+    # a signal line cut short: the parser errs at the next statement
+    "incomplete signal": (MESSAGE.replace(' (1,0) [0|0] "" ECU', " (1,0) [0|") + "BO_ 400 NEXT: 8 ECU\n"
+                          ' SG_ N : 0|8@1+ (1,0) [0|0] "" ECU\n\n', "SG_ OTHER", "incomplete",
+                          "signal OTHER of message ENGINE_DATA ignored"),
     # a stray line between statements
     "stray text": (MESSAGE + "this line is not DBC\n", "this line", "invalid DBC syntax",
                    "text outside any statement ignored"),
@@ -98,6 +106,20 @@ def test_lenient_retry_names_the_line_and_the_reason(tmp_path: Path, case: str) 
     # the rest of the file is intact: the reference signal still decodes
     message = loaded.database.get_message_by_name("ENGINE_DATA")
     assert message.get_signal_by_name("XMISSION_SPEED").length == 16
+
+
+def test_duplicate_messages_are_said_once_with_their_line(tmp_path: Path,
+                                                          caplog: pytest.LogCaptureFixture) -> None:
+    twin = MESSAGE.replace("ENGINE_DATA", "ENGINE_TWIN")
+    path = dbc(tmp_path, MESSAGE + MESSAGE.replace("344", "345") + twin)
+    with caplog.at_level(logging.WARNING):
+        loaded = load_dbc(path)
+    assert not loaded.lenient and not caplog.records  # cantools' own warnings are not printed
+    name, frame = loaded.warnings()
+    assert name == f"{path}:{line_of(path, 'BO_ 345')}: DBC message name ENGINE_DATA is defined twice: " \
+                   "the last definition is used"
+    assert frame.startswith(f"{path}:{line_of(path, 'ENGINE_TWIN')}: DBC frame ID 0x158 is defined by "
+                            "messages ENGINE_DATA and ENGINE_TWIN")
 
 
 def test_repairs_keep_their_meaning(tmp_path: Path) -> None:
@@ -170,6 +192,43 @@ def test_unreadable_dbc_names_file_line_and_cause(tmp_path: Path, content: str, 
     assert cause in message.lower() or cause in message, message
     assert "\n" not in message
     assert isinstance(err.value, CanConfigError) and isinstance(err.value, ReplayError)
+
+
+def test_damaged_dbc_files_load_or_fail_with_one_line(tmp_path: Path, rng: np.random.Generator) -> None:
+    """Seeded mutations of the reference DBC (cut, insert, duplicate lines): each loads (strictly or
+    leniently) or is a DbcError of one line naming the file, quickly; never another exception."""
+    import time
+
+    source = DEFAULT_DBC.read_text()
+    tokens = ['"', ";", ":", "|", "@", "(", ")", "[", " ", "\n", "BO_ ", "SG_ ", "CM_ ", "\x00", "9" * 12,
+              ".", "m1"]
+    outcomes: dict[str, int] = {}
+    path = tmp_path / "damaged.dbc"
+    for _ in range(80):
+        text = source
+        for _ in range(int(rng.integers(1, 4))):
+            at = int(rng.integers(0, len(text)))
+            kind = rng.integers(0, 3)
+            if kind == 0:
+                text = text[:at] + text[at + int(rng.integers(1, 20)):]
+            elif kind == 1:
+                text = text[:at] + str(rng.choice(tokens)) + text[at:]
+            else:
+                lines = text.split("\n")
+                lines.insert(int(rng.integers(0, len(lines))), lines[int(rng.integers(0, len(lines)))])
+                text = "\n".join(lines)
+        path.write_text(text)
+        started = time.perf_counter()
+        try:
+            loaded = load_dbc(path)
+            outcome = "lenient" if loaded.lenient else "strict"
+            assert all(line.startswith(str(path)) and "\n" not in line for line in loaded.warnings())
+        except DbcError as err:
+            outcome = "error"
+            assert str(err).startswith(str(path)) and "\n" not in str(err), str(err)
+        assert time.perf_counter() - started < 5.0
+        outcomes[outcome] = outcomes.get(outcome, 0) + 1
+    assert outcomes.get("lenient", 0) > 20, outcomes
 
 
 def test_missing_and_directory(tmp_path: Path) -> None:

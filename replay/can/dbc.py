@@ -15,8 +15,11 @@ a statement that lacks its closing ``;``                  the ``;`` is added
 a 12..29-bit frame ID not marked extended (bit 31)        read as a 29-bit extended ID
 a frame ID over 29 bits                                   the message is ignored
 ``VAL_`` / ``SIG_VALTYPE_`` for a signal not defined      the statement is ignored
+a ``BO_``/``SG_`` line with a string left open            that line is ignored
+a ``BO_``/``SG_`` line cut short                          that line is ignored
 any other statement the parser refuses                    that statement is ignored (a ``BO_``: the
                                                           message with its signals)
+a message name defined twice (cantools' warning)          the last one is used (said, not refused)
 ========================================================  ===========================================
 
 Every repair is a :class:`DbcProblem` naming the line (line numbers are those of the file: a
@@ -29,9 +32,11 @@ This module is the one place that talks to cantools' loader and its exception ty
 
 from __future__ import annotations
 
+import contextlib
+import dataclasses
 import logging
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -41,7 +46,7 @@ from replay.errors import DbcError
 logger = logging.getLogger(__name__)
 
 #: The most repairs tried on one file before giving up (each one re-parses the file).
-MAX_REPAIRS = 200
+MAX_REPAIRS = 50
 #: How many places of one kind of problem a warning line lists.
 LISTED = 3
 
@@ -60,6 +65,12 @@ _STATEMENT = re.compile(
 _SEMICOLON = frozenset(_KEYWORDS) - {"VERSION", "NS_", "BS_", "BU_", "BO_", "SG_"}
 _MESSAGE = re.compile(r"^[ \t]*BO_[ \t]+(?P<id>\d+)[ \t]+(?P<name>[^\s:]+)")
 _SIGNAL = re.compile(r"^[ \t]*SG_[ \t]+(?P<name>[^\s:]+)")
+#: Complete one-line statements (what the parser needs of them), to tell an incomplete one.
+_COMPLETE = {
+    "SG_": re.compile(r'^[ \t]*SG_[ \t]+\S+([ \t]+\S+)?[ \t]*:[ \t]*\d+\|\d+@[01][+-][ \t]*\([^)]*\)[ \t]*'
+                      r'\[[^\]]*\][ \t]*"[^"]*"[ \t]*\S'),
+    "BO_": re.compile(r"^[ \t]*BO_[ \t]+\d+[ \t]+\S+[ \t]*:[ \t]*\d+[ \t]+\S"),
+}
 #: A number without its leading digit in a signal line's numeric fields: ``(.25,-.5) [-.1|.1]``.
 _BARE_FRACTION = re.compile(r"(?<=[(,\[|])([ \t]*[-+]?)\.(?=\d)")
 #: Frame IDs in statements that refer to a message.
@@ -93,12 +104,13 @@ class LoadedDbc:
     dropped_signals: dict[tuple[str, str], int] = field(default_factory=dict)
 
     def warnings(self) -> list[str]:
-        """One line per kind of problem: the first one in full, the count and lines of the others."""
+        """One line per kind of problem, in the order of the file: the first one in full, the count
+        and lines of the others."""
         kinds: dict[str, list[DbcProblem]] = {}
-        for problem in self.problems:
+        for problem in sorted(self.problems, key=lambda p: p.line or 0):
             kinds.setdefault(problem.kind, []).append(problem)
         lines = []
-        for group in kinds.values():
+        for group in sorted(kinds.values(), key=lambda g: g[0].line or 0):
             first = group[0]
             where = f"{self.path}:{first.line}" if first.line else str(self.path)
             text = f"{where}: {first.reason}: {first.action}"
@@ -121,27 +133,89 @@ def load_dbc(path: str | Path) -> LoadedDbc:
     if not text.strip():
         raise DbcError(f"{path}: empty file, not a DBC file")
 
+    logged: list[logging.LogRecord] = []
+
     def load(source: str, strict: bool) -> Any:
+        logged.clear()
         try:
-            return cantools.database.load_string(source, database_format=fmt, strict=strict)
+            with _captured_cantools_log(logged):
+                return cantools.database.load_string(source, database_format=fmt, strict=strict)
         except cantools.database.UnsupportedDatabaseFormatError as err:
             cause = err.e_dbc or err.e_kcd or err.e_sym or err.e_arxml or err
             raise _Refused(cause) from err
 
     try:
-        return _checked(LoadedDbc(path, load(text, strict=True), lenient=False))
+        loaded = LoadedDbc(path, load(text, strict=True), lenient=False)
     except _Refused as refused:
         strict_cause = refused.cause
-    if fmt != "dbc":
-        try:
-            database = load(text, strict=False)
-        except _Refused as refused:
-            cause = refused.cause
-            raise DbcError(f"{path}: unreadable {fmt.upper()} file: {_one_line(cause)}") from cause
-        problems = (DbcProblem("strict", None, f"strict checks failed ({_one_line(strict_cause)})",
-                               "loaded without them"),)
-        return _checked(LoadedDbc(path, database, lenient=True, problems=problems))
-    return _checked(_load_lenient(path, text, lambda source: load(source, strict=False)))
+        if fmt != "dbc":
+            try:
+                database = load(text, strict=False)
+            except _Refused as refused:
+                cause = refused.cause
+                raise DbcError(f"{path}: unreadable {fmt.upper()} file: {_one_line(cause)}") from cause
+            problems = (DbcProblem("strict", None, f"strict checks failed ({_one_line(strict_cause)})",
+                                   "loaded without them"),)
+            loaded = LoadedDbc(path, database, lenient=True, problems=problems)
+        else:
+            loaded = _load_lenient(path, text, lambda source: load(source, strict=False))
+    duplicates = _duplicates(logged, _Text(text))
+    if duplicates:
+        loaded = dataclasses.replace(loaded, problems=loaded.problems + duplicates)
+    return _checked(loaded)
+
+
+@contextlib.contextmanager
+def _captured_cantools_log(records: list[logging.LogRecord]) -> Iterator[None]:
+    """cantools' own warnings while loading (duplicate messages), kept instead of printed: they
+    become problems with a line, said once."""
+    log = logging.getLogger("cantools")
+    handler = _ListHandler(records)
+    propagate = log.propagate
+    log.addHandler(handler)
+    log.propagate = False
+    try:
+        yield
+    finally:
+        log.removeHandler(handler)
+        log.propagate = propagate
+
+
+class _ListHandler(logging.Handler):
+    def __init__(self, records: list[logging.LogRecord]) -> None:
+        super().__init__(logging.WARNING)
+        self.records = records
+
+    def emit(self, record: logging.LogRecord) -> None:
+        self.records.append(record)
+
+
+def _duplicates(records: list[logging.LogRecord], text: _Text) -> tuple[DbcProblem, ...]:
+    """Problems from cantools' "Overwriting message" warnings (other warnings: as they are)."""
+    problems: dict[str, DbcProblem] = {}
+    for record in records:
+        message = record.getMessage()
+        if match := re.match(r"Overwriting message '(\S+)' with '(\S+)' in the name to message", message):
+            name = match.group(2)
+            index = text.message_line(name, last=True)
+            problems.setdefault(message, DbcProblem(
+                "duplicate-name", None if index is None else index + 1,
+                f"DBC message name {name} is defined twice", "the last definition is used"))
+        elif match := re.match(r"Overwriting message '(\S+)' with '(\S+)' in the frame id .* "
+                               r"ids 0x([0-9a-f]+)", message):
+            first, second, frame_id = match.groups()
+            if first == second:
+                continue  # the same message twice: said above
+            index = text.message_line(second, last=True)
+            problems.setdefault(message, DbcProblem(
+                "duplicate-id", None if index is None else index + 1,
+                f"DBC frame ID 0x{int(frame_id, 16) & ~_EXTENDED:X} is defined by messages {first} and "
+                f"{second}",
+                "each is decoded where a signal map names it"))
+        else:
+            reason = f"cantools: {_one_line(Exception(message))}"
+            problems.setdefault(message, DbcProblem("cantools", None, reason, "noted"))
+    return tuple(problems.values())
 
 
 class _Refused(Exception):
@@ -152,7 +226,7 @@ class _Refused(Exception):
 
 def _read(path: Path, encoding: str) -> str:
     try:
-        with path.open(encoding=encoding, errors="replace", newline="") as f:
+        with path.open(encoding=encoding, errors="replace") as f:  # as cantools.database.load_file
             return f.read()
     except FileNotFoundError as err:
         raise DbcError(f"{path}: no such DBC file") from err
@@ -238,13 +312,16 @@ class _Text:
         for i in range(first, last + 1):
             self.lines[i] = "\n" if self.lines[i].endswith("\n") else ""
 
-    def message_line(self, name: str) -> int | None:
-        """0-based line of the ``BO_`` statement of message ``name``."""
+    def message_line(self, name: str, last: bool = False) -> int | None:
+        """0-based line of the (first, or ``last``) ``BO_`` statement of message ``name``."""
+        found = None
         for i, line in enumerate(self.lines):
             match = _MESSAGE.match(line)
             if match and match.group("name") == name:
-                return i
-        return None
+                if not last:
+                    return i
+                found = i
+        return found
 
     def message_of(self, index: int) -> tuple[str, int] | None:
         """The message (name, frame ID) whose ``BO_`` block holds line ``index``."""
@@ -260,6 +337,7 @@ class _Text:
 @dataclass
 class _Repairs:
     text: _Text
+    quotes_checked: bool = False
     problems: list[DbcProblem] = field(default_factory=list)
     dropped_messages: dict[str, int] = field(default_factory=dict)
     dropped_signals: dict[tuple[str, str], int] = field(default_factory=dict)
@@ -282,7 +360,9 @@ def _load_lenient(path: Path, text: str, load: Callable[[str], Any]) -> LoadedDb
             raise DbcError(_failure(path, repairs.text, cause)) from cause
         seen.add(signature)
     else:
-        raise DbcError(f"{path}: more than {MAX_REPAIRS} problems; not loaded")
+        first = repairs.problems[0]
+        raise DbcError(f"{path}:{first.line}: more than {MAX_REPAIRS} problems, the first: {first.reason}; "
+                       "not loaded")
     _strict_problems(repairs, database)
     loaded = LoadedDbc(path, database, lenient=True, problems=tuple(repairs.problems),
                        dropped_messages=repairs.dropped_messages, dropped_signals=repairs.dropped_signals)
@@ -336,6 +416,10 @@ def _repair_syntax(repairs: _Repairs, index: int, column: int, message: str) -> 
     text = repairs.text
     if not 0 <= index < len(text.lines):
         return False
+    if not repairs.quotes_checked:  # a string left open swallows what follows: the parser errs later
+        repairs.quotes_checked = True
+        if _repair_quotes(repairs):
+            return True
     line = text.lines[index]
     if re.match(r"[-+]?\.\d", line[column:]):
         return _repair_fractions(repairs)
@@ -350,6 +434,9 @@ def _repair_syntax(repairs: _Repairs, index: int, column: int, message: str) -> 
         return True
     if start == index and not line[:column].strip():  # the error is at a statement's first word
         previous = text.statement_at(index - 1) if index else None
+        kind = text.keyword(previous) if previous is not None else ""
+        if previous is not None and kind in _COMPLETE and not _COMPLETE[kind].match(text.lines[previous]):
+            return _drop_statement(repairs, previous, "incomplete DBC statement (it ends too early)")
         if previous is not None and text.keyword(previous) in _SEMICOLON:
             last = max(i for i in range(previous, index) if text.lines[i].strip())
             if not text.lines[last].rstrip().endswith(";"):
@@ -401,6 +488,18 @@ def _drop_statement(repairs: _Repairs, start: int, reason: str) -> bool:
     what = "comment" if kw == "CM_" else f"{kw} statement"
     repairs.add("syntax", start, reason, f"{what} ignored")
     return True
+
+
+def _repair_quotes(repairs: _Repairs) -> bool:
+    """One-line statements (a ``BO_`` or ``SG_`` line) with an odd number of ``"`` are ignored."""
+    text = repairs.text
+    odd = [i for i, line in enumerate(text.lines)
+           if (_SIGNAL.match(line) or _MESSAGE.match(line)) and line.count('"') % 2]
+    for i in odd:
+        if not text.lines[i].strip():
+            continue  # blanked with its message
+        _drop_statement(repairs, i, "DBC string that does not end (an odd number of '\"')")
+    return bool(odd)
 
 
 def _repair_fractions(repairs: _Repairs) -> bool:
