@@ -62,7 +62,8 @@ def load_signal_map(path: str | Path) -> tuple[MapEntry, ...]:
         document = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         match = re.search(r"line (\d+)", str(err))
-        raise SignalMapError(f"{path}:{match.group(1) if match else '?'}: TOML syntax error: {err}") from err
+        line = match.group(1) if match else max(1, len(text.splitlines()))  # "at end of document"
+        raise SignalMapError(f"{path}:{line}: TOML syntax error: {err}") from err
     where = _KeyLines(path, text).where
 
     for key in document:
