@@ -106,7 +106,8 @@ def node_and_result(ref: DriveRef, shared: BatchShared) -> tuple[str, Any]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--drives", type=int, default=24)
     parser.add_argument("--minutes", type=float, default=2.0)
     parser.add_argument("--short", type=int, default=500)
@@ -153,7 +154,8 @@ def main() -> None:
     on_ray = time.perf_counter() - start
     engine.close()
     assert len(results) == len(refs)
-    print(f"engine overhead, {len(refs)} drives of {args.short_seconds:g} s (tables only), one worker: in-process "
+    print(f"engine overhead, {len(refs)} drives of {args.short_seconds:g} s (tables only), one worker: "
+          f"in-process "
           f"{local:.1f} s, Ray {on_ray:.1f} s: {(on_ray - local) / local * 100:+.1f} % of the work, "
           f"{(on_ray - local) / len(refs) * 1e3:+.1f} ms per drive")
 

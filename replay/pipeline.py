@@ -25,6 +25,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -184,7 +185,7 @@ class LocateStage:
     not used (a warning says so); without it, the resolver looks for a map beside the drive.
     """
 
-    def __init__(self, road_map: RoadMap | MapResolver | None, rcs: RcsConfig, path: object) -> None:
+    def __init__(self, road_map: RoadMap | MapResolver | None, rcs: RcsConfig, path: str | Path) -> None:
         self._source = road_map
         self._rcs = rcs
         self._path = path
@@ -390,7 +391,7 @@ class ContinuousFront:
         decoder: CanDecoder,
         settings: Settings,
         *,
-        path: object = "",
+        path: str | Path = "",
         road_map: RoadMap | MapResolver | None = None,
         ecs: str | None = None,
         tcs: str | None = None,
