@@ -55,6 +55,8 @@ class DriveOutcome:
     evaluation: DriveEvaluation | None = None
     warnings: tuple[str, ...] = ()
     error: str | None = None
+    #: the drive could be read only in part (a cut or corrupt file): its figures cover what was read
+    partial: bool = False
 
 
 @dataclass(frozen=True)
@@ -79,7 +81,7 @@ def eval_task(ref: DriveRef, shared: EvalShared) -> DriveOutcome:
             return DriveOutcome(ref.uri, error=str(err))
         outcome = evaluate_one(local, shared.setup, topics=dict(shared.topics), road_map=road_map,
                                ecs=shared.ecs, tcs=shared.tcs)
-    return DriveOutcome(ref.uri, outcome.evaluation, outcome.warnings, outcome.error)
+    return DriveOutcome(ref.uri, outcome.evaluation, outcome.warnings, outcome.error, outcome.partial)
 
 
 def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | None = None,
@@ -93,11 +95,12 @@ def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | 
             pipeline = DrivePipeline(drive, setup, road_map=road_map or map_source(None, path), truth=truth,
                                      ecs=ecs, tcs=tcs, decoder=decoder_for(path, setup))
             run = run_drive(pipeline, NullSink(), quiet=True)
+            partial = bool(getattr(drive, "partial", False))
     except DRIVE_ERRORS as err:
         return DriveOutcome(str(path), error=str(err))
     if run.evaluation is None:
         return DriveOutcome(str(path), error=f"{path}: no ground truth")
-    return DriveOutcome(str(path), run.evaluation, run.warnings)
+    return DriveOutcome(str(path), run.evaluation, run.warnings, partial=partial)
 
 
 def eval_command(args: argparse.Namespace) -> int:
@@ -125,6 +128,17 @@ def run_fleet(task: Callable[[DriveRef, Any], DriveOutcome], refs: Sequence[Driv
     return [outcomes[i] for i in sorted(outcomes)]
 
 
+def per_drive_figures(outcome: DriveOutcome) -> dict[str, Any]:
+    """One drive's figures for the JSON report (``per_drive``)."""
+    assert outcome.evaluation is not None
+    rep = report(outcome.evaluation.counts)
+    return {
+        "drive": outcome.path, "partial": outcome.partial, "frames": rep["frames"],
+        "frame_accuracy": rep["frame_accuracy"], "macro_f1": rep["macro_f1"], "events": rep["events"],
+        "recall": {m: row["recall"] for m, row in rep["per_maneuver"].items() if row["support"]},
+    }
+
+
 def report_outcomes(args: argparse.Namespace, outcomes: list[DriveOutcome]) -> int:
     """Print the pooled figures of the drives that ran, list the failed ones; the exit code."""
     good = [o for o in outcomes if o.evaluation is not None]
@@ -146,6 +160,7 @@ def report_outcomes(args: argparse.Namespace, outcomes: list[DriveOutcome]) -> i
         segments.extend(o.evaluation.segments)
         segment_drives.extend([o.path] * len(o.evaluation.segments))
     rep = report(combine(counts))
+    rep["per_drive"] = [per_drive_figures(o) for o in good]
     if failed:
         rep["failed"] = [{"drive": o.path, "error": o.error} for o in failed]
     if args.mismatches is not None:
