@@ -32,6 +32,21 @@ from replay.sources import Drive, camera_name, open_drive
 log = logging.getLogger(__name__)
 
 
+def seconds_since_process_start() -> float:
+    """Wall time since this process started (Linux: /proc; elsewhere since this module loaded)."""
+    try:
+        fields = Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()
+        ticks = os.sysconf("SC_CLK_TCK")
+        started = int(fields[19]) / ticks  # starttime, clock ticks after boot (field 22)
+        uptime = float(Path("/proc/uptime").read_text().split()[0])
+        return uptime - started
+    except (OSError, ValueError, IndexError):
+        return time.perf_counter() - _LOADED
+
+
+_LOADED = time.perf_counter()
+
+
 @dataclass(frozen=True)
 class DriveRun:
     """What a finished run of one drive produced (besides the recording)."""
@@ -87,6 +102,8 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     frames = 0
     last_t, last_frame = drive.start_ns, 0
     for block in pipeline.blocks():
+        if frames == 0:
+            log.debug("first frame after %.3f s (since the process started)", seconds_since_process_start())
         sink.add(block)
         if evaluator is not None:
             evaluate_block(evaluator, block)
