@@ -136,9 +136,11 @@ class Cached:
 
         z = np.load(path)
         drive = str(z["drive"])
-        intervals = {c: [LabelInterval(int(a), int(b), MANEUVERS[int(m)]) for a, b, m in z[c + "/intervals"]]
+        intervals = {c: [LabelInterval(int(a), int(b), MANEUVERS[int(m)])
+                         for a, b, m in z[c + "/intervals"]]
                      for c in CONVENTIONS}
-        return cls(path, drive, area_of(Path(drive).name), "vehicle_b" if "vehicle_b" in drive else "reference",
+        vehicle = "vehicle_b" if "vehicle_b" in drive else "reference"
+        return cls(path, drive, area_of(Path(drive).name), vehicle,
                    z["features"], z["t_ns"], z["rc"], {c: z[c] for c in CONVENTIONS}, intervals)
 
 
@@ -151,8 +153,9 @@ def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig,
     cols = [ALL_NAMES.index(n) for n in names]
     units = [ALL_UNITS[i] for i in cols]
     speed = ALL_NAMES.index("speed")
-    segs = merge_segments(*(cut_segments(d.features[:, cols], list(d.truth[convention]), config=hyper.segments,
-                                         speed=d.features[:, speed]) for d in drives))
+    segs = merge_segments(*(cut_segments(d.features[:, cols], list(d.truth[convention]),
+                                         config=hyper.segments, speed=d.features[:, speed])
+                            for d in drives))
     labels = [list(d.truth[convention]) for d in drives]
     fsm = learn_fsm(labels, tuple(m for m in MANEUVERS if m in segs))
     return train_metastates(segs, names, units, hyper, random_state=seed, drives=[d.drive for d in drives],
@@ -194,13 +197,16 @@ def summary(rep: dict[str, Any]) -> str:
     ev = rep["events"]
     lat = ev["mean_latency_s"]
     rec = " ".join(f"{m[:5]}={per[m]['recall']:.2f}/{per[m]['precision']:.2f}" for m in present)
-    return (f"acc {rep['frame_accuracy']:.3f} F1 {rep['macro_f1']:.3f} minrec {per[low]['recall']:.2f} ({low}) "
-            f"ev {ev['detected']}/{ev['total']} false {ev['false']} lat {lat if lat is None else round(lat, 2)}"
+    return (f"acc {rep['frame_accuracy']:.3f} F1 {rep['macro_f1']:.3f} "
+            f"minrec {per[low]['recall']:.2f} ({low}) "
+            f"ev {ev['detected']}/{ev['total']} false {ev['false']} "
+            f"lat {lat if lat is None else round(lat, 2)}"
             f" | {rec}")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="cmd", required=True)
     c = sub.add_parser("cache")
     c.add_argument("folders", type=Path, nargs="+")
@@ -234,7 +240,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     elif args.cmd == "train":
         from estimator.features import FEATURE_SET_1
 
-        names = {"all": ALL_NAMES, "set1": FEATURE_SET_1}.get(args.features) or tuple(args.features.split(","))
+        named = {"all": ALL_NAMES, "set1": FEATURE_SET_1}
+        names = named.get(args.features) or tuple(args.features.split(","))
         models = train(load_all(args.train), names, TrainingConfig(), args.seed, args.convention)
         models.save(args.o)
         print(f"wrote {args.o}")
@@ -247,7 +254,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     elif args.cmd == "loao":
         from estimator.features import FEATURE_SET_1
 
-        names = {"all": ALL_NAMES, "set1": FEATURE_SET_1}.get(args.features) or tuple(args.features.split(","))
+        named = {"all": ALL_NAMES, "set1": FEATURE_SET_1}
+        names = named.get(args.features) or tuple(args.features.split(","))
         train_drives, test_drives = load_all(args.train), load_all(args.test)
         results = {}
         for area in args.areas.split(","):
