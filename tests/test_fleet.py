@@ -265,3 +265,24 @@ def test_batch_from_and_to_s3(fleet: Path, s3_server: str, ray_cluster: None, tm
     # a second run finds everything done in the bucket
     assert batch("s3://drives/", "--out-dir", "s3://results/run1", "--workers", "2",
                  "--storage-options", json.dumps(options)) == 0
+
+
+def test_mcap_out_holds_the_estimate_topics(fleet: Path, tmp_path: Path) -> None:
+    """--mcap-out: the estimate, log-likelihoods, RC and events as ROS 2 topics a tool can plot."""
+    from rosbags.highlevel import AnyReader
+    from rosbags.typesys import Stores, get_typestore
+
+    out = tmp_path / "out"
+    assert batch(fleet / "city" / "short_city.mcap", "--out-dir", out, "--workers", "1", "--mcap-out") == 0
+    frames = pd.read_parquet(out / "frames" / "short_city.parquet")
+    path = out / "recordings" / "short_city.replay.mcap"
+    store = get_typestore(Stores.ROS2_HUMBLE)
+    with AnyReader([path], default_typestore=store) as reader:
+        topics = {c.topic: c.msgtype for c in reader.connections}
+        assert topics["/replay/estimate"] == "std_msgs/msg/String"
+        assert topics["/replay/loglik/Straight"] == "std_msgs/msg/Float64"
+        assert {"/replay/rc", "/replay/truth", "/replay/margin", "/replay/events"} <= set(topics)
+        estimate = [c for c in reader.connections if c.topic == "/replay/estimate"]
+        rows = [(t, reader.deserialize(raw, c.msgtype).data) for c, t, raw in reader.messages(estimate)]
+    assert [t for t, _ in rows] == frames["t_ns"].tolist()
+    assert [text for _, text in rows] == frames["estimate"].tolist()
