@@ -150,7 +150,7 @@ def test_labels_hold_every_stop_and_lane_change(simulated: SimulatedDrive) -> No
 @pytest.mark.sumo
 def test_drive_can_decodes_to_the_kinematics_within_sensor_noise(simulated: SimulatedDrive) -> None:
     """Through the writer, the reader and the project's decoder: speed and yaw rate match the truth."""
-    from replay.can import CanDecoder
+    from replay.can import CanDecoder, CanStats
     from replay.records import CanBatch
 
     kin = kinematics_from_trace(simulated.trace)
@@ -160,7 +160,7 @@ def test_drive_can_decodes_to_the_kinematics_within_sensor_noise(simulated: Simu
     with open_drive(simulated.summary.drive_path) as drive:
         for record in drive.records():
             if isinstance(record, CanBatch):
-                for name, (t, v) in decoder.decode(record).items():
+                for name, (t, v) in decoder.decode(record, CanStats()).items():
                     if name in ("speed", "yaw_rate"):
                         got[name].append(v)
                         got[f"t_{name}"].append(t)
