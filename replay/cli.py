@@ -8,8 +8,10 @@ happen lazily inside the commands so `replay --help` is instant.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
-import math
+import os
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -30,7 +32,8 @@ other commands:
 run `replay COMMAND --help` for each.
 
 exit codes: 0 success, 2 bad input or usage, 3 some drives of a multi-drive command failed (each
-named, the others reported), 1 internal error.
+named, the others reported), 1 internal error, 128+N stopped by signal N (130 Ctrl-C, 143 SIGTERM,
+129 SIGHUP; no partial output is left).
 """
 
 
@@ -41,14 +44,26 @@ def _topic_override(text: str) -> tuple[str, str]:
     return role.strip(), name.strip()
 
 
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not (value > 0 and math.isfinite(value)):
-        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
-    return value
+def _setting(dotted: str) -> Callable[[str], float]:
+    """An argparse type for a number that sets the field *dotted* of the settings tree: finite and
+    in the field's range, checked by the tree itself (ranges are defined once, in replay/settings.py)."""
+
+    def parse(text: str) -> float:
+        from replay.settings import Settings, SettingsError
+
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+        try:
+            Settings().with_overrides({dotted: value})
+        except SettingsError as err:
+            reason = str(err).rpartition(f"{dotted.partition('.')[2]} = ")[2] or str(err)
+            raise argparse.ArgumentTypeError(f"{text!r}: {reason} ({dotted})") from None
+        return value
+
+    parse.__name__ = dotted  # argparse names the type in its messages
+    return parse
 
 
 def _assignment(text: str) -> tuple[str, object]:
@@ -79,10 +94,10 @@ def settings_options() -> argparse.ArgumentParser:
     est.add_argument("--dss-mode", choices=("reset", "carry"), default=None,
                      help="reset: the paper's reset at every graft/prune; carry: keep the evidence across "
                      f"them (default: {defaults.dss.mode})")
-    est.add_argument("--window", type=float, default=None, metavar="SECONDS",
+    est.add_argument("--window", type=_setting("dss.window_s"), default=None, metavar="SECONDS",
                      help="score each metastate on a sliding window of this many seconds; 0 = since the "
                      f"last reset, as in the paper (default: {defaults.dss.window_s:g})")
-    est.add_argument("--rate", type=_positive_float, default=None, metavar="HZ",
+    est.add_argument("--rate", type=_setting("align.rate_hz"), default=None, metavar="HZ",
                      help="observation frame rate (default: "
                      f"{defaults.align.rate_hz:g}, as in the paper)")
     return parser
@@ -162,7 +177,8 @@ def build_train_parser() -> argparse.ArgumentParser:
     parser.add_argument("-o", "--output", type=Path, required=True, help="model file to write (.npz)")
     parser.add_argument("--seed", type=int, default=0, help="random seed of Baum-Welch initialisation")
     parser.add_argument("--strict", action="store_true",
-                        help="exit 2 when any drive cannot be read (default: train on the others, exit 3)")
+                        help="stop with exit 2 at the first drive that cannot be read, writing no model "
+                        "(default: train on the others, exit 3)")
     parser.add_argument("--states", type=int, default=None, help="hidden states per metastate HMM "
                         "(default: the training configuration's, estimator/training.py)")
     parser.add_argument("--mix", type=int, default=None, help="Gaussian mixture components per state "
@@ -184,13 +200,17 @@ def build_eval_parser() -> argparse.ArgumentParser:
     parser.add_argument("--json", action="store_true", help="print one JSON object (the contract's shape)")
     parser.add_argument("--mismatches", type=Path, help="write every misclassified stretch to this CSV")
     parser.add_argument("--strict", action="store_true",
-                        help="exit 2 when any drive fails (default: report the others, exit 3)")
+                        help="exit 2 when any drive fails, and write no --mismatches file (default: report "
+                        "the others, exit 3)")
     return parser
 
 
 def _setup_logging(verbose: bool, quiet: bool) -> None:
+    from replay.outputs import warnings_once
+
     level = logging.DEBUG if verbose else (logging.ERROR if quiet else logging.WARNING)
     logging.basicConfig(level=level, format="replay: %(levelname)s: %(message)s")
+    warnings_once(logging.getLogger())  # each warning once on the terminal
 
 
 def _run_replay(argv: Sequence[str]) -> int:
@@ -245,19 +265,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     from estimator.errors import EstimatorError
     from geo.errors import GeoError
     from replay.errors import ReplayError
+    from replay.outputs import interrupt_exit_code, interrupt_on_signals
 
     args = list(sys.argv[1:] if argv is None else argv)
     command = COMMANDS.get(args[0], _run_replay) if args else _run_replay
     if args and args[0] in COMMANDS:
         args = args[1:]
     try:
-        return command(args)
+        with interrupt_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C (no partial output is left)
+            return command(args)
     except (ReplayError, EstimatorError, GeoError) as err:
         print(f"replay: error: {err}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("replay: interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as err:
+        print(f"replay: interrupted ({err or 'SIGINT'})", file=sys.stderr)
+        return interrupt_exit_code(err)  # 128 + signal: 130 SIGINT, 143 SIGTERM, 129 SIGHUP
+    except BrokenPipeError:  # stdout closed early (`replay eval ... | head`): quiet, as on SIGPIPE
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + signal.SIGPIPE
 
 
 if __name__ == "__main__":

@@ -23,3 +23,7 @@ class LabelsError(ReplayError):
 
 class UsageError(ReplayError):
     """Bad command-line usage (conflicting options, output equal to input, ...)."""
+
+
+class OutputError(ReplayError):
+    """An output that could not be written completely (full disk, I/O error, failed verification)."""

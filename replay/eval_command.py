@@ -3,7 +3,8 @@
 Each drive runs through exactly the replay pipeline (headless: a null sink) into an online
 evaluator; the counts of all drives are summed and the figures computed once on the totals (the
 contract's JSON shape, or a readable table). A drive that cannot be read or scored is listed with
-its one-line reason and the others are still reported (exit 3, or 2 with ``--strict``).
+its one-line reason and the others are still reported (exit 3, or 2 with ``--strict``, which then
+writes no ``--mismatches`` file).
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ from replay.evaluation import (
     report,
     write_mismatch_csv,
 )
+from replay.labels import require_overlap
+from replay.outputs import OutputGuard, atomic_write, check_drive, run_inputs
 from replay.pipeline import DrivePipeline
 from replay.run import require_gps_or_can, run_drive
 from replay.setup import EstimatorSetup, MapResolver, load_setup, map_source, truth_for
@@ -49,6 +52,16 @@ class DriveOutcome:
     evaluation: DriveEvaluation | None = None
     warnings: tuple[str, ...] = ()
     error: str | None = None
+    #: the failure was not a known bad-input error but a bug (its traceback was logged): exit 1
+    internal: bool = False
+
+
+def internal_failure(path: Path, err: Exception) -> DriveOutcome:
+    """A drive that failed with an unexpected error: its traceback is logged, the other drives go on,
+    and the command ends with exit 1 (an internal error) after reporting them."""
+    log.error("%s: internal error while reading the drive (the other drives go on)", path, exc_info=err)
+    return DriveOutcome(path, error=f"{path}: internal error: {type(err).__name__}: {err} (traceback above)",
+                        internal=True)
 
 
 def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | None = None,
@@ -57,19 +70,25 @@ def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | 
     """Run one labelled drive through the pipeline into its evaluation (errors become the outcome)."""
     try:
         truth = truth_for(None, path, required=True)
+        check_drive(path)
         with open_drive(path, topics) as drive:
             require_gps_or_can(drive)
+            require_overlap(truth, drive)
             pipeline = DrivePipeline(drive, setup, road_map=road_map or map_source(None, path), truth=truth,
                                      ecs=ecs, tcs=tcs)
             run = run_drive(pipeline, NullSink(), quiet=True)
     except DRIVE_ERRORS as err:
         return DriveOutcome(path, error=str(err))
+    except Exception as err:  # a bug met on one drive must not lose the figures of the others
+        return internal_failure(path, err)
     if run.evaluation is None:
         return DriveOutcome(path, error=f"{path}: no ground truth")
     return DriveOutcome(path, run.evaluation, run.warnings)
 
 
 def eval_command(args: argparse.Namespace) -> int:
+    if args.mismatches is not None:  # refused before any drive is read (replay.outputs)
+        OutputGuard(run_inputs(args, args.drives)).check(args.mismatches, "mismatch CSV")
     setup = load_setup(args)
     shared_map = map_source(args.map, args.drives[0]) if args.map is not None else None
     outcomes = [
@@ -94,11 +113,13 @@ def report_outcomes(args: argparse.Namespace, outcomes: list[DriveOutcome]) -> i
     for outcome in good:
         for warning in outcome.warnings:
             log.warning("%s", warning)
-    if not good and len(outcomes) == 1:
+    if not good and len(outcomes) == 1 and not failed[0].internal:
         raise DriveError(str(failed[0].error))  # one drive: its own one-line error
     for outcome in failed:
         print(f"replay: error: {outcome.error}", file=sys.stderr)
     if not good:
+        if any(o.internal for o in failed):
+            return 1
         raise DriveError(f"none of the {len(outcomes)} drives could be evaluated (each listed above)")
     counts: list[DriveCounts] = [o.evaluation.counts for o in good if o.evaluation is not None]
     segments: list[MismatchSegment] = []
@@ -110,8 +131,12 @@ def report_outcomes(args: argparse.Namespace, outcomes: list[DriveOutcome]) -> i
     rep = report(combine(counts))
     if failed:
         rep["failed"] = [{"drive": str(o.path), "error": o.error} for o in failed]
-    if args.mismatches is not None:
-        write_mismatch_csv(args.mismatches, segments, segment_drives)
+    strict_failure = bool(failed) and getattr(args, "strict", False)
+    if args.mismatches is not None and strict_failure:
+        print(f"replay: {args.mismatches} not written (--strict and a drive failed)", file=sys.stderr)
+    elif args.mismatches is not None:
+        with atomic_write(args.mismatches, what="mismatch CSV") as partial:
+            write_mismatch_csv(partial, segments, segment_drives)
     if args.json:
         json.dump(rep, sys.stdout)
         sys.stdout.write("\n")
@@ -120,6 +145,8 @@ def report_outcomes(args: argparse.Namespace, outcomes: list[DriveOutcome]) -> i
         if failed:
             print(f"\n{len(failed)} of {len(outcomes)} drives failed (listed above); figures of the other "
                   f"{len(good)}")
+    if any(o.internal for o in failed):
+        return 1
     if failed:
         return 2 if getattr(args, "strict", False) else EXIT_SOME_FAILED
     return 0

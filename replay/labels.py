@@ -13,6 +13,7 @@ import logging
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 
@@ -68,7 +69,8 @@ def load_labels(path: str | Path) -> Labels:
     """Read and validate a labels CSV; raise :class:`LabelsError` naming the file and line."""
     path = Path(path)
     try:
-        with path.open(newline="", encoding="utf-8") as handle:
+        # utf-8-sig: a byte-order mark (spreadsheets write one) is not part of the header
+        with path.open(newline="", encoding="utf-8-sig") as handle:
             rows = list(csv.reader(handle))
     except OSError as err:
         raise LabelsError(f"{path}: cannot read labels ({err.strerror or err})") from err
@@ -82,6 +84,30 @@ def load_labels(path: str | Path) -> Labels:
             continue  # blank lines are harmless
         intervals.append(_parse_row(path, line_number, row))
     return Labels(path=path, intervals=_sorted_checked(path, intervals))
+
+
+def require_overlap(labels: Labels | None, drive: _Span) -> None:
+    """Refuse labels none of whose intervals overlaps the drive's time span (another clock, another
+    drive): scored, they would make every frame ``Straight`` and report "0/0 events". Labels partly
+    outside the drive are fine; labels without intervals (all ``Straight``) too."""
+    if labels is None or not labels.intervals:
+        return
+    start, end = drive.start_ns, drive.end_ns
+    if any(iv.start_ns <= end and iv.end_ns > start for iv in labels.intervals):
+        return
+    first, last = labels.intervals[0].start_ns, max(iv.end_ns for iv in labels.intervals)
+    raise LabelsError(
+        f"{labels.path or '<labels>'}: no labelled interval overlaps the drive {drive.path} "
+        f"(labels {first}..{last} ns, drive {start}..{end} ns): labels of another drive or on another clock?"
+    )
+
+
+class _Span(Protocol):
+    """What :func:`require_overlap` needs of a drive (:class:`replay.sources.Drive`)."""
+
+    path: Path
+    start_ns: int
+    end_ns: int
 
 
 def labels_from_intervals(intervals: Sequence[LabelInterval]) -> Labels:

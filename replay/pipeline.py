@@ -207,6 +207,11 @@ class LocateStage:
                 )
         elif self._source is not None:
             road_map = self._source(lat, lon)
+            if road_map is None:
+                self.warnings.append(
+                    f"{self._path}: no map beside the drive contains its first fix ({lat:.5f}, {lon:.5f}): "
+                    "running without a map (every metastate in the DSS)"
+                )
         classifier = None
         if road_map is not None:
             classifier = RoadwayClassifier(road_map, projection, self._rcs)

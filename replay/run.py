@@ -10,18 +10,18 @@ from __future__ import annotations
 import argparse
 import contextlib
 import logging
-import os
 import signal
 import sys
 import threading
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from replay.errors import DriveError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
+from replay.labels import require_overlap
+from replay.outputs import OutputGuard, atomic_write, check_drive, run_inputs, verify_rrd
 from replay.pipeline import DrivePipeline, ResultBlock
 from replay.setup import EstimatorSetup, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink
@@ -109,19 +109,6 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
                     evaluation=evaluation, warnings=warnings, map_used=pipeline.road_map is not None)
 
 
-@contextlib.contextmanager
-def atomic_output(final: Path) -> Iterator[Path]:
-    """Yield a temporary path beside *final*; rename it to *final* only if the block succeeds."""
-    final.parent.mkdir(parents=True, exist_ok=True)
-    partial = final.with_name(f".{final.name}.partial-{os.getpid()}")
-    try:
-        yield partial
-    except BaseException:
-        partial.unlink(missing_ok=True)
-        raise
-    os.replace(partial, final)
-
-
 def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_truth: bool,
                    spawn: bool, serve: bool, bind: str = "127.0.0.1") -> Any:
     """A RecordingStream saving to *path* (and a viewer / gRPC server on request), blueprint sent.
@@ -157,14 +144,17 @@ SERVE_PORT = 9876
 def replay_command(args: argparse.Namespace) -> int:
     """`replay DRIVE [-o OUT.rrd] ...`"""
     drive_path: Path = args.drive
-    out = output_path(drive_path, args.output)
+    # replay.outputs: never onto an input or a special file; a FIFO as the drive is refused unread.
+    check_drive(drive_path)
+    out = OutputGuard(run_inputs(args, [drive_path])).check(output_path(drive_path, args.output), "recording")
     with open_drive(drive_path, dict(args.topic)) as drive:
         require_gps_or_can(drive)
         setup = load_setup(args)
         truth = truth_for(args.labels, drive_path)
+        require_overlap(truth, drive)
         road_map = map_source(args.map, drive_path)
         pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs)
-        with atomic_output(out) as partial:
+        with atomic_write(out, verify=verify_rrd, what="recording", pipe=True) as partial:
             stream = open_recording(partial, drive, setup, have_truth=truth is not None,
                                     spawn=args.spawn, serve=args.serve, bind=args.bind)
             provenance = setup.provenance.markdown(drive_path) if setup.provenance is not None else None
@@ -189,8 +179,9 @@ def require_gps_or_can(drive: Drive) -> None:
         raise DriveError(f"{drive.path}: the drive has neither GPS (sensor_msgs/msg/NavSatFix) nor CAN "
                          f"(can_msgs/msg/Frame) messages (streams found: {found})")
     for role in ("gps", "can"):
-        if not drive.streams.get(role):
-            log.warning("%s: no %s stream; the estimator runs on what it has", drive.path, role.upper())
+        if not drive.streams.get(role):  # a drive warning: printed once and logged into the recording
+            drive.warnings.append(f"{drive.path}: no {role.upper()} stream; the estimator runs on what "
+                                  "it has")
 
 
 def print_summary(out: Path, run: DriveRun) -> None:

@@ -141,9 +141,7 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
             if road_map.bounds.contains(lat, lon, margin_deg=0.002):
                 log.info("using map %s (contains the first fix %.5f, %.5f)", path, lat, lon)
                 return road_map
-        log.warning("no map beside the drive contains its first fix (%.5f, %.5f): running without a "
-                    "map (every metastate in the DSS)", lat, lon)
-        return None
+        return None  # LocateStage says so, as one of the drive's warnings
 
     return resolve
 
@@ -161,13 +159,10 @@ def truth_for(labels_arg: Path | None, drive_path: Path, *, required: bool = Fal
 
 
 def output_path(drive_path: Path, output: Path | None) -> Path:
-    """The .rrd to write: ``-o`` or the drive's path with suffix .rrd; never the input itself."""
-    if output is None:
-        output = drive_path.with_suffix(".rrd") if drive_path.suffix else drive_path.with_name(
-            drive_path.name + ".rrd"
-        )
-    if output.resolve() == drive_path.resolve():
-        raise UsageError(f"{output}: the output would overwrite the input drive; choose another -o")
-    if output.is_dir():
-        raise UsageError(f"{output}: is a directory; give a file name ending in .rrd")
-    return output
+    """The .rrd to write: ``-o`` or the drive's path with suffix .rrd (checked by
+    :class:`replay.outputs.OutputGuard`: never an input, a directory or a device)."""
+    if output is not None:
+        return output
+    if drive_path.suffix:
+        return drive_path.with_suffix(".rrd")
+    return drive_path.with_name(drive_path.name + ".rrd")

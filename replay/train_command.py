@@ -6,7 +6,7 @@ features), take each frame's label from the ground truth, cut the labelled runs 
 train one GMM-HMM per maneuver, learn the metastate FSM from the label sequences, and write the
 model file with its provenance (tool version, settings, the vehicle files' SHA-256, the drives).
 A drive that cannot be read is listed with its reason and training goes on with the others
-(exit 3, or 2 with ``--strict``).
+(exit 3; with ``--strict`` the first failure ends the run with exit 2 and no model is written).
 """
 
 from __future__ import annotations
@@ -21,13 +21,15 @@ import numpy as np
 
 from estimator.features import FEATURE_SET_VERSION
 from estimator.fsm import learn_fsm
+from estimator.models import MetastateModels
 from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates
 from estimator.vocabulary import MANEUVERS
 from geo.osm_map import RoadMap
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError
-from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED
-from replay.labels import Labels
+from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED, internal_failure
+from replay.labels import Labels, require_overlap
+from replay.outputs import OutputGuard, atomic_write, check_drive, run_inputs
 from replay.pipeline import ContinuousFront
 from replay.provenance import InputFile, tool_version
 from replay.settings import Settings
@@ -54,7 +56,9 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
     """Every frame's features (the replay's steps 1-6) and its label."""
     times: list[np.ndarray] = []
     rows: list[np.ndarray] = []
+    check_drive(drive_path)
     with open_drive(drive_path, topics) as drive:
+        require_overlap(truth, drive)
         front = ContinuousFront(decoder, settings, path=drive_path, road_map=road_map)
         for block in front.blocks(drive):
             times.append(block.aligned.observations.t_ns)
@@ -68,6 +72,8 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
 
 
 def train_command(args: argparse.Namespace) -> int:
+    # replay.outputs: -o is refused before any work when it is an input (a drive, labels, map ...)
+    OutputGuard(run_inputs(args, args.drives)).check(args.output, "model file")
     settings = settings_from_args(args)
     decoder = CanDecoder.from_files(args.dbc, args.signals)
     hyper = TrainingConfig()
@@ -75,6 +81,7 @@ def train_command(args: argparse.Namespace) -> int:
     hyper = dataclasses.replace(hyper, **{k: v for k, v in overrides.items() if v is not None})
     drives: list[LabelledDrive] = []
     failed: list[str] = []
+    internal = False
     for path in args.drives:
         try:
             truth = truth_for(None, path, required=True)
@@ -82,11 +89,19 @@ def train_command(args: argparse.Namespace) -> int:
             drives.append(labelled_drive(path, truth, decoder, settings, topics=dict(args.topic),
                                          road_map=map_source(args.map, path)))
         except DRIVE_ERRORS as err:
-            if len(args.drives) == 1:
+            if len(args.drives) == 1 or args.strict:  # --strict: the first failure ends the run, no model
                 raise
             failed.append(str(err))
             print(f"replay: error: {err}", file=sys.stderr)
+        except Exception as err:  # a bug met on one drive: the others still train; exit 1 at the end
+            if len(args.drives) == 1:
+                raise
+            failed.append(internal_failure(path, err).error or "")
+            internal = True
+            print(f"replay: error: {failed[-1]}", file=sys.stderr)
     if not drives:
+        if internal:
+            return 1
         raise DriveError(f"none of the {len(args.drives)} drives could be read for training "
                          "(each listed above)")
     segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments) for d in drives))
@@ -111,12 +126,14 @@ def train_command(args: argparse.Namespace) -> int:
         "inputs": [{"role": f.role, "path": f.path, "sha256": f.sha256} for f in inputs],
     }
     models = dataclasses.replace(models, provenance=provenance)
-    args.output.parent.mkdir(parents=True, exist_ok=True)
-    models.save(args.output)
+    with atomic_write(args.output, verify=MetastateModels.load, what="model file") as partial:
+        models.save(partial)  # verified by loading it back before it takes the output's name
     if not args.quiet:
         print(f"wrote {args.output}: {len(models.maneuvers)} metastates ({', '.join(models.maneuvers)})")
     if failed:
         print(f"{len(failed)} of {len(args.drives)} drives could not be read (listed above); trained on the "
               f"other {len(drives)}", file=sys.stderr)
+        if internal:
+            return 1
         return 2 if getattr(args, "strict", False) else EXIT_SOME_FAILED
     return 0
