@@ -66,6 +66,33 @@ def _setting(dotted: str) -> Callable[[str], float]:
     return parse
 
 
+def _int_in(lo: int, hi: int) -> Callable[[str], int]:
+    """An argparse type for an integer in ``[lo, hi]``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"{text!r} is out of range [{lo}, {hi}]")
+        return value
+
+    parse.__name__ = "integer"
+    return parse
+
+
+def _ip_address(text: str) -> str:
+    """``--bind``: an IPv4 or IPv6 address (what the gRPC server can listen on), not a host name."""
+    import ipaddress
+
+    try:
+        return str(ipaddress.ip_address(text))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an IP address: {text!r} (e.g. 127.0.0.1, 0.0.0.0, ::1)") \
+            from None
+
+
 def _assignment(text: str) -> tuple[str, object]:
     from replay.settings import parse_assignment
 
@@ -151,7 +178,7 @@ def build_replay_parser() -> argparse.ArgumentParser:
     view.add_argument("--spawn", action="store_true", help="also stream to a Rerun viewer spawned now")
     view.add_argument("--serve", action="store_true", help="also serve the recording over gRPC for a "
                       "viewer to connect to (kept open until Ctrl-C)")
-    view.add_argument("--bind", default="127.0.0.1", metavar="ADDR",
+    view.add_argument("--bind", default="127.0.0.1", metavar="ADDR", type=_ip_address,
                       help="address --serve listens on (default: 127.0.0.1, this machine only). The "
                       "recording holds the GPS track and camera images, personal data, and the server has "
                       "no authentication: 0.0.0.0 exposes it to everyone who can reach this machine")
@@ -175,15 +202,16 @@ def build_train_parser() -> argparse.ArgumentParser:
     parser.add_argument("drives", nargs="+", type=Path,
                         help="labelled drives (<stem>.labels.csv beside each)")
     parser.add_argument("-o", "--output", type=Path, required=True, help="model file to write (.npz)")
-    parser.add_argument("--seed", type=int, default=0, help="random seed of Baum-Welch initialisation")
+    parser.add_argument("--seed", type=_int_in(0, 2**32 - 1), default=0,
+                        help="random seed of Baum-Welch initialisation")
     parser.add_argument("--strict", action="store_true",
                         help="stop with exit 2 at the first drive that cannot be read, writing no model "
                         "(default: train on the others, exit 3)")
-    parser.add_argument("--states", type=int, default=None, help="hidden states per metastate HMM "
+    parser.add_argument("--states", type=_int_in(1, 50), default=None, help="hidden states per metastate HMM "
                         "(default: the training configuration's, estimator/training.py)")
-    parser.add_argument("--mix", type=int, default=None, help="Gaussian mixture components per state "
-                        "(default: the training configuration's)")
-    parser.add_argument("--min-examples", type=int, default=None,
+    parser.add_argument("--mix", type=_int_in(1, 50), default=None,
+                        help="Gaussian mixture components per state (default: the training configuration's)")
+    parser.add_argument("--min-examples", type=_int_in(1, 1_000_000), default=None,
                         help="fewest labelled examples a maneuver needs "
                         "(default: the training configuration's)")
     return parser

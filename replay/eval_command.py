@@ -29,7 +29,7 @@ from replay.evaluation import (
     write_mismatch_csv,
 )
 from replay.labels import require_overlap
-from replay.outputs import OutputGuard, atomic_write, check_drive, run_inputs
+from replay.outputs import atomic_write, check_drive, guard_run
 from replay.pipeline import DrivePipeline
 from replay.run import require_gps_or_can, run_drive
 from replay.setup import EstimatorSetup, MapResolver, load_setup, map_source, truth_for
@@ -87,8 +87,9 @@ def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | 
 
 
 def eval_command(args: argparse.Namespace) -> int:
-    if args.mismatches is not None:  # refused before any drive is read (replay.outputs)
-        OutputGuard(run_inputs(args, args.drives)).check(args.mismatches, "mismatch CSV")
+    guard = guard_run(args, args.drives)  # replay.outputs: before any drive is read
+    if args.mismatches is not None:
+        guard.check(args.mismatches, "mismatch CSV")
     setup = load_setup(args)
     shared_map = map_source(args.map, args.drives[0]) if args.map is not None else None
     outcomes = [

@@ -139,6 +139,24 @@ def run_inputs(args: argparse.Namespace, drives: Iterable[Path]) -> dict[Path, s
     return inputs
 
 
+def guard_run(args: argparse.Namespace, drives: Iterable[Path]) -> OutputGuard:
+    """The edge checks of a command before any work; returns the guard for its outputs.
+
+    Every side file named on the command line (labels, map, models, DSS configuration, DBC, signal
+    map, ``--config``) must be a regular file: a FIFO would hang the loader, a device would be read
+    forever. (Drives are checked one by one with :func:`check_drive`, so that a bad one fails alone.)
+    """
+    for path, role in run_inputs(args, []).items():
+        try:
+            mode = os.stat(path).st_mode
+        except OSError:
+            continue  # missing or unreadable: the loader names it
+        kind = _kind(mode)
+        if kind is not None:
+            raise UsageError(f"{path}: the {role} file is {kind}, not a regular file")
+    return OutputGuard(run_inputs(args, drives))
+
+
 # ---- the guard -------------------------------------------------------------------------------------
 
 

@@ -21,7 +21,7 @@ from typing import Any
 from replay.errors import DriveError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.labels import require_overlap
-from replay.outputs import OutputGuard, atomic_write, check_drive, run_inputs, verify_rrd
+from replay.outputs import atomic_write, check_drive, guard_run, verify_rrd
 from replay.pipeline import DrivePipeline, ResultBlock
 from replay.setup import EstimatorSetup, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink
@@ -145,8 +145,9 @@ def replay_command(args: argparse.Namespace) -> int:
     """`replay DRIVE [-o OUT.rrd] ...`"""
     drive_path: Path = args.drive
     # replay.outputs: never onto an input or a special file; a FIFO as the drive is refused unread.
+    guard = guard_run(args, [drive_path])
     check_drive(drive_path)
-    out = OutputGuard(run_inputs(args, [drive_path])).check(output_path(drive_path, args.output), "recording")
+    out = guard.check(output_path(drive_path, args.output), "recording")
     with open_drive(drive_path, dict(args.topic)) as drive:
         require_gps_or_can(drive)
         setup = load_setup(args)

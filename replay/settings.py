@@ -182,6 +182,28 @@ def parse_assignment(text: str) -> tuple[str, Any]:
 
 # ---- validation -----------------------------------------------------------------------------------
 
+#: Ranges of the fields of components' own dataclasses that do not check themselves (the tree's
+#: own fields carry theirs in ``field(metadata={"range": ...})``). Without them ``css.gps_sigma_m
+#: = -1`` ran with a negative noise and ``css.max_predict_step_s = 0`` divided by zero.
+FOREIGN_RANGES: dict[str, dict[str, tuple[float, float]]] = {
+    "CssConfig": {
+        "gps_sigma_m": (0.01, 1000.0),
+        "gps_gate": (0.1, 1e6),
+        "can_speed_sigma": (1e-4, 100.0),
+        "can_yaw_rate_sigma_deg": (1e-4, 100.0),
+        "can_max_age_s": (0.0, 60.0),
+        "jerk_sigma": (1e-6, 1000.0),
+        "yaw_accel_sigma": (1e-6, 1000.0),
+        "position_noise": (0.0, 1000.0),
+        "init_displacement_m": (0.1, 10_000.0),
+        "standing_speed": (0.0, 100.0),
+        "dead_reckoning_after_s": (0.0, 3600.0),
+        "max_consecutive_rejections": (1, 1_000_000),
+        "dropout_s": (0.001, 3600.0),
+        "max_predict_step_s": (0.01, 10.0),
+    },
+}
+
 
 def _check_value(f: dataclasses.Field[Any], owner: type, value: Any, where: str) -> Any:
     """*value* converted to field *f*'s type, or a SettingsError saying what is wrong."""
@@ -189,6 +211,8 @@ def _check_value(f: dataclasses.Field[Any], owner: type, value: Any, where: str)
     expected = hints.get(f.name, type(f.default))
     converted = _convert(expected, value, where)
     bounds = f.metadata.get("range") if f.metadata else None
+    if bounds is None:
+        bounds = FOREIGN_RANGES.get(owner.__name__, {}).get(f.name)
     if bounds is not None and isinstance(converted, int | float) and not isinstance(converted, bool):
         lo, hi = bounds
         if not lo <= converted <= hi:

@@ -92,6 +92,7 @@ def load_setup(args: argparse.Namespace) -> EstimatorSetup:
         raise UsageError(f"{models_path}: model file not found (train one with `replay train`)")
     models = MetastateModels.load(models_path)
     dss_config = DssConfiguration.load(getattr(args, "dss_config", None))
+    check_external_states(args, dss_config)
     inputs = [
         InputFile.of("models", models_path),
         *(InputFile.of("dss", p) for p in dss_config.paths),
@@ -99,6 +100,17 @@ def load_setup(args: argparse.Namespace) -> EstimatorSetup:
         InputFile.of("signals", args.signals if args.signals is not None else DEFAULT_SIGNALS),
     ]
     return EstimatorSetup(decoder, models, dss_config, settings).with_provenance(tuple(inputs))
+
+
+def check_external_states(args: argparse.Namespace, dss_config: DssConfiguration) -> None:
+    """``--ecs`` / ``--tcs`` must name a state of the DSS configuration (an unknown one would run
+    the whole drive on the configuration's fallback without a word)."""
+    for option, known in (("ecs", dss_config.ecs_states), ("tcs", dss_config.tcs_states)):
+        value = getattr(args, option, None)
+        if value is not None and value not in known:
+            files = ", ".join(str(p) for p in dss_config.paths)
+            raise UsageError(f"--{option} {value!r} is not one of the {option.upper()} states of the DSS "
+                             f"configuration ({files}: {', '.join(known)})")
 
 
 def labels_beside(drive_path: Path) -> Path | None:

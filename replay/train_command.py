@@ -29,7 +29,7 @@ from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError
 from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED, internal_failure
 from replay.labels import Labels, require_overlap
-from replay.outputs import OutputGuard, atomic_write, check_drive, run_inputs
+from replay.outputs import atomic_write, check_drive, guard_run
 from replay.pipeline import ContinuousFront
 from replay.provenance import InputFile, tool_version
 from replay.settings import Settings
@@ -73,7 +73,7 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
 
 def train_command(args: argparse.Namespace) -> int:
     # replay.outputs: -o is refused before any work when it is an input (a drive, labels, map ...)
-    OutputGuard(run_inputs(args, args.drives)).check(args.output, "model file")
+    guard_run(args, args.drives).check(args.output, "model file")
     settings = settings_from_args(args)
     decoder = CanDecoder.from_files(args.dbc, args.signals)
     hyper = TrainingConfig()
