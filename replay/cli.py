@@ -234,11 +234,9 @@ def build_eval_parser() -> argparse.ArgumentParser:
 
 
 def _setup_logging(verbose: bool, quiet: bool) -> None:
-    from replay.outputs import warnings_once
+    from replay.terminal import configure
 
-    level = logging.DEBUG if verbose else (logging.ERROR if quiet else logging.WARNING)
-    logging.basicConfig(level=level, format="replay: %(levelname)s: %(message)s")
-    warnings_once(logging.getLogger())  # each warning once on the terminal
+    configure(verbose=verbose, quiet=quiet)  # each warning once on the terminal; -q: errors only
 
 
 def _run_replay(argv: Sequence[str]) -> int:

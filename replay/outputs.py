@@ -15,9 +15,9 @@ Three rules, one module, used by every command that writes (the recording, ``--m
    ``KeyboardInterrupt``), like SIGINT, so the same clean-up runs; the exit status is then
    128 + the signal's number (:func:`interrupt_exit_code`: 130 SIGINT, 143 SIGTERM, 129 SIGHUP).
 
-It also holds the two edge checks of a command's inputs that protect against hangs and data loss
-(:func:`check_drive`: a FIFO or device given as the drive is refused before it is opened) and the
-logging filter that prints each warning once (:class:`WarningsOnce`).
+It also holds the edge checks of a command's inputs that protect against hangs and data loss
+(:func:`check_drive`: a FIFO or device given as the drive is refused before it is opened;
+:func:`guard_run`: the same for every side file, and the guard of the run's outputs).
 """
 
 from __future__ import annotations
@@ -527,32 +527,3 @@ def interrupt_on_signals() -> Iterator[None]:
 def interrupt_exit_code(err: KeyboardInterrupt) -> int:
     """128 + the signal's number (the shell's convention): 130 Ctrl-C, 143 SIGTERM, 129 SIGHUP."""
     return 128 + getattr(err, "signum", signal.SIGINT)
-
-
-# ---- warnings, once --------------------------------------------------------------------------------
-
-
-class WarningsOnce(logging.Filter):
-    """Lets each distinct warning message through once (a drive's warnings are logged where they are
-    found and again in the end-of-drive list; the terminal shows each once)."""
-
-    def __init__(self) -> None:
-        super().__init__()
-        self._seen: set[str] = set()
-
-    def filter(self, record: logging.LogRecord) -> bool:
-        if record.levelno != logging.WARNING:
-            return True
-        message = record.getMessage()
-        if message in self._seen:
-            return False
-        self._seen.add(message)
-        return True
-
-
-def warnings_once(logger: logging.Logger) -> None:
-    """Install a fresh :class:`WarningsOnce` on every handler of *logger* (the CLI's root logger)."""
-    for handler in logger.handlers:
-        for old in [f for f in handler.filters if isinstance(f, WarningsOnce)]:
-            handler.removeFilter(old)
-        handler.addFilter(WarningsOnce())

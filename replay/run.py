@@ -26,6 +26,7 @@ from replay.pipeline import DrivePipeline, ResultBlock
 from replay.setup import EstimatorSetup, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink
 from replay.sources import Drive, camera_name, open_drive
+from replay.terminal import collect_warnings
 
 log = logging.getLogger(__name__)
 
@@ -84,19 +85,20 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     evaluator = DriveEvaluator(pipeline.truth.intervals) if pipeline.truth is not None else None
     frames = 0
     last_t, last_frame = drive.start_ns, 0
-    for block in pipeline.blocks():
-        sink.add(block)
-        if evaluator is not None:
-            evaluate_block(evaluator, block)
-        frames += len(block)
-        last_t, last_frame = int(block.observations.t_ns[-1]), int(block.observations.index[-1])
-        progress.update((last_t - drive.start_ns) / 1e9, frames)
+    with collect_warnings() as logged:  # what modules log as it happens (replay.terminal)
+        for block in pipeline.blocks():
+            sink.add(block)
+            if evaluator is not None:
+                evaluate_block(evaluator, block)
+            frames += len(block)
+            last_t, last_frame = int(block.observations.t_ns[-1]), int(block.observations.index[-1])
+            progress.update((last_t - drive.start_ns) / 1e9, frames)
     progress.close()
     if frames == 0:
         raise DriveError(f"{drive.path}: no observation frame could be formed (no GPS fix or CAN frame)")
-    # What the reader, the stages and the views found, each line once, at the end of the drive.
+    # What the reader, the stages, the views and the modules found, each line once, at the end.
     sink_warnings = sink.warnings(drive.path) if isinstance(sink, RerunSink) else []
-    warnings = tuple(dict.fromkeys([*drive.warnings, *pipeline.warnings(), *sink_warnings]))
+    warnings = tuple(dict.fromkeys([*drive.warnings, *pipeline.warnings(), *sink_warnings, *logged]))
     for warning in warnings:
         sink.warn(last_t, last_frame, warning)
     evaluation = evaluator.finish() if evaluator is not None else None
