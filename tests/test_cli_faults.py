@@ -423,6 +423,16 @@ def _(ws, rng):
     return [drive, "--labels", ws.labels], Warn(f"{zeros} of", (str(drive), "(0, 0)"), stdout="map: yes")
 
 
+@case("gps: the first fixes NaN or out of range (a projection origin that cannot be)")
+def _(ws, rng):
+    bad = [dict(lat=float("nan")), dict(lon=float("inf")), dict(lat=95.0), dict(lon=-200.0)]
+    count = int(rng.integers(4, 30))
+    drive = rewrite_gps(ws.drive, ws.root / "bad_first.mcap",
+                        lambda i, f: dataclasses.replace(f, **bad[i % 4]) if i < count else f)
+    ws.drive.unlink()
+    return [drive, "--labels", ws.labels], Warn(f"{count} of", (str(drive), "non-finite"), stdout="map: yes")
+
+
 # ---- running the cases -----------------------------------------------------------------------------
 
 
@@ -487,6 +497,6 @@ def test_every_fault_class_is_covered() -> None:
     for needed in ("dbc:", "signal map:", "labels: UTF-8 byte-order", "labels: one bad row",
                    "another clock", "models: cut", "models: 16 bytes flipped", "--map of another city",
                    "--config: unknown key", "--config: nan", "--rate inf", "--rate 1e7", "--window 1e12",
-                   "FIFO", "no valid fix", "(0, 0)"):
+                   "FIFO", "no valid fix", "(0, 0)", "NaN or out of range"):
         assert needed in names, needed
     assert (RECORDINGS / "short_city.mcap").is_file()
