@@ -57,9 +57,9 @@ def _setting(dotted: str) -> Callable[[str], float]:
             raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
         try:
             Settings().with_overrides({dotted: value})
-        except SettingsError as err:
-            reason = str(err).rpartition(f"{dotted.partition('.')[2]} = ")[2] or str(err)
-            raise argparse.ArgumentTypeError(f"{text!r}: {reason} ({dotted})") from None
+        except SettingsError as err:  # "... [align] rate_hz = 1e7 is out of range [0.1, 1000]"
+            reason = str(err).partition(f"{dotted.partition('.')[2]} = {value!r}")[2] or f": {err}"
+            raise argparse.ArgumentTypeError(f"{text!r}{reason} ({dotted})") from None
         return value
 
     parse.__name__ = dotted  # argparse names the type in its messages

@@ -114,15 +114,17 @@ def run_inputs(args: argparse.Namespace, drives: Iterable[Path]) -> dict[Path, s
         if path is not None:
             inputs.setdefault(Path(path), role)
 
+    folders: set[Path] = set()  # a fleet's drives share few folders: list each folder's maps once
     for drive in drives:
         for file in drive_files(drive):
             add(file, "drive" if file == drive else f"file of the drive {drive}")
         add(drive, "drive")
         if getattr(args, "labels", None) is None:
             add(labels_beside(drive), "labels")
-        if getattr(args, "map", None) is None and drive.parent.is_dir():
+        if getattr(args, "map", None) is None and drive.parent not in folders and drive.parent.is_dir():
+            folders.add(drive.parent)
             for candidate in drive.parent.iterdir():
-                if candidate.is_file() and candidate.name.endswith(MAP_SUFFIXES):
+                if candidate.name.endswith(MAP_SUFFIXES) and candidate.is_file():
                     add(candidate, "map")
     add(getattr(args, "labels", None), "labels")
     add(getattr(args, "map", None), "map")

@@ -354,6 +354,13 @@ def _(ws, rng):
     return ["/dev/zero", "-o", ws.root / "zero.rrd"], Bad(("/dev/zero", "character device"))
 
 
+@case("drive: cut at a seeded offset (the reader warns as it reads and lists it at the end)")
+def _(ws, rng):
+    data = ws.drive.read_bytes()
+    ws.drive.write_bytes(data[: int(len(data) * rng.uniform(0.4, 0.9))])
+    return [ws.drive], Warn("truncated", (str(ws.drive),))
+
+
 # ---- command-line values ---------------------------------------------------------------------------
 
 
