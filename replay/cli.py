@@ -1,7 +1,9 @@
 """The `replay` command line: `replay DRIVE`, `replay simulate`, `replay train`, `replay eval`.
 
 The CLI alone turns known errors into a one-line message and an exit code (contract: 0 success,
-2 bad input or usage, 1 internal error with its traceback). Heavy imports (rerun, hmmlearn, SUMO)
+2 bad input or usage, 3 some drives of a multi-drive command failed, 1 internal error with its
+traceback, 128 + N stopped by signal N: SIGTERM and SIGHUP end a run as Ctrl-C does, see
+:func:`replay.outputs.interrupt_on_signals`). Heavy imports (rerun, hmmlearn, SUMO)
 happen lazily inside the commands so `replay --help` is instant.
 """
 

@@ -182,15 +182,15 @@ class OutputGuard:
         """One more input (a file, or a directory: then every file in it, and the directory itself)."""
         if path.is_dir():
             for file in drive_files(path):
-                self._remember(file, f"file of the {role} {path}")
-            self._folders[path.resolve()] = f"{role} {path}"
-        self._remember(path, role)
+                self._remember(file, f"a file of the {role} {path}")
+            self._folders[path.resolve()] = f"the {role} {path}"
+        self._remember(path, f"a {role}" if role.startswith("file of ") else f"the {role} {path}")
 
-    def _remember(self, path: Path, role: str) -> None:
-        self._by_path.setdefault(path.resolve(), f"{role} {path}")
+    def _remember(self, path: Path, description: str) -> None:
+        self._by_path.setdefault(path.resolve(), description)
         with contextlib.suppress(OSError):
             st = os.stat(path)
-            self._by_inode.setdefault((st.st_dev, st.st_ino), f"{role} {path}")
+            self._by_inode.setdefault((st.st_dev, st.st_ino), description)
 
     def check(self, path: Path, what: str) -> Path:
         """*path* if the *what* (``"recording"``, ``"mismatch CSV"`` ...) may be written there."""
@@ -202,10 +202,10 @@ class OutputGuard:
 
         known = self._by_path.get(resolved)
         if known is not None:
-            raise refuse(f"it is an input of this run (the {known})")
+            raise refuse(f"it is an input of this run ({known})")
         for folder, role in self._folders.items():
             if resolved.is_relative_to(folder):
-                raise refuse(f"it lies inside an input of this run (the {role})")
+                raise refuse(f"it lies inside an input of this run ({role})")
         if resolved in self._outputs:
             raise refuse(f"it is already the {self._outputs[resolved]} of this run")
         try:
@@ -217,7 +217,7 @@ class OutputGuard:
         if st is not None:
             known = self._by_inode.get((st.st_dev, st.st_ino))
             if known is not None:
-                raise refuse(f"it is the same file as an input of this run (the {known})")
+                raise refuse(f"it is the same file as an input of this run ({known})")
             kind = _kind(st.st_mode)
             if kind is not None:
                 raise refuse(f"it is {kind}; give the name of a regular file")
