@@ -102,11 +102,12 @@ def run_inputs(args: argparse.Namespace, drives: Iterable[Path]) -> dict[Path, s
     Drives (every file inside a rosbag2 directory), their labels (``--labels`` or beside each drive),
     the models (``--models`` or the shipped file), the DSS configuration (shipped and ``--dss-config``),
     the map (``--map``, else every map file beside each drive), the DBC and signal map (given or the
-    reference vehicle's) and ``--config``. Options a command lacks are skipped.
+    reference vehicle's, and any vehicle description beside a drive) and ``--config``. Options a
+    command lacks are skipped.
     """
     from estimator.dss_config import SHIPPED_PATH
     from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS
-    from replay.setup import MAP_SUFFIXES, labels_beside, shipped_models_path
+    from replay.setup import labels_beside, shipped_models_path
 
     inputs: dict[Path, str] = {}
 
@@ -121,11 +122,12 @@ def run_inputs(args: argparse.Namespace, drives: Iterable[Path]) -> dict[Path, s
         add(drive, "drive")
         if getattr(args, "labels", None) is None:
             add(labels_beside(drive), "labels")
-        if getattr(args, "map", None) is None and drive.parent not in folders and drive.parent.is_dir():
+        if drive.parent not in folders and drive.parent.is_dir():
             folders.add(drive.parent)
             for candidate in drive.parent.iterdir():
-                if candidate.name.endswith(MAP_SUFFIXES) and candidate.is_file():
-                    add(candidate, "map")
+                role = _beside_role(candidate.name, map_given=getattr(args, "map", None) is not None)
+                if role is not None and candidate.is_file():
+                    add(candidate, role)
     add(getattr(args, "labels", None), "labels")
     add(getattr(args, "map", None), "map")
     if hasattr(args, "models"):
@@ -139,6 +141,22 @@ def run_inputs(args: argparse.Namespace, drives: Iterable[Path]) -> dict[Path, s
         add(args.signals if args.signals is not None else DEFAULT_SIGNALS, "signal map")
     add(getattr(args, "config", None), "settings file")
     return inputs
+
+
+#: Vehicle descriptions beside drives (a fleet keeps each car's drives in a folder with its
+#: ``vehicle.dbc`` and ``vehicle.signals.toml``): counted as inputs whatever their names.
+VEHICLE_SUFFIXES = (".dbc", ".signals.toml")
+
+
+def _beside_role(name: str, *, map_given: bool) -> str | None:
+    """The role of a file found beside a drive that the run may read (maps, vehicle files)."""
+    from replay.setup import MAP_SUFFIXES
+
+    if not map_given and name.endswith(MAP_SUFFIXES):
+        return "map"
+    if name.endswith(VEHICLE_SUFFIXES):
+        return "vehicle description"
+    return None
 
 
 def guard_run(args: argparse.Namespace, drives: Iterable[Path]) -> OutputGuard:

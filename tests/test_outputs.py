@@ -114,6 +114,20 @@ def test_given_labels_and_map_elsewhere_are_inputs(capsys: pytest.CaptureFixture
     assert_untouched(ws, before)
 
 
+def test_a_vehicle_description_beside_the_drive_is_an_input(
+    capsys: pytest.CaptureFixture[str], ws: Workspace
+) -> None:
+    """A fleet keeps each car's ``vehicle.dbc`` and ``vehicle.signals.toml`` beside its drives."""
+    dbc = ws.root / "vehicle.dbc"
+    signals = ws.root / "vehicle.signals.toml"
+    shutil.copyfile(ws.dbc, dbc)
+    shutil.copyfile(ws.signals, signals)
+    before = ws.digests()
+    for target in (dbc, signals):
+        assert "vehicle description" in assert_bad_input(run_cli(capsys, ws.drive, "-o", target), target)
+    assert_untouched(ws, before)
+
+
 def test_the_same_file_by_another_name_is_refused(capsys: pytest.CaptureFixture[str], ws: Workspace) -> None:
     """A hard link, a symbolic link and a roundabout spelling of an input are that input."""
     hard = ws.root / "hard.csv"
