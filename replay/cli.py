@@ -1,16 +1,19 @@
 """The `replay` command line: `replay DRIVE`, `replay simulate`, `replay train`, `replay eval`.
 
 The CLI alone turns known errors into a one-line message and an exit code (contract: 0 success,
-2 bad input or usage, 1 internal error with its traceback). Heavy imports (rerun, hmmlearn, SUMO)
+2 bad input or usage, 3 some drives of a multi-drive command failed, 1 internal error with its
+traceback, 128 + N stopped by signal N: SIGTERM and SIGHUP end a run as Ctrl-C does, see
+:func:`replay.outputs.interrupt_on_signals`). Heavy imports (rerun, hmmlearn, SUMO)
 happen lazily inside the commands so `replay --help` is instant.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
-import math
 import os
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -32,7 +35,8 @@ other commands:
 run `replay COMMAND --help` for each.
 
 exit codes: 0 success, 2 bad input or usage, 3 some drives of a multi-drive command failed (each
-named, the others reported), 1 internal error.
+named, the others reported), 1 internal error, 128+N stopped by signal N (130 Ctrl-C, 143 SIGTERM,
+129 SIGHUP; no partial output is left).
 """
 
 
@@ -43,14 +47,53 @@ def _topic_override(text: str) -> tuple[str, str]:
     return role.strip(), name.strip()
 
 
-def _positive_float(text: str) -> float:
+def _setting(dotted: str) -> Callable[[str], float]:
+    """An argparse type for a number that sets the field *dotted* of the settings tree: finite and
+    in the field's range, checked by the tree itself (ranges are defined once, in replay/settings.py)."""
+
+    def parse(text: str) -> float:
+        from replay.settings import Settings, SettingsError
+
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+        try:
+            Settings().with_overrides({dotted: value})
+        except SettingsError as err:  # "... [align] rate_hz = 1e7 is out of range [0.1, 1000]"
+            reason = str(err).partition(f"{dotted.partition('.')[2]} = {value!r}")[2] or f": {err}"
+            raise argparse.ArgumentTypeError(f"{text!r}{reason} ({dotted})") from None
+        return value
+
+    parse.__name__ = dotted  # argparse names the type in its messages
+    return parse
+
+
+def _int_in(lo: int, hi: int) -> Callable[[str], int]:
+    """An argparse type for an integer in ``[lo, hi]``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"{text!r} is out of range [{lo}, {hi}]")
+        return value
+
+    parse.__name__ = "integer"
+    return parse
+
+
+def _ip_address(text: str) -> str:
+    """``--bind``: an IPv4 or IPv6 address (what the gRPC server can listen on), not a host name."""
+    import ipaddress
+
     try:
-        value = float(text)
+        return str(ipaddress.ip_address(text))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not (value > 0 and math.isfinite(value)):
-        raise argparse.ArgumentTypeError(f"must be a finite number > 0, got {text!r}")
-    return value
+        raise argparse.ArgumentTypeError(f"not an IP address: {text!r} (e.g. 127.0.0.1, 0.0.0.0, ::1)") \
+            from None
 
 
 def _assignment(text: str) -> tuple[str, object]:
@@ -81,10 +124,10 @@ def settings_options() -> argparse.ArgumentParser:
     est.add_argument("--dss-mode", choices=("reset", "carry"), default=None,
                      help="reset: the paper's reset at every graft/prune; carry: keep the evidence across "
                      f"them (default: {defaults.dss.mode})")
-    est.add_argument("--window", type=float, default=None, metavar="SECONDS",
+    est.add_argument("--window", type=_setting("dss.window_s"), default=None, metavar="SECONDS",
                      help="score each metastate on a sliding window of this many seconds; 0 = since the "
                      f"last reset, as in the paper (default: {defaults.dss.window_s:g})")
-    est.add_argument("--rate", type=_positive_float, default=None, metavar="HZ",
+    est.add_argument("--rate", type=_setting("align.rate_hz"), default=None, metavar="HZ",
                      help="observation frame rate (default: "
                      f"{defaults.align.rate_hz:g}, as in the paper)")
     return parser
@@ -144,7 +187,7 @@ def build_replay_parser() -> argparse.ArgumentParser:
     view.add_argument("--spawn", action="store_true", help="also stream to a Rerun viewer spawned now")
     view.add_argument("--serve", action="store_true", help="also serve the recording over gRPC for a "
                       "viewer to connect to (kept open until Ctrl-C)")
-    view.add_argument("--bind", default="127.0.0.1", metavar="ADDR",
+    view.add_argument("--bind", default="127.0.0.1", metavar="ADDR", type=_ip_address,
                       help="address --serve listens on (default: 127.0.0.1, this machine only). The "
                       "recording holds the GPS track and camera images, personal data, and the server has "
                       "no authentication: 0.0.0.0 exposes it to everyone who can reach this machine")
@@ -168,14 +211,16 @@ def build_train_parser() -> argparse.ArgumentParser:
     parser.add_argument("drives", nargs="+",
                         help="labelled " + DRIVES_HELP + " (<stem>.labels.csv beside each)")
     parser.add_argument("-o", "--output", type=Path, required=True, help="model file to write (.npz)")
-    parser.add_argument("--seed", type=int, default=0, help="random seed of Baum-Welch initialisation")
+    parser.add_argument("--seed", type=_int_in(0, 2**32 - 1), default=0,
+                        help="random seed of Baum-Welch initialisation")
     parser.add_argument("--strict", action="store_true",
-                        help="exit 2 when any drive cannot be read (default: train on the others, exit 3)")
-    parser.add_argument("--states", type=int, default=None, help="hidden states per metastate HMM "
+                        help="stop with exit 2 at the first drive that cannot be read, writing no model "
+                        "(default: train on the others, exit 3)")
+    parser.add_argument("--states", type=_int_in(1, 50), default=None, help="hidden states per metastate HMM "
                         "(default: the training configuration's, estimator/training.py)")
-    parser.add_argument("--mix", type=int, default=None, help="Gaussian mixture components per state "
-                        "(default: the training configuration's)")
-    parser.add_argument("--min-examples", type=int, default=None,
+    parser.add_argument("--mix", type=_int_in(1, 50), default=None,
+                        help="Gaussian mixture components per state (default: the training configuration's)")
+    parser.add_argument("--min-examples", type=_int_in(1, 1_000_000), default=None,
                         help="fewest labelled examples a maneuver needs "
                         "(default: the training configuration's)")
     return parser
@@ -230,13 +275,15 @@ def build_eval_parser() -> argparse.ArgumentParser:
     parser.add_argument("--json", action="store_true", help="print one JSON object (the contract's shape)")
     parser.add_argument("--mismatches", type=Path, help="write every misclassified stretch to this CSV")
     parser.add_argument("--strict", action="store_true",
-                        help="exit 2 when any drive fails (default: report the others, exit 3)")
+                        help="exit 2 when any drive fails, and write no --mismatches file (default: report "
+                        "the others, exit 3)")
     return parser
 
 
 def _setup_logging(verbose: bool, quiet: bool) -> None:
-    level = logging.DEBUG if verbose else (logging.ERROR if quiet else logging.WARNING)
-    logging.basicConfig(level=level, format="replay: %(levelname)s: %(message)s")
+    from replay.terminal import configure
+
+    configure(verbose=verbose, quiet=quiet)  # each warning once on the terminal; -q: errors only
 
 
 def _run_replay(argv: Sequence[str]) -> int:
@@ -309,19 +356,25 @@ def main(argv: Sequence[str] | None = None) -> int:
     from estimator.errors import EstimatorError
     from geo.errors import GeoError
     from replay.errors import ReplayError
+    from replay.outputs import interrupt_exit_code, interrupt_on_signals
 
     args = list(sys.argv[1:] if argv is None else argv)
     command = COMMANDS.get(args[0], _run_replay) if args else _run_replay
     if args and args[0] in COMMANDS:
         args = args[1:]
     try:
-        return command(args)
+        with interrupt_on_signals():  # SIGTERM, SIGHUP: as Ctrl-C (no partial output is left)
+            return command(args)
     except (ReplayError, EstimatorError, GeoError) as err:
         print(f"replay: error: {err}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
-        print("replay: interrupted", file=sys.stderr)
-        return 130
+    except KeyboardInterrupt as err:
+        print(f"replay: interrupted ({err or 'SIGINT'})", file=sys.stderr)
+        return interrupt_exit_code(err)  # 128 + signal: 130 SIGINT, 143 SIGTERM, 129 SIGHUP
+    except BrokenPipeError:  # stdout closed early (`replay eval ... | head`): quiet, as on SIGPIPE
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 128 + signal.SIGPIPE
 
 
 if __name__ == "__main__":

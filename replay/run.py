@@ -17,17 +17,19 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from replay.errors import DriveError, UsageError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
+from replay.labels import require_overlap
+from replay.outputs import atomic_write, check_drive, guard_run, verify_rrd
 from replay.pipeline import DrivePipeline, ResultBlock
 from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink
 from replay.sources import Drive, camera_name, open_drive
+from replay.terminal import collect_warnings
 
 log = logging.getLogger(__name__)
 
@@ -101,21 +103,23 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     evaluator = DriveEvaluator(pipeline.truth.intervals) if pipeline.truth is not None else None
     frames = 0
     last_t, last_frame = drive.start_ns, 0
-    for block in pipeline.blocks():
-        if frames == 0:
-            log.debug("first frame after %.3f s (since the process started)", seconds_since_process_start())
-        sink.add(block)
-        if evaluator is not None:
-            evaluate_block(evaluator, block)
-        frames += len(block)
-        last_t, last_frame = int(block.observations.t_ns[-1]), int(block.observations.index[-1])
-        progress.update((last_t - drive.start_ns) / 1e9, frames)
+    with collect_warnings() as logged:  # what modules log as it happens (replay.terminal)
+        for block in pipeline.blocks():
+            if frames == 0:
+                started = seconds_since_process_start()
+                log.debug("first frame after %.3f s (since the process started)", started)
+            sink.add(block)
+            if evaluator is not None:
+                evaluate_block(evaluator, block)
+            frames += len(block)
+            last_t, last_frame = int(block.observations.t_ns[-1]), int(block.observations.index[-1])
+            progress.update((last_t - drive.start_ns) / 1e9, frames)
     progress.close()
     if frames == 0:
         raise DriveError(f"{drive.path}: no observation frame could be formed (no GPS fix or CAN frame)")
-    # What the reader, the stages and the views found, each line once, at the end of the drive.
+    # What the reader, the stages, the views and the modules found, each line once, at the end.
     sink_warnings = sink.warnings(drive.path) if isinstance(sink, RerunSink) else []
-    warnings = tuple(dict.fromkeys([*drive.warnings, *pipeline.warnings(), *sink_warnings]))
+    warnings = tuple(dict.fromkeys([*drive.warnings, *pipeline.warnings(), *sink_warnings, *logged]))
     for warning in warnings:
         sink.warn(last_t, last_frame, warning)
     evaluation = evaluator.finish() if evaluator is not None else None
@@ -126,19 +130,6 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     sink.close()
     return DriveRun(frames=frames, duration_s=total_s, wall_s=time.perf_counter() - progress.start,
                     evaluation=evaluation, warnings=warnings, map_used=pipeline.road_map is not None)
-
-
-@contextlib.contextmanager
-def atomic_output(final: Path) -> Iterator[Path]:
-    """Yield a temporary path beside *final*; rename it to *final* only if the block succeeds."""
-    final.parent.mkdir(parents=True, exist_ok=True)
-    partial = final.with_name(f".{final.name}.partial-{os.getpid()}")
-    try:
-        yield partial
-    except BaseException:
-        partial.unlink(missing_ok=True)
-        raise
-    os.replace(partial, final)
 
 
 def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_truth: bool,
@@ -183,6 +174,8 @@ def replay_command(args: argparse.Namespace) -> int:
     if len(refs) > 1 and (args.output is not None or args.serve or args.spawn or args.labels is not None):
         raise UsageError(f"{len(refs)} drives: -o, --labels, --serve and --spawn take one drive "
                          "(each recording is written beside its drive)")
+    # replay.outputs: side files must be regular files (a FIFO as --dbc would hang) before any is read
+    guard_run(args, [Path(r.uri) for r in refs if not r.remote])
     setup = load_setup(args)
     failed = 0
     for ref in refs:
@@ -207,14 +200,18 @@ def replay_one(
     drive_path: Path, args: argparse.Namespace, setup: EstimatorSetup, output: Path | None
 ) -> None:
     """One drive into its recording."""
-    out = output_path(drive_path, output)
+    # replay.outputs: never onto an input or a special file; a FIFO as the drive is refused unread.
+    guard = guard_run(args, [drive_path])
+    check_drive(drive_path)
+    out = guard.check(output_path(drive_path, output), "recording")
     with open_drive(drive_path, dict(args.topic)) as drive:
         require_gps_or_can(drive)
         truth = truth_for(args.labels, drive_path)
+        require_overlap(truth, drive)
         road_map = map_source(args.map, drive_path)
         pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs,
                                  decoder=decoder_for(drive_path, setup))
-        with atomic_output(out) as partial:
+        with atomic_write(out, verify=verify_rrd, what="recording", pipe=True) as partial:
             stream = open_recording(partial, drive, setup, have_truth=truth is not None,
                                     spawn=args.spawn, serve=args.serve, bind=args.bind)
             provenance = setup.provenance.markdown(drive_path) if setup.provenance is not None else None
@@ -238,8 +235,9 @@ def require_gps_or_can(drive: Drive) -> None:
         raise DriveError(f"{drive.path}: the drive has neither GPS (sensor_msgs/msg/NavSatFix) nor CAN "
                          f"(can_msgs/msg/Frame) messages (streams found: {found})")
     for role in ("gps", "can"):
-        if not drive.streams.get(role):
-            log.warning("%s: no %s stream; the estimator runs on what it has", drive.path, role.upper())
+        if not drive.streams.get(role):  # a drive warning: printed once and logged into the recording
+            drive.warnings.append(f"{drive.path}: no {role.upper()} stream; the estimator runs on what "
+                                  "it has")
 
 
 def print_summary(out: Path, run: DriveRun) -> None:

@@ -88,10 +88,12 @@ CLI_SETTINGS: dict[str, str] = {
 
 def load_setup(args: argparse.Namespace) -> EstimatorSetup:
     """Decoder, models, DSS configuration and settings from a parsed command line, with provenance."""
-    return build_setup(
+    setup = build_setup(
         settings=settings_from_args(args), models=args.models, dss_config=getattr(args, "dss_config", None),
         dbc=args.dbc, signals=args.signals,
     )
+    check_external_states(args, setup.dss_config)
+    return setup
 
 
 def build_setup(
@@ -154,6 +156,17 @@ def vehicle_decoder(drive_path: Path, default: CanDecoder) -> CanDecoder:
     return _decoder_from(dbc, signals, (dbc.stat().st_mtime_ns, signals.stat().st_mtime_ns))
 
 
+def check_external_states(args: argparse.Namespace, dss_config: DssConfiguration) -> None:
+    """``--ecs`` / ``--tcs`` must name a state of the DSS configuration (an unknown one would run
+    the whole drive on the configuration's fallback without a word)."""
+    for option, known in (("ecs", dss_config.ecs_states), ("tcs", dss_config.tcs_states)):
+        value = getattr(args, option, None)
+        if value is not None and value not in known:
+            files = ", ".join(str(p) for p in dss_config.paths)
+            raise UsageError(f"--{option} {value!r} is not one of the {option.upper()} states of the DSS "
+                             f"configuration ({files}: {', '.join(known)})")
+
+
 def labels_beside(drive_path: Path) -> Path | None:
     """``<drive stem>.labels.csv`` next to the drive, if present (contract: ground truth)."""
     stem = drive_path.name[: -len(drive_path.suffix)] if drive_path.suffix else drive_path.name
@@ -194,9 +207,7 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
             if road_map.bounds.contains(lat, lon, margin_deg=0.002):
                 log.info("using map %s (contains the first fix %.5f, %.5f)", path, lat, lon)
                 return road_map
-        log.warning("no map beside the drive contains its first fix (%.5f, %.5f): running without a "
-                    "map (every metastate in the DSS)", lat, lon)
-        return None
+        return None  # LocateStage says so, as one of the drive's warnings
 
     return resolve
 
@@ -214,13 +225,10 @@ def truth_for(labels_arg: Path | None, drive_path: Path, *, required: bool = Fal
 
 
 def output_path(drive_path: Path, output: Path | None) -> Path:
-    """The .rrd to write: ``-o`` or the drive's path with suffix .rrd; never the input itself."""
-    if output is None:
-        output = drive_path.with_suffix(".rrd") if drive_path.suffix else drive_path.with_name(
-            drive_path.name + ".rrd"
-        )
-    if output.resolve() == drive_path.resolve():
-        raise UsageError(f"{output}: the output would overwrite the input drive; choose another -o")
-    if output.is_dir():
-        raise UsageError(f"{output}: is a directory; give a file name ending in .rrd")
-    return output
+    """The .rrd to write: ``-o`` or the drive's path with suffix .rrd (checked by
+    :class:`replay.outputs.OutputGuard`: never an input, a directory or a device)."""
+    if output is not None:
+        return output
+    if drive_path.suffix:
+        return drive_path.with_suffix(".rrd")
+    return drive_path.with_name(drive_path.name + ".rrd")

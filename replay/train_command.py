@@ -6,7 +6,7 @@ features), take each frame's label from the ground truth, cut the labelled runs 
 train one GMM-HMM per maneuver, learn the metastate FSM from the label sequences, and write the
 model file with its provenance (tool version, settings, the vehicle files' SHA-256, the drives).
 A drive that cannot be read is listed with its reason and training goes on with the others
-(exit 3, or 2 with ``--strict``).
+(exit 3; with ``--strict`` the first failure ends the run with exit 2 and no model is written).
 """
 
 from __future__ import annotations
@@ -25,15 +25,17 @@ import numpy as np
 
 from estimator.features import FEATURE_SET_VERSION
 from estimator.fsm import learn_fsm
+from estimator.models import MetastateModels
 from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates
 from estimator.vocabulary import MANEUVERS
 from geo.osm_map import RoadMap
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError
-from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED
+from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED, internal_failure
 from replay.fleet.engine import TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
-from replay.labels import Labels
+from replay.labels import Labels, require_overlap
+from replay.outputs import atomic_write, check_drive, guard_run
 from replay.pipeline import ContinuousFront
 from replay.provenance import InputFile, tool_version
 from replay.settings import Settings
@@ -60,7 +62,9 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
     """Every frame's features (the replay's steps 1-6) and its label."""
     times: list[np.ndarray] = []
     rows: list[np.ndarray] = []
+    check_drive(drive_path)
     with open_drive(drive_path, topics) as drive:
+        require_overlap(truth, drive)
         front = ContinuousFront(decoder, settings, path=drive_path, road_map=road_map)
         for block in front.blocks(drive):
             times.append(block.aligned.observations.t_ns)
@@ -91,6 +95,7 @@ class TrainOutcome:
     path: str
     drive: LabelledDrive | None = None
     error: str | None = None
+    internal: bool = False  # the failure was a bug, not a bad drive (its traceback was logged): exit 1
 
 
 def features_task(ref: DriveRef, shared: TrainShared) -> TrainOutcome:
@@ -105,17 +110,21 @@ def features_task(ref: DriveRef, shared: TrainShared) -> TrainOutcome:
                                    road_map=map_source(shared.map, local))
         except DRIVE_ERRORS as err:
             return TrainOutcome(ref.uri, error=str(err))
+        except Exception as err:  # a bug met on one drive: the others still train; exit 1 at the end
+            return TrainOutcome(ref.uri, error=internal_failure(Path(ref.uri), err).error, internal=True)
     return TrainOutcome(ref.uri, dataclasses.replace(drive, path=Path(ref.uri)))
 
 
 def train_command(args: argparse.Namespace) -> int:
+    storage_options = json.loads(args.storage_options) if args.storage_options else {}
+    refs = expand_drives(args.drives, storage_options)
+    # replay.outputs: -o is refused before any work when it is an input (a drive, labels, map ...)
+    guard_run(args, [Path(r.uri) for r in refs if not r.remote]).check(args.output, "model file")
     settings = settings_from_args(args)
     decoder = CanDecoder.from_files(args.dbc, args.signals)
     hyper = TrainingConfig()
     overrides = {"n_states": args.states, "n_mix": args.mix, "min_examples": args.min_examples}
     hyper = dataclasses.replace(hyper, **{k: v for k, v in overrides.items() if v is not None})
-    storage_options = json.loads(args.storage_options) if args.storage_options else {}
-    refs = expand_drives(args.drives, storage_options)
     shared = TrainShared(decoder, settings, dict(args.topic), args.map, storage_options,
                          explicit_vehicle=args.dbc is not None or args.signals is not None)
     engine = make_engine(args.workers, args.address, len(refs))
@@ -130,11 +139,14 @@ def train_command(args: argparse.Namespace) -> int:
     ordered = [outcomes[i] for i in sorted(outcomes)]
     drives = [o.drive for o in ordered if o.drive is not None]
     failed = [str(o.error) for o in ordered if o.error is not None]
-    if failed and len(refs) == 1:
-        raise DriveError(failed[0])
+    internal = any(o.internal for o in ordered)
+    if failed and (len(refs) == 1 or args.strict) and not internal:
+        raise DriveError(failed[0])  # one drive, or --strict: the first failure ends the run, no model
     for error in failed:
         print(f"replay: error: {error}", file=sys.stderr)
-    if not drives:
+    if not drives or (failed and args.strict):
+        if internal:
+            return 1
         raise DriveError(f"none of the {len(refs)} drives could be read for training (each listed above)")
     speed = drives[0].feature_names.index("speed")  # Stop is cut into its braking and standing phases
     segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments,
@@ -160,12 +172,14 @@ def train_command(args: argparse.Namespace) -> int:
         "inputs": [{"role": f.role, "path": f.path, "sha256": f.sha256} for f in inputs],
     }
     models = dataclasses.replace(models, provenance=provenance)
-    args.output.parent.mkdir(parents=True, exist_ok=True)
-    models.save(args.output)
+    with atomic_write(args.output, verify=MetastateModels.load, what="model file") as partial:
+        models.save(partial)  # verified by loading it back before it takes the output's name
     if not args.quiet:
         print(f"wrote {args.output}: {len(models.maneuvers)} metastates ({', '.join(models.maneuvers)})")
     if failed:
         print(f"{len(failed)} of {len(refs)} drives could not be read (listed above); trained on the "
               f"other {len(drives)}", file=sys.stderr)
+        if internal:
+            return 1
         return 2 if getattr(args, "strict", False) else EXIT_SOME_FAILED
     return 0

@@ -100,7 +100,7 @@ def test_batch_outputs_and_failures(batch_run: Path) -> None:
     frames = pd.read_parquet(batch_run / "frames")
     assert set(frames["drive"]) == good
     assert int(drives["frames"].sum()) == len(frames)
-    assert not list(batch_run.rglob("*.partial-*"))
+    assert not list(batch_run.rglob(".replay-partial-*"))
 
 
 def test_pooled_figures_equal_eval_in_one_process(batch_run: Path, fleet: Path,
@@ -195,7 +195,7 @@ def test_a_killed_worker_retries_its_drive_once(fleet: Path, tmp_path: Path, ray
     else:
         reason = pd.read_parquet(out / "failures.parquet")["reason"][0]
         assert "worker died" in reason
-    assert not list(out.rglob("*.partial-*"))
+    assert not list(out.rglob(".replay-partial-*"))
 
 
 def test_ctrl_c_keeps_what_finished_and_no_partial_file(fleet: Path, tmp_path: Path) -> None:
@@ -214,7 +214,7 @@ def test_ctrl_c_keeps_what_finished_and_no_partial_file(fleet: Path, tmp_path: P
     assert proc.returncode == 130, err.decode()
     done = {p.stem for p in (out / "manifests").glob("*.json")}
     assert 1 <= len(done) < 4
-    assert not list(out.rglob("*.partial-*"))
+    assert not list(out.rglob(".replay-partial-*"))
     again = subprocess.run([*command, "-q"], env=env, capture_output=True, timeout=300)
     assert again.returncode == 0, again.stderr.decode()
     assert {p.stem for p in (out / "manifests").glob("*.json")} == {"day1__drive", "day2__drive",

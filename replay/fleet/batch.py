@@ -43,6 +43,7 @@ from replay.fleet.engine import TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.fleet.store import OutputStore
 from replay.mcap_out import McapSink
+from replay.outputs import guard_run, verify_rrd
 from replay.pipeline import DrivePipeline
 from replay.run import open_recording, require_gps_or_can, run_drive
 from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, truth_for
@@ -133,8 +134,10 @@ def _replay_into(ref: DriveRef, local: Path, shared: BatchShared, store: OutputS
         provenance = setup.provenance.to_json() if setup.provenance is not None else None
         tables = TableSink(name, setup.models.maneuvers, pipeline.features.names, provenance)
         sinks: list[Sink] = [tables]
-        with _optional_output(store, f"recordings/{name}.rrd", scratch, options.recordings) as rrd, \
-                _optional_output(store, f"recordings/{name}.replay.mcap", scratch, options.mcap_out) as mcap:
+        with _optional_output(store, f"recordings/{name}.rrd", scratch, options.recordings,
+                              verify=verify_rrd, pipe=True, what="recording") as rrd, \
+                _optional_output(store, f"recordings/{name}.replay.mcap", scratch, options.mcap_out,
+                                 what="MCAP topics") as mcap:
             stream = None
             if rrd is not None:
                 stream = open_recording(rrd, drive, setup, have_truth=truth is not None, spawn=False,
@@ -170,10 +173,10 @@ def _replay_into(ref: DriveRef, local: Path, shared: BatchShared, store: OutputS
 
 
 class _optional_output:
-    """``store.writing(rel)`` when *wanted*, else a context that yields None."""
+    """``store.writing(rel, **options)`` when *wanted*, else a context that yields None."""
 
-    def __init__(self, store: OutputStore, rel: str, scratch: Path, wanted: bool) -> None:
-        self._cm = store.writing(rel, scratch) if wanted else None
+    def __init__(self, store: OutputStore, rel: str, scratch: Path, wanted: bool, **options: Any) -> None:
+        self._cm = store.writing(rel, scratch, **options) if wanted else None
 
     def __enter__(self) -> Path | None:
         return self._cm.__enter__() if self._cm is not None else None
@@ -248,6 +251,8 @@ class FleetProgress:
 def batch_command(args: argparse.Namespace) -> int:
     storage_options = json.loads(args.storage_options) if args.storage_options else {}
     refs = expand_drives(args.drives, storage_options)
+    # replay.outputs: side files must be regular files (a FIFO as --dbc would hang) before any is read
+    guard_run(args, [Path(r.uri) for r in refs if not r.remote])
     setup = load_setup(args)
     options = BatchOptions(
         out_dir=args.out_dir, storage_options=storage_options, recordings=not args.no_recordings,

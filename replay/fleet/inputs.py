@@ -97,6 +97,10 @@ def _expand(spec: str, storage_options: Mapping[str, Any], depth: int) -> Iterab
         path = Path(spec)
         if not path.exists():
             raise DriveError(f"{path}: no such file or directory")
+        if not (path.is_file() or path.is_dir()):  # a FIFO or a device: refused, never opened
+            from replay.outputs import check_drive
+
+            check_drive(path)
         yield from _local(path, explicit=True)
 
 

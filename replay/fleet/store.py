@@ -10,15 +10,17 @@ from __future__ import annotations
 import contextlib
 import os
 import shutil
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path, PurePosixPath
 from typing import Any
 
 from replay.errors import UsageError
 from replay.fleet.inputs import filesystem
+from replay.outputs import PARTIAL_PREFIX, atomic_write
 
-#: Temporary outputs carry this in their name; a run removes those a killed worker left behind.
-PARTIAL_MARK = ".partial-"
+#: Temporary outputs carry this in their name (replay.outputs); a run removes those a killed
+#: worker left behind.
+PARTIAL_MARK = PARTIAL_PREFIX
 
 
 class OutputStore:
@@ -73,29 +75,22 @@ class OutputStore:
         return [f"{folder}/{n}" for n in names if n.endswith(suffix) and PARTIAL_MARK not in n]
 
     @contextlib.contextmanager
-    def writing(self, rel: str, scratch: Path) -> Iterator[Path]:
+    def writing(self, rel: str, scratch: Path, *, verify: Callable[[Path], object] | None = None,
+                pipe: bool = False, what: str = "output") -> Iterator[Path]:
         """A local path to write *rel* to; it becomes the output only if the block succeeds.
 
-        Local store: a temporary name in the final folder (renamed into place). Object store: a
-        file in *scratch*, uploaded whole.
+        :func:`replay.outputs.atomic_write` does the work (temporary file, fsync, *verify*, rename;
+        ``pipe=True`` for Rerun's file writer): into the final folder for a local store, into
+        *scratch* for an object store, whose finished file is then uploaded whole.
         """
-        if self.remote:
-            temp = scratch / f"{PurePosixPath(rel).name}{PARTIAL_MARK}{os.getpid()}"
-        else:
-            final = self.local_path(rel)
-            final.parent.mkdir(parents=True, exist_ok=True)
-            temp = final.with_name(f".{final.name}{PARTIAL_MARK}{os.getpid()}")
-        try:
+        final = self.local_path(rel) if not self.remote else scratch / PurePosixPath(rel).name
+        with atomic_write(final, verify=verify, what=what, pipe=pipe) as temp:
             yield temp
-            if self.remote:
-                self._fs.put_file(str(temp), self.uri(rel))
-            else:
-                with temp.open("rb+") as handle:
-                    os.fsync(handle.fileno())
-                os.replace(temp, self.local_path(rel))
-                _fsync_folder(self.local_path(rel).parent)
-        finally:
-            temp.unlink(missing_ok=True)
+        if self.remote:
+            try:
+                self._fs.put_file(str(final), self.uri(rel))
+            finally:
+                final.unlink(missing_ok=True)
 
     def write_text(self, rel: str, text: str, scratch: Path) -> None:
         with self.writing(rel, scratch) as temp:
@@ -113,7 +108,7 @@ class OutputStore:
         if self.remote:
             return 0
         removed = 0
-        for path in Path(self.root).rglob(f"*{PARTIAL_MARK}*"):
+        for path in Path(self.root).rglob(f"{PARTIAL_PREFIX}*"):
             if path.is_file():
                 path.unlink(missing_ok=True)
                 removed += 1
@@ -121,11 +116,3 @@ class OutputStore:
                 shutil.rmtree(path, ignore_errors=True)
                 removed += 1
         return removed
-
-
-def _fsync_folder(folder: Path) -> None:
-    fd = os.open(folder, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
