@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 from conftest import SmallDrive
 
-from replay.can import CAN_CDR_EMPTY_ID, parse_can_frames, serialize_can_cdr
 from replay.errors import DriveError
 from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, TextMessage
 from replay.sources import camera_name, open_drive, typestore_for
+from replay.sources.can_wire import CAN_CDR_EMPTY_ID, parse_can_frames, serialize_can_cdr
 
 FORMATS = [
     ("mcap", "zstd.mcap", {"compression": "zstd"}),
@@ -66,12 +66,10 @@ def test_round_trip_same_values_and_order(
             "gps": ["/gps/fix"],
             "can": ["/can/rx"],
             "camera": ["/camera/front/image/compressed"],
+            "imu": [],
             "ecs": ["/ecs"],
             "tcs": ["/tcs"],
         }
-        if fmt == "mcap":  # read through the chunk index, zstd-decompressed when compressed
-            chunk_compression = "zstd" if kwargs.get("compression") == "zstd" else ""
-            assert drive._chunks and all(c.compression == chunk_compression for c in drive._chunks)
         assert drive.start_ns == small_drive.gps[0].t_ns
         assert drive.end_ns == max(t for t, _, _ in small_drive.can)
 
@@ -168,83 +166,25 @@ def test_can_serializer_layout_is_rosbags_cdr() -> None:
 
 
 def test_truncated_mcap_reads_every_complete_message(tmp_path: Path, small_drive: SmallDrive) -> None:
+    """A cut inside rosbags' single 1 MiB chunk still gives the messages before the cut (the
+    chunk is decompressed as far as it goes), with one truncation warning and the read report."""
     full = small_drive.write(tmp_path / "full.mcap")
     blob = full.read_bytes()
     cut = tmp_path / "cut.mcap"
     cut.write_bytes(blob[: int(len(blob) * 0.6)])
-    records, warnings = read_all(cut)
-    assert len(warnings) == 1
-    assert "truncated" in warnings[0]
+    with open_drive(cut) as drive:
+        assert drive.partial  # known at open: the file ends inside a record
+        records = list(drive.records())
+        warnings, report, partial = drive.warnings, drive.read_report, drive.partial
+    assert partial
+    assert [w for w in warnings if "truncated MCAP" in w] == [warnings[0]]
     assert str(cut) in warnings[0]
+    assert any(w.endswith(report) and "read only in part" in w for w in warnings)
     gps, can, _images, _ = split(records)
-    # rosbags writes 1 MiB chunks, so a small drive is one chunk, lost with the cut; a drive of
-    # several chunks keeps every chunk before the cut (tested below with small chunks).
     full_gps, full_can, _, _ = split(read_all(full)[0])
-    assert gps == full_gps[: len(gps)]
-    assert can == full_can[: len(can)]
-
-
-@pytest.fixture
-def small_chunks(monkeypatch: pytest.MonkeyPatch) -> None:
-    """Make rosbags' MCAP writer close a chunk every 4 KiB (it uses 1 MiB), so small drives span
-    many chunks."""
-    from rosbags.rosbag2 import storage_mcap
-
-    original = storage_mcap.McapWriter.write
-
-    def write_small_chunks(
-        self: storage_mcap.McapWriter, connection: object, timestamp: int, data: bytes
-    ) -> None:
-        original(self, connection, timestamp, data)  # type: ignore[arg-type]
-        if self.chunk.bio.tell() > 4096:
-            self.close_chunk()
-
-    monkeypatch.setattr(storage_mcap.McapWriter, "write", write_small_chunks)
-
-
-def test_chunked_fast_path_equals_rosbags_path(
-    tmp_path: Path, make_small_drive: object, small_chunks: None
-) -> None:
-    """MCAP (bare or in a rosbag2 directory) is read chunk by chunk through its message index
-    (numpy); sqlite3 storage through rosbags' message iterator. Both give exactly what was written."""
-    drive = make_small_drive(seconds=12.0)  # type: ignore[operator]
-    fast = drive.write(tmp_path / "fast.mcap")
-    fast_dir = drive.write(tmp_path / "fast_bag", "rosbag2")
-    generic = drive.write(tmp_path / "generic_bag", "rosbag2", storage="sqlite3")
-    with open_drive(fast) as d:
-        assert len(d._chunks) > 10
-        fast_records = list(d.records())
-    with open_drive(fast_dir) as d:
-        assert len(d._chunks) > 10
-        assert split(list(d.records())) == split(fast_records)
-    with open_drive(generic) as d:
-        assert d._chunks == []
-        generic_records = list(d.records())
-    assert split(fast_records) == split(generic_records)
-    gps, can, images, texts = split(fast_records)
-    assert (gps, can, images, texts) == (drive.gps, drive.can, drive.images, drive.texts)
-    times = [record_time(r) for r in fast_records]
-    assert times == sorted(times)
-
-
-def test_truncated_mcap_keeps_complete_chunks(
-    tmp_path: Path, make_small_drive: object, small_chunks: None, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    drive = make_small_drive(seconds=20.0)  # type: ignore[operator]
-    full = drive.write(tmp_path / "full.mcap")
-    monkeypatch.undo()
-    blob = full.read_bytes()
-    cut = tmp_path / "cut.mcap"
-    cut.write_bytes(blob[: len(blob) // 2])
-    records, warnings = read_all(cut)
-    assert any("truncated" in w for w in warnings)
-    gps, can, images, _texts = split(records)
-    full_gps, full_can, full_images, _full_texts = split(read_all(full)[0])
     assert 0 < len(can) < len(full_can)
     assert gps == full_gps[: len(gps)]
     assert can == full_can[: len(can)]
-    assert images == full_images[: len(images)]
-    assert len(gps) > len(full_gps) // 4
 
 
 def test_missing_file_is_drive_error_naming_it(tmp_path: Path) -> None:
@@ -293,13 +233,13 @@ def test_unreadable_rosbag2_directory_and_mcap_are_drive_errors(tmp_path: Path) 
     (bag / "metadata.yaml").write_text("rosbag2_bagfile_information: {version: 4, : : [\n")
     with pytest.raises(DriveError, match=r"broken_bag: unreadable rosbag2"):
         open_drive(bag)
-    with pytest.raises(DriveError, match=r"tmp.*without metadata\.yaml"):
+    with pytest.raises(DriveError, match=r"tmp.*without metadata\.yaml or storage files"):
         open_drive(tmp_path)
-    wrong_profile = tmp_path / "ros1profile.mcap"
+    no_channel = tmp_path / "header_only.mcap"
     header = b"\x89MCAP0\r\n" + b"\x01" + (16).to_bytes(8, "little") + (4).to_bytes(4, "little") + b"ros1"
-    wrong_profile.write_bytes(header + (4).to_bytes(4, "little") + b"test" + bytes(37))
-    with pytest.raises(DriveError, match=r"ros1profile\.mcap: unreadable MCAP"):
-        open_drive(wrong_profile)
+    no_channel.write_bytes(header + (4).to_bytes(4, "little") + b"test" + bytes(37))
+    with pytest.raises(DriveError, match=r"header_only\.mcap: unreadable MCAP file: cut at byte 33 before"):
+        open_drive(no_channel)
     empty = tmp_path / "empty.bag"
     empty.write_bytes(b"")
     with pytest.raises(DriveError, match=r"empty\.bag: not a drive"):
@@ -311,29 +251,6 @@ def test_drive_without_can_or_gps_reads_what_it_has(tmp_path: Path, small_drive:
     with open_drive(path) as drive:
         assert drive.streams["gps"] == [] and drive.streams["can"] == []
         assert list(drive.records()) == small_drive.texts
-
-
-def test_corrupt_chunk_record_drops_only_that_part(
-    tmp_path: Path, make_small_drive: object, small_chunks: None
-) -> None:
-    from rosbags.rosbag2.storage_mcap import McapReader
-
-    drive = make_small_drive(seconds=12.0)  # type: ignore[operator]
-    path = drive.write(tmp_path / "corrupt.mcap")
-    reader = McapReader(path)
-    reader.open()
-    chunk = sorted(reader.chunks, key=lambda c: c.message_start_time)[3]
-    reader.close()
-    records_start = chunk.chunk_start_offset + 9 + 40 + len(chunk.compression)
-    blob = bytearray(path.read_bytes())
-    assert blob[records_start] == 0x05  # a Message record opens this chunk
-    blob[records_start] = 0x00
-    path.write_bytes(bytes(blob))
-    records, warnings = read_all(path)
-    assert any("corrupt message index" in w for w in warnings)
-    _, can, _, _ = split(records)
-    assert 0 < len(drive.can) - len(can) <= sum(chunk.channel_count.values())
-    assert set(can) <= set(drive.can)
 
 
 def test_writer_refuses_to_overwrite_and_reports_unwritable_paths(tmp_path: Path) -> None:
@@ -349,15 +266,20 @@ def test_writer_refuses_to_overwrite_and_reports_unwritable_paths(tmp_path: Path
 
 
 def test_writer_refuses_compression_it_cannot_write(tmp_path: Path) -> None:
-    """rosbags compresses MCAP chunks with zstd only: lz4, ROS 1 and sqlite3 are refused up front."""
+    """rosbags writes zstd MCAP chunks, zstd rosbag2 messages or files, and bz2/lz4 ROS 1 chunks;
+    anything else is refused up front, before a file is made."""
     from replay.drive_writer import DriveWriter
 
-    with pytest.raises(DriveError, match=r"d\.mcap: unknown compression 'lz4'"):
-        DriveWriter(tmp_path / "d.mcap", compression="lz4")  # type: ignore[arg-type]
-    with pytest.raises(DriveError, match=r"d\.bag: zstd compression is for MCAP storage only, not a ROS 1"):
+    with pytest.raises(DriveError, match=r"d\.mcap: unknown compression 'lz4' for MCAP"):
+        DriveWriter(tmp_path / "d.mcap", compression="lz4")
+    with pytest.raises(DriveError, match=r"d\.mcap: unknown compression 'gzip'"):
+        DriveWriter(tmp_path / "d.mcap", compression="gzip")  # type: ignore[arg-type]
+    with pytest.raises(DriveError, match=r"d\.bag: zstd compression is not for a ROS 1 bag"):
         DriveWriter(tmp_path / "d.bag", "ros1", compression="zstd")
     with pytest.raises(DriveError, match=r"bag: zstd compression is for MCAP storage only, not sqlite3"):
         DriveWriter(tmp_path / "bag", "rosbag2", storage="sqlite3", compression="zstd")
+    with pytest.raises(DriveError, match=r"d\.mcap: compression mode 'message' is for a rosbag2 directory"):
+        DriveWriter(tmp_path / "d.mcap", compression="zstd", compression_mode="message")
     assert list(tmp_path.iterdir()) == []  # nothing written
 
 

@@ -1,0 +1,244 @@
+"""Decoders: serialized messages of one topic (a :class:`~replay.sources.blocks.Messages`) -> records.
+
+One decoder per message kind, listed in :data:`replay.sources.registry.MESSAGE_KINDS`. Each takes
+every message of its topic in a window at once: CAN frames and IMU samples are parsed with numpy
+into one array record; fixes and images go message by message through the fast paths of
+:mod:`~replay.sources.cdr`. Whatever a fast path cannot read goes through rosbags' generic
+deserializer; a message that does not deserialize either is skipped and counted (the first few
+per topic are named in the warnings). Times follow rule (a) of :mod:`~replay.sources.timeline`.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from replay.records import CameraImage, CanBatch, DriveRecord, GpsFix, SignalSamples, TextMessage
+from replay.sources.blocks import Messages
+from replay.sources.can_wire import (
+    CAN_FD_TYPE,
+    CLASSIC_BYTES,
+    FD_BYTES,
+    CanFrames,
+    parse_can_buffer,
+    parse_can_fd_buffer,
+)
+from replay.sources.cdr import fast_compressed_image, fast_navsatfix, imu_batch
+from replay.sources.names import COMPRESSED_IMAGE_TYPE, camera_name
+from replay.sources.timeline import TimelineConfig, TimelineStats, choose_time, choose_times, count_replaced
+from replay.sources.typestore import deserialize
+
+#: Undecodable messages named per topic; more are only counted (Drive.undecodable).
+UNDECODABLE_WARNINGS = 5
+#: Canonical signals an IMU provides (see the contract's table of units and signs).
+IMU_SIGNALS = ("yaw_rate", "long_accel", "lat_accel")
+
+
+@dataclass(frozen=True, slots=True)
+class Stream:
+    """A selected topic: its role, message type and serialization (1 = ROS 1, 2 = CDR)."""
+
+    topic: str
+    role: str
+    msgtype: str
+    ros_version: int
+
+
+@dataclass
+class DecodeContext:
+    """Settings and counters shared by the decoders of one pass over a drive."""
+
+    config: TimelineConfig
+    timeline: TimelineStats
+    #: topic -> messages skipped because they could not be decoded
+    undecodable: Counter[str] = field(default_factory=Counter)
+    #: CAN frames among them
+    undecodable_can: int = 0
+    #: the first few of them, worded (one line each)
+    examples: list[str] = field(default_factory=list)
+
+    def skipped(self, stream: Stream, err: BaseException, can: bool = False) -> None:
+        """Count an undecodable message; word the first few per topic."""
+        self.undecodable[stream.topic] += 1
+        if can:
+            self.undecodable_can += 1
+        n = self.undecodable[stream.topic]
+        if n <= UNDECODABLE_WARNINGS:
+            more = (
+                " (further ones on this topic are counted, not listed)" if n == UNDECODABLE_WARNINGS else ""
+            )
+            self.examples.append(f"skipped an undecodable {stream.msgtype} on {stream.topic}: {err}{more}")
+
+    def retimed(self, stream: Stream, record: Any, log: int) -> Any:
+        """``record`` (whose ``t_ns`` is its header stamp, or ``log`` when that is zero) at its
+        rule-(a) time: its log time when the stamp is too far from it."""
+        stamp = record.t_ns
+        if stamp == log:
+            return record
+        t, far = choose_time(stamp, log, self.config)
+        if not far:
+            return record
+        count_replaced(self.timeline, stream.topic, np.array([stamp]), np.array([log]), np.array([True]))
+        return replace(record, t_ns=t)
+
+
+Decoder = Callable[[Stream, Messages, DecodeContext], list[DriveRecord]]
+
+
+def _stamp(msg: Any) -> int:
+    stamp = msg.header.stamp
+    if hasattr(stamp, "nanosec"):
+        return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nsec)  # pragma: no cover - ROS 1 spelling
+
+
+# --- per message ------------------------------------------------------------------------------------
+
+
+def decode_gps(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[DriveRecord]:
+    out: list[DriveRecord] = []
+    for k, log in enumerate(messages.log_ns.tolist()):
+        raw = messages.raw(k)
+        fix = fast_navsatfix(raw, stream.topic, log, stream.ros_version)
+        if fix is None:
+            try:
+                msg = deserialize(raw, stream.msgtype, stream.ros_version)
+            except ValueError as err:
+                ctx.skipped(stream, err)
+                continue
+            cov = None
+            if msg.position_covariance_type != 0:
+                cov = tuple(float(v) for v in msg.position_covariance)
+            position = (float(msg.latitude), float(msg.longitude), float(msg.altitude))
+            fix = GpsFix(_stamp(msg) or log, stream.topic, *position, int(msg.status.status), cov)
+        out.append(ctx.retimed(stream, fix, log))
+    return out
+
+
+def decode_image(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[DriveRecord]:
+    """sensor_msgs/msg/CompressedImage or Image; the bytes are passed through, never decoded."""
+    compressed = stream.msgtype == COMPRESSED_IMAGE_TYPE
+    camera = camera_name(stream.topic)
+    out: list[DriveRecord] = []
+    for k, log in enumerate(messages.log_ns.tolist()):
+        raw = messages.raw(k)
+        image = (
+            fast_compressed_image(raw, stream.topic, log, camera, stream.ros_version) if compressed else None
+        )
+        if image is None:
+            try:
+                msg = deserialize(raw, stream.msgtype, stream.ros_version)
+            except ValueError as err:
+                ctx.skipped(stream, err)
+                continue
+            t = _stamp(msg) or log
+            if compressed:
+                image = CameraImage(t, stream.topic, camera, bytes(msg.data), msg.format)
+            else:
+                geometry = (int(msg.width), int(msg.height), int(msg.step))
+                image = CameraImage(t, stream.topic, camera, bytes(msg.data), msg.encoding, *geometry)
+        out.append(ctx.retimed(stream, image, log))
+    return out
+
+
+def decode_text(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[DriveRecord]:
+    """std_msgs/msg/String: no header, so the log time is its time."""
+    out: list[DriveRecord] = []
+    for k, log in enumerate(messages.log_ns.tolist()):
+        try:
+            msg = deserialize(messages.raw(k), stream.msgtype, stream.ros_version)
+        except ValueError as err:
+            ctx.skipped(stream, err)
+            continue
+        out.append(TextMessage(log, stream.topic, stream.role, str(msg.data)))
+    return out
+
+
+# --- per batch ----------------------------------------------------------------------------------
+
+
+def decode_can(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[DriveRecord]:
+    """Raw frames as one :class:`CanBatch` (the drive sorts, joins and cuts batches)."""
+    fd = stream.msgtype == CAN_FD_TYPE
+    parse = parse_can_fd_buffer if fd else parse_can_buffer
+    frames = parse(messages.buf, messages.starts, messages.lengths, messages.log_ns, stream.ros_version)
+    keep = _repair_can(stream, messages, frames, ctx, FD_BYTES if fd else CLASSIC_BYTES)
+    t_ns, far = choose_times(frames["stamp_ns"], frames["log_ns"], ctx.config)
+    count_replaced(ctx.timeline, stream.topic, frames["stamp_ns"], frames["log_ns"], far & keep)
+    if not keep.all():
+        frames = {k: v[keep] for k, v in frames.items()}
+        t_ns = t_ns[keep]
+    if not len(t_ns):
+        return []
+    batch = CanBatch(
+        stream.topic,
+        t_ns,
+        frames["can_id"],
+        frames["is_extended"],
+        frames["dlc"],
+        frames["data"],
+        frames["is_rtr"],
+        frames["is_error"],
+    )
+    return [batch]
+
+
+def _repair_can(
+    stream: Stream, messages: Messages, frames: CanFrames, ctx: DecodeContext, width: int
+) -> np.ndarray:
+    """Frames the numpy parser could not read (big-endian CDR, odd layouts) through rosbags, in
+    place; returns the mask of frames to keep (the undecodable ones are counted and dropped)."""
+    keep = np.ones(len(frames["ok"]), bool)
+    for i in np.flatnonzero(~frames["ok"]).tolist():
+        try:
+            msg = deserialize(messages.raw(i), stream.msgtype, stream.ros_version)
+            payload = np.asarray(msg.data, np.uint8)[:width]
+        except (ValueError, TypeError) as err:
+            ctx.skipped(stream, err, can=True)
+            keep[i] = False
+            continue
+        frames["stamp_ns"][i] = _stamp(msg)
+        frames["can_id"][i] = msg.id
+        frames["is_extended"][i] = msg.is_extended
+        frames["is_error"][i] = msg.is_error
+        frames["is_rtr"][i] = bool(getattr(msg, "is_rtr", False))
+        length = int(msg.len) if hasattr(msg, "len") else int(msg.dlc)
+        frames["dlc"][i] = min(length, len(payload), width)
+        frames["data"][i] = 0
+        frames["data"][i, : len(payload)] = payload
+    return keep
+
+
+def decode_imu(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[DriveRecord]:
+    """sensor_msgs/msg/Imu -> yaw rate (deg/s, positive left = angular_velocity.z in rad/s), long and
+    lat acceleration (linear_acceleration.x, .y in m/s^2): REP-103 body frame, x forward, y left, z up."""
+    batch = imu_batch(messages.buf, messages.starts, messages.lengths, stream.ros_version)
+    stamp = batch.stamp_ns.copy()
+    angular = batch.angular_velocity
+    linear = batch.linear_acceleration
+    keep = batch.ok.copy()
+    for i in np.flatnonzero(~batch.ok).tolist():
+        try:
+            msg = deserialize(messages.raw(i), stream.msgtype, stream.ros_version)
+        except ValueError as err:
+            ctx.skipped(stream, err)
+            continue
+        keep[i] = True
+        stamp[i] = _stamp(msg)
+        w, a = msg.angular_velocity, msg.linear_acceleration
+        angular[i] = (w.x, w.y, w.z)
+        linear[i] = (a.x, a.y, a.z)
+    t_ns, far = choose_times(stamp, messages.log_ns, ctx.config)
+    count_replaced(ctx.timeline, stream.topic, stamp, messages.log_ns, far & keep)
+    if not keep.any():
+        return []
+    values = {
+        "yaw_rate": np.degrees(angular[keep, 2]),
+        "long_accel": linear[keep, 0].copy(),
+        "lat_accel": linear[keep, 1].copy(),
+    }
+    return [SignalSamples(stream.topic, "imu", t_ns[keep], values)]

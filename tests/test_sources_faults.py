@@ -1,0 +1,327 @@
+"""Fault injection at reader level: cut and damaged drives are read as far as they can be, or refused
+with one line naming the file; never another exception, never unbounded time or memory.
+
+The seed comes from conftest (``REPLAY_TEST_SEED``). Per container, the cases are: cuts at every
+chunk boundary (and one byte either side) and at random offsets; single-byte flips at random
+offsets inside chunks, in the summary section and at every byte of the footer; a rosbag2 directory
+whose MCAP is cut (with and without its metadata.yaml); cut and damaged ROS 1 bags. Every case
+ends with records (and, when something was lost, a warning and ``Drive.partial``) or a
+:class:`DriveError` naming the file. What a cut drive yields is always a subset of what was
+written; so is what a damaged drive yields when its chunks carry CRCs (without CRCs a flipped bit
+inside compressed data can decompress to different bytes, which no reader can tell).
+"""
+
+from __future__ import annotations
+
+import shutil
+import time
+import tracemalloc
+from collections import Counter
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+from drive_variants import (
+    RichDrive,
+    Stream,
+    expected_stream,
+    normal_form,
+    rewrite_mcap,
+    rich_drive,
+    write_drive,
+)
+
+from replay.errors import DriveError
+from replay.sources import open_drive
+
+#: Bounds every case must keep (generous: the machine is shared; a case takes ~10 ms).
+CASE_SECONDS = 10.0
+CASE_BYTES = 1 << 30
+RANDOM_CUTS = 12
+RANDOM_FLIPS = 12
+#: Sources whose every footer byte is flipped (one case each)
+FOOTER_SOURCES = ("rosbags-mcap", "mcap-zstd")
+
+
+@dataclass
+class Outcome:
+    kind: str  # "read" or "refused"
+    stream: Stream | None = None
+    message: str = ""
+
+
+def attempt(path: Path) -> Outcome:
+    """Open and read ``path`` within the time and memory bounds; DriveError is a valid outcome."""
+    tracemalloc.reset_peak()
+    started = time.perf_counter()
+    try:
+        with open_drive(path) as drive:
+            records = list(drive.records())
+            outcome = Outcome(
+                "read", normal_form(records, list(drive.warnings), drive.partial, drive.read_report)
+            )
+    except DriveError as err:
+        message = str(err)
+        assert message.startswith(f"{path}: "), message
+        assert "\n" not in message
+        outcome = Outcome("refused", message=message)
+    elapsed = time.perf_counter() - started
+    peak = tracemalloc.get_traced_memory()[1]
+    assert elapsed < CASE_SECONDS, f"{path}: {elapsed:.1f} s"
+    assert peak < CASE_BYTES, f"{path}: peak {peak / 2**20:.0f} MiB"
+    return outcome
+
+
+def assert_subset(got: Stream, full: Stream) -> None:
+    """Everything read was written (no invented or altered record)."""
+    assert all(fix in full.gps for fix in got.gps)
+    assert all(image in full.images for image in got.images)
+    assert all(text in full.texts for text in got.texts)
+    rows = {row.tobytes() for row in full.can}
+    assert all(row.tobytes() in rows for row in got.can)
+    if got.imu:
+        assert set(got.imu["t_ns"].tolist()) <= set(full.imu["t_ns"].tolist())
+
+
+def lost_something(got: Stream, full: Stream) -> bool:
+    return (len(got.gps), len(got.images), len(got.texts), len(got.can)) != (
+        len(full.gps),
+        len(full.images),
+        len(full.texts),
+        len(full.can),
+    )
+
+
+@pytest.fixture(scope="module")
+def drive() -> RichDrive:
+    return rich_drive(np.random.default_rng(7), seconds=2.0)
+
+
+@pytest.fixture(scope="module")
+def sources(drive: RichDrive, tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    base = tmp_path_factory.mktemp("fault_sources")
+    rosbags_mcap = write_drive(drive, base / "rosbags.mcap")
+    files = {
+        "rosbags-mcap": rosbags_mcap,
+        "mcap-zstd": rewrite_mcap(rosbags_mcap, base / "zstd.mcap", compression="zstd", chunk_size=16384),
+        "mcap-lz4": rewrite_mcap(rosbags_mcap, base / "lz4.mcap", compression="lz4", chunk_size=16384),
+        "mcap-none": rewrite_mcap(rosbags_mcap, base / "none.mcap", compression="none", chunk_size=16384),
+        "mcap-unchunked": rewrite_mcap(rosbags_mcap, base / "unchunked.mcap", use_chunking=False),
+        "ros1": write_drive(drive, base / "plain.bag", "ros1", chunk_bytes=16384),
+        "ros1-lz4": write_drive(drive, base / "lz4.bag", "ros1", compression="lz4", chunk_bytes=16384),
+        "ros1-bz2": write_drive(drive, base / "bz2.bag", "ros1", compression="bz2", chunk_bytes=16384),
+    }
+    return files
+
+
+#: Files whose chunks carry CRCs: a flip inside them is detected, never read as data.
+WITH_CRCS = {"mcap-zstd", "mcap-lz4", "mcap-none"}
+
+
+def mcap_chunk_bounds(path: Path) -> list[int]:
+    from mcap.reader import make_reader
+
+    with path.open("rb") as f:
+        summary = make_reader(f).get_summary()
+    assert summary is not None
+    bounds = []
+    for chunk in summary.chunk_indexes:
+        bounds += [chunk.chunk_start_offset, chunk.chunk_start_offset + chunk.chunk_length]
+    return sorted(set(bounds))
+
+
+def mcap_summary_start(path: Path) -> int:
+    blob = path.read_bytes()
+    return int.from_bytes(blob[-8 - 20 : -8 - 12], "little")
+
+
+def ros1_chunk_bounds(path: Path) -> list[int]:
+    from rosbags.rosbag1 import Reader
+
+    with Reader(path) as reader:
+        return sorted({c.pos for c in reader.chunk_infos})
+
+
+def cut(src: Path, dst: Path, at: int) -> Path:
+    dst.write_bytes(src.read_bytes()[:at])
+    return dst
+
+
+def flip(src: Path, dst: Path, at: int, rng: np.random.Generator) -> Path:
+    blob = bytearray(src.read_bytes())
+    blob[at] ^= int(rng.integers(1, 256))
+    dst.write_bytes(bytes(blob))
+    return dst
+
+
+def cases(
+    sources: dict[str, Path], tmp: Path, rng: np.random.Generator
+) -> Iterator[tuple[str, str, Path, bool]]:
+    """(class of fault, source name, damaged file, whether it must be readable) for every case:
+    a file cut after its first complete chunk has a channel and messages to read."""
+    for name, src in sources.items():
+        size = src.stat().st_size
+        is_mcap = src.suffix == ".mcap"
+        bounds = (
+            (mcap_chunk_bounds(src) if name != "mcap-unchunked" else [])
+            if is_mcap
+            else ros1_chunk_bounds(src)
+        )
+        first_chunk_end = bounds[1] if is_mcap and len(bounds) > 1 else None
+        if not is_mcap and len(bounds) > 1:
+            first_chunk_end = bounds[1]  # the next chunk's start: the first one and its index are whole
+        edges = {b + d for b in bounds[:4] for d in (-1, 1)} | set(bounds)
+        cuts = sorted(e for e in edges if 0 < e < size) + sorted(rng.integers(1, size, RANDOM_CUTS).tolist())
+        for i, at in enumerate(cuts):
+            fault = "cut at a chunk boundary" if at in edges else "cut at a random offset"
+            readable = first_chunk_end is not None and at >= first_chunk_end
+            yield fault, name, cut(src, tmp / f"{name}-cut{i}{src.suffix}", at), readable
+        first_data = 8 + 30 if is_mcap else 4096 + 13
+        data_end = mcap_summary_start(src) if is_mcap else size
+        for i, at in enumerate(rng.integers(first_data, data_end, RANDOM_FLIPS).tolist()):
+            yield (
+                "byte flip in the data",
+                name,
+                flip(src, tmp / f"{name}-flip{i}{src.suffix}", at, rng),
+                False,
+            )
+        if is_mcap:
+            summary = mcap_summary_start(src)
+            footer = size - 8 - 29
+            for i, at in enumerate(rng.integers(summary, footer, RANDOM_FLIPS).tolist()):
+                yield (
+                    "byte flip in the summary",
+                    name,
+                    flip(src, tmp / f"{name}-sflip{i}{src.suffix}", at, rng),
+                    True,  # a damaged summary is read around by a scan
+                )
+            for i, at in enumerate(range(footer, size) if name in FOOTER_SOURCES else ()):
+                yield (
+                    "byte flip in the footer",
+                    name,
+                    flip(src, tmp / f"{name}-fflip{i}{src.suffix}", at, rng),
+                    True,
+                )
+
+
+def test_damaged_drives_are_read_as_far_as_possible(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path, seed: int
+) -> None:
+    rng = np.random.default_rng(seed)
+    full = expected_stream(drive)
+    table: Counter[tuple[str, str]] = Counter()
+    tracemalloc.start()
+    try:
+        for fault, name, path, readable in cases(sources, tmp_path, rng):
+            outcome = attempt(path)
+            table[(fault, outcome.kind)] += 1
+            assert outcome.kind == "read" or not readable, outcome.message
+            if outcome.stream is None:
+                continue
+            got = outcome.stream
+            if fault.startswith("cut") or name in WITH_CRCS:
+                assert_subset(got, full)
+            if fault.startswith("cut") and lost_something(got, full):
+                assert got.partial, f"{path}: lost records without saying so: {got.report}"
+                assert any("read only in part" in w for w in got.warnings), got.warnings
+            path.unlink()
+    finally:
+        tracemalloc.stop()
+    print("\nfault class / outcome / cases:")  # the report's table (pytest -s shows it)
+    for (fault, kind), n in sorted(table.items()):
+        print(f"  {fault:28s} {kind:8s} {n}")
+    assert sum(table.values()) > 300
+
+
+def test_cut_mcap_keeps_every_chunk_before_the_cut(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path
+) -> None:
+    """Cut exactly at the start of chunk k: every message of chunks 0..k-1 is read."""
+    src = sources["mcap-zstd"]
+    full = expected_stream(drive)
+    counts = []
+    for k, at in enumerate(mcap_chunk_bounds(src)[2::6]):
+        got = attempt(cut(src, tmp_path / f"k{k}.mcap", at)).stream
+        assert got is not None
+        assert_subset(got, full)
+        assert got.partial and "truncated" in got.warnings[0]
+        counts.append(len(got.can) + len(got.gps) + len(got.images))
+    assert counts == sorted(counts) and counts[0] < counts[-1]
+
+
+def test_rosbag2_with_a_cut_mcap_reads_up_to_the_cut(drive: RichDrive, tmp_path: Path, seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    bag = write_drive(drive, tmp_path / "bag", "rosbag2")
+    storage = next(bag.glob("*.mcap"))
+    blob = storage.read_bytes()
+    full = expected_stream(drive)
+    tracemalloc.start()
+    try:
+        for i, at in enumerate(sorted(rng.integers(len(blob) // 10, len(blob), 12).tolist())):
+            for keep_metadata in (True, False):
+                damaged = tmp_path / f"cut{i}{'m' if keep_metadata else ''}"
+                shutil.copytree(bag, damaged)
+                (damaged / storage.name).write_bytes(blob[:at])
+                if not keep_metadata:
+                    (damaged / "metadata.yaml").unlink()
+                outcome = attempt(damaged)
+                assert outcome.stream is not None, outcome.message
+                assert_subset(outcome.stream, full)
+                assert outcome.stream.partial == lost_something(outcome.stream, full)
+                assert any("truncated" in w for w in outcome.stream.warnings)
+                if not keep_metadata:
+                    assert any("no metadata.yaml" in w for w in outcome.stream.warnings)
+    finally:
+        tracemalloc.stop()
+
+
+def test_cut_ros1_bag_reads_up_to_the_cut(sources: dict[str, Path], drive: RichDrive, tmp_path: Path) -> None:
+    full = expected_stream(drive)
+    for name in ("ros1", "ros1-lz4", "ros1-bz2"):
+        src = sources[name]
+        size = src.stat().st_size
+        got = attempt(cut(src, tmp_path / f"{name}.bag", size * 2 // 3)).stream
+        assert got is not None
+        assert_subset(got, full)
+        assert got.partial
+        assert 0.4 * len(full.can) < len(got.can) < len(full.can)
+        assert "truncated ROS 1 bag" in got.warnings[0]
+
+
+def test_corrupt_chunk_is_skipped_and_reading_goes_on(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path
+) -> None:
+    """A zstd chunk whose data is corrupt ("data corruption") costs that chunk only."""
+    src = sources["mcap-zstd"]
+    bounds = mcap_chunk_bounds(src)
+    middle = (bounds[len(bounds) // 2] + bounds[len(bounds) // 2 + 1]) // 2
+    blob = bytearray(src.read_bytes())
+    blob[middle : middle + 16] = bytes(16)
+    damaged = tmp_path / "corrupt.mcap"
+    damaged.write_bytes(bytes(blob))
+    got = attempt(damaged).stream
+    assert got is not None
+    full = expected_stream(drive)
+    assert_subset(got, full)
+    assert got.partial
+    assert 0.5 * len(full.can) < len(got.can) < len(full.can)
+    assert any("1 corrupt chunk skipped" in w for w in got.warnings), got.warnings
+    times = got.can["t_ns"]
+    assert times[-1] == full.can["t_ns"][-1]  # reading went on after it
+
+
+def test_bad_summary_start_falls_back_to_a_scan(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path
+) -> None:
+    """A footer pointing past the file (an OverflowError in the first release) is a linear scan."""
+    for value in (2**64 - 1, 2**63, 10**12):
+        blob = bytearray(sources["mcap-zstd"].read_bytes())
+        at = len(blob) - 8 - 20
+        blob[at : at + 8] = value.to_bytes(8, "little")
+        damaged = tmp_path / f"summary{value}.mcap"
+        damaged.write_bytes(bytes(blob))
+        got = attempt(damaged).stream
+        assert got is not None and got.same_records(expected_stream(drive))
+        assert any("outside the file" in w and "linear scan" in w for w in got.warnings)
