@@ -198,9 +198,9 @@ def write_drive_with(path: Path, rogue: dict[str, list[tuple[int, int]]], second
 
 def _navsatfix(store: object, t_ns: int) -> bytes:
     types = store.types  # type: ignore[attr-defined]
-    sec, nsec = divmod(t_ns, S)
+    stamp = types["builtin_interfaces/msg/Time"](*divmod(t_ns, S))
     msg = types["sensor_msgs/msg/NavSatFix"](
-        header=types["std_msgs/msg/Header"](stamp=types["builtin_interfaces/msg/Time"](sec, nsec), frame_id=""),
+        header=types["std_msgs/msg/Header"](stamp=stamp, frame_id=""),
         status=types["sensor_msgs/msg/NavSatStatus"](status=0, service=1),
         latitude=60.0, longitude=25.0, altitude=0.0,
         position_covariance=np.zeros(9), position_covariance_type=0,
