@@ -5,6 +5,9 @@ one camera at 10 Hz carrying one small pre-encoded JPEG. Signal values are smoot
 time encoded with numpy straight into the frames' 8 data bytes (no per-frame cantools call).
 
     python benchmarks/make_hour_drive.py /tmp/hour.mcap --minutes 60
+    python benchmarks/make_hour_drive.py /tmp/hour.bag --format ros1            # the same drive, ROS 1
+    python benchmarks/make_hour_drive.py /tmp/hour_msg --format rosbag2 --compression zstd \
+        --compression-mode message                                              # zstd per message
 """
 
 from __future__ import annotations
@@ -80,12 +83,12 @@ def small_jpeg() -> bytes:
     return out.getvalue()
 
 
-def write_drive(path: Path, minutes: float, fmt: str = "mcap") -> None:
+def write_drive(path: Path, minutes: float, fmt: str = "mcap", **options: str) -> None:
     seconds = minutes * 60
     cycles = int(seconds * 100)
     jpeg = small_jpeg()
     ids = np.array(list(FRAMES.values()), np.uint32)
-    with DriveWriter(path, fmt) as writer:  # type: ignore[arg-type]
+    with DriveWriter(path, fmt, **options) as writer:  # type: ignore[arg-type]
         for start in range(0, cycles, 1000):  # 10 s of CAN, then that span's GPS and camera
             n = min(1000, cycles - start)
             cycle_t = T0_NS + (start + np.arange(n, dtype=np.int64)) * CAN_PERIOD_NS
@@ -115,11 +118,23 @@ def main() -> None:
     parser.add_argument("output", type=Path)
     parser.add_argument("--minutes", type=float, default=60.0)
     parser.add_argument("--format", default="mcap", choices=["mcap", "rosbag2", "ros1"])
+    parser.add_argument("--storage", default="mcap", choices=["mcap", "sqlite3"], help="rosbag2 storage")
+    parser.add_argument("--compression", default="none", choices=["none", "zstd", "lz4", "bz2"])
+    parser.add_argument(
+        "--compression-mode",
+        default="storage",
+        choices=["storage", "message", "file"],
+        help="rosbag2: compress MCAP chunks (storage), each message, or each file",
+    )
     args = parser.parse_args()
     started = time.perf_counter()
-    write_drive(args.output, args.minutes, args.format)
+    options = {"compression": args.compression, "compression_mode": args.compression_mode}
+    if args.format == "rosbag2":
+        options["storage"] = args.storage
+    write_drive(args.output, args.minutes, args.format, **options)
     elapsed = time.perf_counter() - started
-    size = args.output.stat().st_size if args.output.is_file() else 0
+    files = [args.output] if args.output.is_file() else list(args.output.iterdir())
+    size = sum(f.stat().st_size for f in files)
     print(f"wrote {args.output} ({args.minutes:g} min, {size / 1e6:.1f} MB) in {elapsed:.1f} s")
 
 

@@ -21,8 +21,7 @@ step:
 """
 
 from replay.records import CameraImage, GpsFix
-from replay.sources.cdr import fast_compressed_image as _fast_compressed_image_any
-from replay.sources.cdr import fast_navsatfix as _fast_navsatfix_any
+from replay.sources.decode import fix_from_bytes, image_from_bytes
 from replay.sources.drive import CAN_BATCH_FRAMES, Drive, open_drive
 from replay.sources.names import (
     CAN_FD_TYPE,
@@ -59,10 +58,10 @@ __all__ = [
 
 
 def _fast_navsatfix(raw: bytes, topic: str, log_time: int) -> GpsFix | None:
-    """ROS 2 CDR NavSatFix fast path (kept under its old name for the equivalence tests)."""
-    return _fast_navsatfix_any(raw, topic, log_time, 2)
+    """The NavSatFix fast path on one ROS 2 message (for the equivalence tests, under its old name)."""
+    return fix_from_bytes(raw, topic, log_time, 2)
 
 
 def _fast_compressed_image(raw: bytes, topic: str, log_time: int) -> CameraImage | None:
-    """ROS 2 CDR CompressedImage fast path (kept under its old name for the equivalence tests)."""
-    return _fast_compressed_image_any(raw, topic, log_time, camera_name(topic), 2)
+    """The CompressedImage fast path on one ROS 2 message (as :func:`_fast_navsatfix`)."""
+    return image_from_bytes(raw, topic, log_time, 2)

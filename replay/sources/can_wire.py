@@ -195,7 +195,7 @@ def parse_can_buffer(
         if starts[-1] - starts[0] == (n - 1) * size:  # contiguous: a view, no copy
             rows = buf[starts[0] : starts[0] + n * size].view(CAN_CDR_EMPTY_ID)
         else:
-            rows = buf[starts[:, None] + np.arange(size)].reshape(-1).view(CAN_CDR_EMPTY_ID)
+            rows = gather(buf, starts, size).reshape(-1).view(CAN_CDR_EMPTY_ID)
         ok = (rows["encap"] == CDR_LE_WORD) & (rows["frame_id_len"] == 1)
         if ok.all():
             stamp = rows["sec"].astype(np.int64) * 1_000_000_000 + rows["nanosec"].astype(np.int64)

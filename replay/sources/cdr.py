@@ -1,14 +1,13 @@
 """Fast paths for the serialized messages of a drive: ROS 2 CDR and ROS 1, without rosbags.
 
 rosbags' generic deserializer costs about 20 us a message; GPS fixes, images and IMU samples
-come at 10-100 Hz and CAN frames at 600 Hz, so their bytes are read here directly. Two kinds:
+come at 10-100 Hz and CAN frames at 600 Hz, so their bytes are read here directly.
 
-* per message (:func:`fast_navsatfix`, :func:`fast_compressed_image`): ``struct`` on one
-  message's bytes, returning ``None`` for anything unexpected (big-endian CDR, lengths that do not
-  fit, invalid UTF-8), which the caller then hands to rosbags' deserializer;
-* per batch (:func:`header_batch`, :func:`gather`, :func:`imu_batch`): N messages lying in one
-  buffer at ``starts``/``lengths`` are parsed with numpy, with an ``ok`` mask for the messages whose
-  bytes do not have the expected layout (the caller deserializes those one by one).
+N messages lying in one buffer at ``starts``/``lengths`` (a decompressed chunk) are parsed with
+numpy (:func:`header_batch`, :func:`navsatfix_batch`, :func:`compressed_image_batch`,
+:func:`imu_batch`; CAN frames in :mod:`~replay.sources.can_wire`), with an ``ok`` mask for the
+messages whose bytes do not have the expected layout (big-endian CDR, lengths that do not fit):
+the caller hands those to rosbags' deserializer one by one.
 
 Layouts. ROS 2 CDR: a 4-byte encapsulation header (``00 01`` = little-endian CDR), then the
 fields, each aligned to its size *relative to the byte after that header*; strings are a uint32
@@ -23,8 +22,7 @@ import struct
 from typing import NamedTuple
 
 import numpy as np
-
-from replay.records import CameraImage, GpsFix
+from numpy.lib.stride_tricks import sliding_window_view
 
 #: Encapsulation header of little-endian CDR (the only one the fast paths read).
 CDR_LE = b"\x00\x01"
@@ -52,96 +50,22 @@ def cdr_align(pos: int, size: int) -> int:
     return CDR_ENCAPSULATION + (-(-(pos - CDR_ENCAPSULATION) // size)) * size
 
 
-# --- per message ----------------------------------------------------------------------------------
-
-
-def header_stamp(raw: bytes, ros_version: int) -> tuple[int, int] | None:
-    """(stamp in ns, offset after frame_id) of a message that starts with a std_msgs/Header."""
-    if ros_version == 1:
-        if len(raw) < ROS1_HEADER.size:
-            return None
-        _, sec, nanosec, length = ROS1_HEADER.unpack_from(raw)
-        end = ROS1_HEADER.size + length
-    else:
-        if len(raw) < CDR_HEADER.size or raw[:2] != CDR_LE:
-            return None
-        _, sec, nanosec, length = CDR_HEADER.unpack_from(raw)
-        end = CDR_HEADER.size + length
-    if end > len(raw):
-        return None
-    return sec * 1_000_000_000 + nanosec, end
-
-
-def read_string(raw: bytes, pos: int, ros_version: int) -> tuple[str, int] | None:
-    """A string at ``pos``: (text, offset after it), or None when it does not fit or is not UTF-8."""
-    if ros_version == 2:
-        pos = cdr_align(pos, 4)
-    if pos + U32.size > len(raw):
-        return None
-    (length,) = U32.unpack_from(raw, pos)
-    end = pos + U32.size + length
-    if end > len(raw):
-        return None
-    text_end = end - 1 if ros_version == 2 and length else end  # CDR strings carry their NUL
-    try:
-        return raw[pos + U32.size : text_end].decode(), end
-    except UnicodeDecodeError:
-        return None  # left to rosbags' deserializer, which reports it
-
-
-def fast_navsatfix(raw: bytes, topic: str, log_time: int, ros_version: int = 2) -> GpsFix | None:
-    """A ``sensor_msgs/msg/NavSatFix`` straight from its bytes (time: stamp, else log time)."""
-    header = header_stamp(raw, ros_version)
-    if header is None:
-        return None
-    stamp, pos = header
-    if pos + 1 > len(raw):
-        return None
-    status = int.from_bytes(raw[pos : pos + 1], "little", signed=True)  # NavSatStatus.status: int8
-    if ros_version == 2:
-        pos = cdr_align(cdr_align(pos + 1, 2) + U16.size, 8)  # past NavSatStatus.service (uint16)
-    else:
-        pos += 1 + U16.size
-    if pos + NAVSAT_TAIL.size > len(raw):
-        return None
-    lat, lon, alt, *covariance, covariance_type = NAVSAT_TAIL.unpack_from(raw, pos)
-    cov = tuple(covariance) if covariance_type != 0 else None
-    return GpsFix(stamp or log_time, topic, lat, lon, alt, status, cov)
-
-
-def fast_compressed_image(
-    raw: bytes, topic: str, log_time: int, camera: str, ros_version: int = 2
-) -> CameraImage | None:
-    """A ``sensor_msgs/msg/CompressedImage`` straight from its bytes (the data is not copied twice)."""
-    header = header_stamp(raw, ros_version)
-    if header is None:
-        return None
-    stamp, pos = header
-    fmt = read_string(raw, pos, ros_version)
-    if fmt is None:
-        return None
-    image_format, pos = fmt
-    if ros_version == 2:
-        pos = cdr_align(pos, 4)
-    if pos + U32.size > len(raw):
-        return None
-    (size,) = U32.unpack_from(raw, pos)
-    begin = pos + U32.size
-    if begin + size > len(raw):
-        return None
-    return CameraImage(stamp or log_time, topic, camera, raw[begin : begin + size], image_format)
-
-
 # --- per batch ------------------------------------------------------------------------------------
 
 
 def gather(buf: np.ndarray, offsets: np.ndarray, width: int) -> np.ndarray:
-    """(N, width) bytes of ``buf`` from each offset; reads past the end are clamped (mask them)."""
-    n = len(offsets)
-    if not len(buf):
-        return np.zeros((n, width), np.uint8)
-    index = np.minimum(np.asarray(offsets, np.int64)[:, None] + np.arange(width), len(buf) - 1)
-    return buf[np.maximum(index, 0)]
+    """(N, width) bytes of ``buf`` from each offset (a copy); bytes past the end of ``buf`` read as
+    zeros and negative offsets as offset 0 (the caller masks such rows as not ok).
+
+    Rows of a sliding-window view are picked by one fancy index: a memcpy per row, 7x faster than
+    an (N, width) index array."""
+    offsets = np.maximum(np.asarray(offsets, np.int64), 0)
+    if not len(offsets):
+        return np.zeros((0, width), np.uint8)
+    if int(offsets.max()) + width > len(buf):
+        buf = np.concatenate([buf, np.zeros(width, np.uint8)])
+        offsets = np.minimum(offsets, len(buf) - width)
+    return sliding_window_view(buf, width)[offsets]
 
 
 class HeaderBatch(NamedTuple):
@@ -198,3 +122,71 @@ def imu_batch(buf: np.ndarray, starts: np.ndarray, lengths: np.ndarray, ros_vers
     angular = doubles[:, IMU_ANGULAR_VELOCITY : IMU_ANGULAR_VELOCITY + 3].astype(np.float64)
     linear = doubles[:, IMU_LINEAR_ACCELERATION : IMU_LINEAR_ACCELERATION + 3].astype(np.float64)
     return ImuBatch(header.stamp_ns, angular, linear, ok)
+
+
+class NavSatFixBatch(NamedTuple):
+    """N sensor_msgs/msg/NavSatFix: stamps, status, (latitude, longitude, altitude, covariance[9])."""
+
+    stamp_ns: np.ndarray  # (N,) int64
+    status: np.ndarray  # (N,) int8
+    values: np.ndarray  # (N, 12) float64
+    covariance_type: np.ndarray  # (N,) uint8
+    ok: np.ndarray  # (N,) bool
+
+
+def navsatfix_batch(
+    buf: np.ndarray, starts: np.ndarray, lengths: np.ndarray, ros_version: int
+) -> NavSatFixBatch:
+    """N ``sensor_msgs/msg/NavSatFix`` parsed at once: NavSatStatus (int8 status, uint16 service),
+    then :data:`NAVSAT_TAIL` (aligned to 8 in CDR)."""
+    starts = np.asarray(starts, np.int64)
+    ends = starts + np.asarray(lengths, np.int64)
+    header = header_batch(buf, starts, lengths, ros_version)
+    status_at = header.body
+    if ros_version == 2:
+        tail_at = cdr_align_batch(cdr_align_batch(status_at + 1, starts, 2) + U16.size, starts, 8)
+    else:
+        tail_at = status_at + 1 + U16.size
+    ok = header.ok & (tail_at + NAVSAT_TAIL.size <= ends)
+    status = gather(buf, np.where(ok, status_at, 0), 1)[:, 0].view(np.int8)
+    tail = gather(buf, np.where(ok, tail_at, 0), NAVSAT_TAIL.size)
+    values = np.ascontiguousarray(tail[:, : 12 * 8]).view("<f8").astype(np.float64)
+    return NavSatFixBatch(header.stamp_ns, status, values, tail[:, 12 * 8], ok)
+
+
+class ImageBatch(NamedTuple):
+    """N sensor_msgs/msg/CompressedImage: stamps, where each format string and data lie."""
+
+    stamp_ns: np.ndarray  # (N,) int64
+    format_at: np.ndarray  # (N,) int64 first byte of the format text
+    format_len: np.ndarray  # (N,) int64 its length (without the NUL of CDR)
+    data_at: np.ndarray  # (N,) int64
+    data_len: np.ndarray  # (N,) int64
+    ok: np.ndarray  # (N,) bool
+
+
+def compressed_image_batch(
+    buf: np.ndarray, starts: np.ndarray, lengths: np.ndarray, ros_version: int
+) -> ImageBatch:
+    """N ``sensor_msgs/msg/CompressedImage``: string format, uint8[] data (each a uint32 length,
+    4-aligned in CDR); the bytes stay in ``buf`` (the caller slices them)."""
+    starts = np.asarray(starts, np.int64)
+    ends = starts + np.asarray(lengths, np.int64)
+    header = header_batch(buf, starts, lengths, ros_version)
+    cdr = ros_version == 2
+    format_at = cdr_align_batch(header.body, starts, 4) if cdr else header.body
+    ok = header.ok & (format_at + U32.size <= ends)
+    format_len = _u32(buf, np.where(ok, format_at, 0))
+    size_at = format_at + U32.size + format_len
+    if cdr:
+        size_at = cdr_align_batch(size_at, starts, 4)
+    ok &= size_at + U32.size <= ends
+    data_len = _u32(buf, np.where(ok, size_at, 0))
+    data_at = size_at + U32.size
+    ok &= data_at + data_len <= ends
+    text_len = np.maximum(format_len - 1, 0) if cdr else format_len  # CDR strings carry their NUL
+    return ImageBatch(header.stamp_ns, format_at + U32.size, text_len, data_at, data_len, ok)
+
+
+def _u32(buf: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    return gather(buf, offsets, U32.size).view("<u4")[:, 0].astype(np.int64)

@@ -24,10 +24,11 @@ from replay.sources.can_wire import (
     CLASSIC_BYTES,
     FD_BYTES,
     CanFrames,
+    pack_messages,
     parse_can_buffer,
     parse_can_fd_buffer,
 )
-from replay.sources.cdr import fast_compressed_image, fast_navsatfix, imu_batch
+from replay.sources.cdr import compressed_image_batch, imu_batch, navsatfix_batch
 from replay.sources.names import COMPRESSED_IMAGE_TYPE, camera_name
 from replay.sources.timeline import TimelineConfig, TimelineStats, choose_time, choose_times, count_replaced
 from replay.sources.typestore import deserialize
@@ -100,49 +101,88 @@ def _stamp(msg: Any) -> int:
 
 
 def decode_gps(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[DriveRecord]:
+    """sensor_msgs/msg/NavSatFix, parsed in one batch; what the batch cannot read via rosbags."""
+    batch = navsatfix_batch(messages.buf, messages.starts, messages.lengths, stream.ros_version)
+    t_ns, far = choose_times(batch.stamp_ns, messages.log_ns, ctx.config)
+    count_replaced(ctx.timeline, stream.topic, batch.stamp_ns, messages.log_ns, far & batch.ok)
     out: list[DriveRecord] = []
-    for k, log in enumerate(messages.log_ns.tolist()):
-        raw = messages.raw(k)
-        fix = fast_navsatfix(raw, stream.topic, log, stream.ros_version)
-        if fix is None:
-            try:
-                msg = deserialize(raw, stream.msgtype, stream.ros_version)
-            except ValueError as err:
-                ctx.skipped(stream, err)
-                continue
-            cov = None
-            if msg.position_covariance_type != 0:
-                cov = tuple(float(v) for v in msg.position_covariance)
-            position = (float(msg.latitude), float(msg.longitude), float(msg.altitude))
-            fix = GpsFix(_stamp(msg) or log, stream.topic, *position, int(msg.status.status), cov)
+    topic = stream.topic
+    rows = zip(
+        batch.ok.tolist(),
+        t_ns.tolist(),
+        batch.status.tolist(),
+        batch.values.tolist(),
+        batch.covariance_type.tolist(),
+        strict=True,
+    )
+    for k, (ok, t, status, values, covariance_type) in enumerate(rows):
+        if ok:
+            cov = tuple(values[3:]) if covariance_type != 0 else None
+            out.append(GpsFix(t, topic, values[0], values[1], values[2], status, cov))
+            continue
+        log = int(messages.log_ns[k])
+        try:
+            msg = deserialize(messages.raw(k), stream.msgtype, stream.ros_version)
+        except ValueError as err:
+            ctx.skipped(stream, err)
+            continue
+        cov = None
+        if msg.position_covariance_type != 0:
+            cov = tuple(float(v) for v in msg.position_covariance)
+        position = (float(msg.latitude), float(msg.longitude), float(msg.altitude))
+        fix = GpsFix(_stamp(msg) or log, topic, *position, int(msg.status.status), cov)
         out.append(ctx.retimed(stream, fix, log))
     return out
 
 
 def decode_image(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[DriveRecord]:
-    """sensor_msgs/msg/CompressedImage or Image; the bytes are passed through, never decoded."""
-    compressed = stream.msgtype == COMPRESSED_IMAGE_TYPE
+    """sensor_msgs/msg/CompressedImage (parsed in one batch) or Image; the bytes are passed
+    through, never decoded."""
     camera = camera_name(stream.topic)
+    if stream.msgtype != COMPRESSED_IMAGE_TYPE:
+        return [r for k in range(messages.n) if (r := _image_via_rosbags(stream, messages, k, camera, ctx))]
+    batch = compressed_image_batch(messages.buf, messages.starts, messages.lengths, stream.ros_version)
+    t_ns, far = choose_times(batch.stamp_ns, messages.log_ns, ctx.config)
+    count_replaced(ctx.timeline, stream.topic, batch.stamp_ns, messages.log_ns, far & batch.ok)
+    buf = messages.buf
+    formats: dict[bytes, str | None] = {}
     out: list[DriveRecord] = []
-    for k, log in enumerate(messages.log_ns.tolist()):
-        raw = messages.raw(k)
-        image = (
-            fast_compressed_image(raw, stream.topic, log, camera, stream.ros_version) if compressed else None
-        )
-        if image is None:
-            try:
-                msg = deserialize(raw, stream.msgtype, stream.ros_version)
-            except ValueError as err:
-                ctx.skipped(stream, err)
-                continue
-            t = _stamp(msg) or log
-            if compressed:
-                image = CameraImage(t, stream.topic, camera, bytes(msg.data), msg.format)
-            else:
-                geometry = (int(msg.width), int(msg.height), int(msg.step))
-                image = CameraImage(t, stream.topic, camera, bytes(msg.data), msg.encoding, *geometry)
-        out.append(ctx.retimed(stream, image, log))
+    columns = (batch.ok, t_ns, batch.format_at, batch.format_len, batch.data_at, batch.data_len)
+    for k, (ok, t, fmt_at, fmt_len, at, size) in enumerate(zip(*(c.tolist() for c in columns), strict=True)):
+        image_format = None
+        if ok:
+            raw_format = buf[fmt_at : fmt_at + fmt_len].tobytes()
+            if raw_format not in formats:
+                try:
+                    formats[raw_format] = raw_format.decode()
+                except UnicodeDecodeError:
+                    formats[raw_format] = None  # rosbags reports it
+            image_format = formats[raw_format]
+        if image_format is None:
+            record = _image_via_rosbags(stream, messages, k, camera, ctx)
+            if record is not None:
+                out.append(record)
+            continue
+        out.append(CameraImage(t, stream.topic, camera, buf[at : at + size].tobytes(), image_format))
     return out
+
+
+def _image_via_rosbags(
+    stream: Stream, messages: Messages, k: int, camera: str, ctx: DecodeContext
+) -> CameraImage | None:
+    log = int(messages.log_ns[k])
+    try:
+        msg = deserialize(messages.raw(k), stream.msgtype, stream.ros_version)
+    except ValueError as err:
+        ctx.skipped(stream, err)
+        return None
+    t = _stamp(msg) or log
+    if stream.msgtype == COMPRESSED_IMAGE_TYPE:
+        image = CameraImage(t, stream.topic, camera, bytes(msg.data), msg.format)
+    else:
+        geometry = (int(msg.width), int(msg.height), int(msg.step))
+        image = CameraImage(t, stream.topic, camera, bytes(msg.data), msg.encoding, *geometry)
+    return ctx.retimed(stream, image, log)
 
 
 def decode_text(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[DriveRecord]:
@@ -156,6 +196,39 @@ def decode_text(stream: Stream, messages: Messages, ctx: DecodeContext) -> list[
             continue
         out.append(TextMessage(log, stream.topic, stream.role, str(msg.data)))
     return out
+
+
+def fix_from_bytes(raw: bytes, topic: str, log_time: int, ros_version: int = 2) -> GpsFix | None:
+    """One NavSatFix through the batch parser (time: stamp, else log time; no rule (a)), or None
+    when the parser leaves it to rosbags. For the tests that pin the parser to rosbags."""
+    buf, starts, lengths = pack_messages([raw])
+    batch = navsatfix_batch(buf, starts, lengths, ros_version)
+    if not batch.ok[0]:
+        return None
+    values = batch.values[0].tolist()
+    cov = tuple(values[3:]) if batch.covariance_type[0] != 0 else None
+    t = int(batch.stamp_ns[0]) or log_time
+    return GpsFix(t, topic, values[0], values[1], values[2], int(batch.status[0]), cov)
+
+
+def image_from_bytes(raw: bytes, topic: str, log_time: int, ros_version: int = 2) -> CameraImage | None:
+    """One CompressedImage through the batch parser (as :func:`fix_from_bytes`)."""
+    buf, starts, lengths = pack_messages([raw])
+    batch = compressed_image_batch(buf, starts, lengths, ros_version)
+    if not batch.ok[0]:
+        return None
+    fmt_at, fmt_len, at, size = (
+        int(batch.format_at[0]),
+        int(batch.format_len[0]),
+        int(batch.data_at[0]),
+        int(batch.data_len[0]),
+    )
+    try:
+        image_format = raw[fmt_at : fmt_at + fmt_len].decode()
+    except UnicodeDecodeError:
+        return None
+    t = int(batch.stamp_ns[0]) or log_time
+    return CameraImage(t, topic, camera_name(topic), raw[at : at + size], image_format)
 
 
 # --- per batch ----------------------------------------------------------------------------------

@@ -38,8 +38,8 @@ from replay.sources.timeline import (
     TimelineConfig,
     TimelineStats,
     concat_sorted,
-    reorder,
-    segment,
+    reorder_timed,
+    segment_timed,
     split_at_holes,
     timeline_warnings,
 )
@@ -220,13 +220,14 @@ class Drive:
         context = DecodeContext(self.config, stats)
         before = _Counts.of(container.stats)
         windows = container.windows(set(self._streams))
-        ordered = reorder(self._decoded(windows, context), self.config, stats)
+        ordered = reorder_timed(self._decoded(windows, context), self.config, stats)
         first: int | None = None
-        last: int | None = None
-        for record in segment(ordered, self.config, stats):
+        last = -(2**63)
+        for start, end, record in segment_timed(ordered, self.config, stats):
             if first is None:
-                first = _first(record)
-            last = max(last or 0, _last(record))
+                first = start
+            if end > last:
+                last = end
             yield record
         self._finish(context, before, first, last)
 
@@ -249,7 +250,7 @@ class Drive:
                 group.extend(split_at_holes(concat_sorted(parts), gap_ns, CAN_BATCH_FRAMES))
             yield group, window.floor_ns
 
-    def _finish(self, context: DecodeContext, before: _Counts, first: int | None, last: int | None) -> None:
+    def _finish(self, context: DecodeContext, before: _Counts, first: int | None, last: int) -> None:
         """Counters, warnings, the report and the span, once every record has been yielded."""
         container = self._container
         assert container is not None
@@ -281,7 +282,7 @@ class Drive:
         self.partial = bool(corrupt or lost or stats.cut_at is not None or (expected and read < expected))
         if self.partial:
             self._warn(f"read only in part: {self.read_report}")
-        if first is not None and last is not None:
+        if first is not None:
             self.start_ns, self.end_ns = first, max(first, last)
 
     # --- lifecycle ----------------------------------------------------------------------------
@@ -298,15 +299,3 @@ class Drive:
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
         self.close()
-
-
-def _first(record: DriveRecord) -> int:
-    if isinstance(record, CanBatch | SignalSamples):
-        return int(record.t_ns[0])
-    return int(record.t_ns)
-
-
-def _last(record: DriveRecord) -> int:
-    if isinstance(record, CanBatch | SignalSamples):
-        return int(record.t_ns[-1])
-    return int(getattr(record, "end_ns", record.t_ns))

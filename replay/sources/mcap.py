@@ -39,6 +39,7 @@ from typing import BinaryIO
 import numpy as np
 
 from replay.sources.blocks import Block, ContainerError, Messages, ReadStats, Window, merge_blocks, read_at
+from replay.sources.cdr import gather
 from replay.sources.compression import CorruptData, decompress, decompress_prefix
 from replay.sources.names import normalize_msgtype
 
@@ -721,8 +722,7 @@ def message_spans(
         return offsets, offsets, offsets
     if offsets.min() < 0 or offsets.max() + MESSAGE_PAYLOAD > n:
         return None
-    head = np.ascontiguousarray(buf[offsets[:, None] + np.arange(MESSAGE_PAYLOAD)]).reshape(-1)
-    rows = head.view(MESSAGE_RECORD)
+    rows = gather(buf, offsets, MESSAGE_PAYLOAD).reshape(-1).view(MESSAGE_RECORD)
     lengths = rows["length"].astype(np.int64) - MESSAGE_HEAD.size
     starts = offsets + MESSAGE_PAYLOAD
     valid = (rows["opcode"] == Op.MESSAGE) & (rows["channel"] == channel_id) & (lengths >= 0)

@@ -32,6 +32,7 @@ from typing import BinaryIO
 import numpy as np
 
 from replay.sources.blocks import Block, ContainerError, Messages, ReadStats, Window, merge_blocks, read_at
+from replay.sources.cdr import gather
 from replay.sources.compression import CorruptData, decompress, decompress_prefix
 from replay.sources.names import normalize_msgtype
 
@@ -464,7 +465,7 @@ def message_spans(buf: np.ndarray, offsets: np.ndarray) -> tuple[np.ndarray, np.
     head_size = U32.size + MESSAGE_HEADER_SIZE + U32.size
     if offsets.min() < 0 or offsets.max() + head_size > n:
         return None
-    head = np.ascontiguousarray(buf[offsets[:, None] + np.arange(head_size)])
+    head = gather(buf, offsets, head_size)
     header_len = head[:, : U32.size].view("<u4")[:, 0]
     data_len = head[:, U32.size + MESSAGE_HEADER_SIZE :].view("<u4")[:, 0].astype(np.int64)
     fields = head[:, U32.size : U32.size + MESSAGE_HEADER_SIZE]
@@ -475,18 +476,33 @@ def message_spans(buf: np.ndarray, offsets: np.ndarray) -> tuple[np.ndarray, np.
     if not valid.all():
         return None
     value = time_at + len(MESSAGE_TIME_FIELD)
-    words = np.ascontiguousarray(fields[np.arange(len(offsets))[:, None], value[:, None] + np.arange(8)])
+    words = gather(head.reshape(-1), np.arange(len(offsets)) * head_size + U32.size + value, TIME.size)
     sec_nsec = words.view("<u4").astype(np.int64)
     return sec_nsec[:, 0] * 1_000_000_000 + sec_nsec[:, 1], starts, data_len
 
 
 def _field_at(fields: np.ndarray, pattern: bytes, positions: tuple[int, ...]) -> np.ndarray:
-    """Per row, where in the header ``pattern`` (a field's length and name) starts, or -1."""
-    wanted = np.frombuffer(pattern, np.uint8)
+    """Per row, where in the header ``pattern`` (a field's length and name) starts, or -1.
+
+    A bag's writer puts the fields in one order, so the position found in the first row is tried
+    on every row at once first; only rows that differ try the others."""
     found = np.full(len(fields), -1, np.int64)
-    for at in positions:
-        hit = (fields[:, at : at + len(wanted)] == wanted).all(axis=1)
-        found = np.where((found < 0) & hit, at, found)
+    if not len(fields):
+        return found
+    first_row = fields[0].tobytes()
+    order = sorted(positions, key=lambda at: first_row[at : at + len(pattern)] != pattern)
+    for at in order:
+        todo = found < 0
+        if not todo.any():
+            break
+        hit = np.ones(len(fields), bool)
+        for begin in range(0, len(pattern), 8):  # compare 8 bytes at a time, as integers
+            piece = pattern[begin : begin + 8]
+            word = int.from_bytes(piece.ljust(8, b"\0"), "little")
+            columns = np.zeros((len(fields), 8), np.uint8)
+            columns[:, : len(piece)] = fields[:, at + begin : at + begin + len(piece)]
+            hit &= columns.view("<u8")[:, 0] == word
+        found[todo & hit] = at
     return found
 
 

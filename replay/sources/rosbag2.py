@@ -39,7 +39,7 @@ from replay.sources.blocks import (
     Window,
     chain_windows,
 )
-from replay.sources.compression import CorruptData, open_zstd_file, zstd_message
+from replay.sources.compression import CorruptData, decompress_zstd_frames, open_zstd_file, zstd_message
 from replay.sources.mcap import MAGIC as MCAP_MAGIC
 from replay.sources.mcap import McapFile
 
@@ -213,14 +213,18 @@ def _windows_of(part: McapFile | SqliteFile, topics: set[str]) -> Callable[[], I
 
 
 def decompress_messages(messages: Messages, stats: ReadStats) -> Messages:
-    """Messages whose data is each one zstd frame, decompressed (undecompressable ones dropped, counted)."""
+    """Messages whose data is each one zstd frame, decompressed: all in one call when every frame
+    declares its size, else one by one (undecompressable ones dropped and counted)."""
+    bulk = decompress_zstd_frames(messages.buf, messages.starts, messages.lengths, MAX_MESSAGE_BYTES)
+    if bulk is not None:
+        return Messages(bulk[0], messages.log_ns, bulk[1], bulk[2])
     pieces: list[bytes] = []
     keep: list[int] = []
     for k in range(messages.n):
         try:
             pieces.append(zstd_message(messages.raw(k), MAX_MESSAGE_BYTES))
         except CorruptData as err:
-            stats.corrupt(f"message {k} of a window", str(err))
+            stats.corrupt(f"a zstd-compressed message logged at {int(messages.log_ns[k])} ns", str(err))
             stats.lost_messages += 1
             continue
         keep.append(k)

@@ -236,6 +236,10 @@ def count_replaced(
 # --- rule (d): the reorder buffer -----------------------------------------------------------------
 
 
+Timed = tuple[int, int, DriveRecord]
+"""A record with its first and last time (computed once, carried through the rules)."""
+
+
 def reorder(
     groups: Iterable[tuple[list[DriveRecord], int]], config: TimelineConfig, stats: TimelineStats
 ) -> Iterator[DriveRecord]:
@@ -247,33 +251,42 @@ def reorder(
     ``reorder_max_bytes`` bytes; a record that comes out behind an earlier one is counted in
     ``stats.out_of_order``.
     """
-    heap: list[tuple[int, int, DriveRecord]] = []
+    return (record for _, _, record in reorder_timed(groups, config, stats))
+
+
+def reorder_timed(
+    groups: Iterable[tuple[list[DriveRecord], int]], config: TimelineConfig, stats: TimelineStats
+) -> Iterator[Timed]:
+    """:func:`reorder`, yielding each record with its span."""
+    heap: list[tuple[int, int, int, int, DriveRecord]] = []
     sequence = itertools.count()
     window = round(config.reorder_window_s * NS)
+    max_records, max_bytes = config.reorder_max_records, config.reorder_max_bytes
     held_bytes = 0
-    last = -(2**63)
+    last_key = -(2**63)
+    push, pop = heapq.heappush, heapq.heappop
     for group, floor in groups:
         for record in group:
-            heapq.heappush(heap, (span(record)[0], next(sequence), record))
-            held_bytes += size_bytes(record)
+            first, last = span(record)
+            size = size_bytes(record)
+            push(heap, (first, next(sequence), last, size, record))
+            held_bytes += size
         watermark = floor - window
-        while heap and (
-            heap[0][0] < watermark
-            or len(heap) > config.reorder_max_records
-            or held_bytes > config.reorder_max_bytes
-        ):
-            key, _, record = heapq.heappop(heap)
-            held_bytes -= size_bytes(record)
-            if key < last:
+        while heap and (heap[0][0] < watermark or len(heap) > max_records or held_bytes > max_bytes):
+            first, _, last, size, record = pop(heap)
+            held_bytes -= size
+            if first < last_key:
                 stats.out_of_order += 1
-            last = max(last, key)
-            yield record
+            else:
+                last_key = first
+            yield first, last, record
     while heap:
-        key, _, record = heapq.heappop(heap)
-        if key < last:
+        first, _, last, _, record = pop(heap)
+        if first < last_key:
             stats.out_of_order += 1
-        last = max(last, key)
-        yield record
+        else:
+            last_key = first
+        yield first, last, record
 
 
 # --- rules (b), (c), (d): segments ----------------------------------------------------------------
@@ -282,18 +295,18 @@ def reorder(
 class _Part:
     """Records after a gap, held until they qualify as data or turn out to be an island."""
 
-    __slots__ = ("end", "records", "samples", "start")
+    __slots__ = ("end", "latest", "records", "samples", "start")
 
-    def __init__(self, record: DriveRecord) -> None:
+    def __init__(self, first: int, last: int, record: DriveRecord) -> None:
         self.records = [record]
-        self.start, self.end = span(record)
+        self.start, self.end, self.latest = first, last, first
         self.samples = count(record)
 
-    def add(self, record: DriveRecord) -> None:
-        first, last = span(record)
+    def add(self, first: int, last: int, record: DriveRecord) -> None:
         self.records.append(record)
         self.start = min(self.start, first)
         self.end = max(self.end, last)
+        self.latest = max(self.latest, first)
         self.samples += count(record)
 
     def is_data(self, config: TimelineConfig) -> bool:
@@ -305,33 +318,42 @@ def segment(
 ) -> Iterator[DriveRecord]:
     """Records in time order with rules (b)-(d) applied: :class:`Gap` records between the parts,
     rogue islands and far-late records dropped (counted in ``stats``)."""
+    timed = ((*span(record), record) for record in records)
+    return (record for _, _, record in segment_timed(timed, config, stats))
+
+
+def segment_timed(records: Iterable[Timed], config: TimelineConfig, stats: TimelineStats) -> Iterator[Timed]:
+    """:func:`segment` on records with their spans."""
     gap = config.gap_ns
     data_end: int | None = None  # end of the data yielded so far (None: no part qualified yet)
     now = -(2**63)  # the latest first time yielded: records are late relative to this (d)
     pending: _Part | None = None
     held: list[_Part] = []  # islands seen before any part qualified (kept if none ever does)
-    for record in records:
-        if data_end is not None:
+    for first, last, record in records:
+        if data_end is not None and first < now - gap:
             late = _drop_late(record, now - gap, now, stats)
             if late is None:
                 continue
             record = late
-        first, last = span(record)
+            first, last = span(record)
         if pending is not None:
             if first > pending.end + gap:  # silence again: what was pending is an island
                 held = _island(pending, data_end is not None, held, config, stats)
-                pending = _Part(record)
+                pending = _Part(first, last, record)
             elif data_end is not None and last + gap < pending.start:  # late, but of the data before
-                yield record
+                yield first, last, record
                 data_end, now = max(data_end, last), max(now, first)
                 continue
             else:
-                pending.add(record)
+                pending.add(first, last, record)
         elif data_end is None or first > data_end + gap:
-            pending = _Part(record)
+            pending = _Part(first, last, record)
         else:
-            yield record
-            data_end, now = max(data_end, last), max(now, first)
+            yield first, last, record
+            if last > data_end:
+                data_end = last
+            if first > now:
+                now = first
             continue
         if pending.is_data(config):
             if data_end is not None:
@@ -339,9 +361,9 @@ def segment(
             else:
                 _drop_held(held, stats)
                 held = []
-            yield from pending.records
-            data_end = pending.end
-            now = max(now, max(span(r)[0] for r in pending.records))
+            for kept in pending.records:
+                yield (*span(kept), kept)
+            data_end, now = pending.end, max(now, pending.latest)
             pending = None
     if pending is not None:
         held = _island(pending, data_end is not None, held, config, stats)
@@ -350,13 +372,14 @@ def segment(
         for part in held:
             if previous is not None:
                 yield _gap(previous, part.start, stats)
-            yield from part.records
+            for kept in part.records:
+                yield (*span(kept), kept)
             previous = part.end
 
 
-def _gap(start: int, end: int, stats: TimelineStats) -> Gap:
+def _gap(start: int, end: int, stats: TimelineStats) -> Timed:
     stats.gaps.append((start, end))
-    return Gap(start, end)
+    return start, end, Gap(start, end)
 
 
 def _island(
