@@ -325,3 +325,30 @@ def test_bad_summary_start_falls_back_to_a_scan(
         got = attempt(damaged).stream
         assert got is not None and got.same_records(expected_stream(drive))
         assert any("outside the file" in w and "linear scan" in w for w in got.warnings)
+
+
+def test_cut_and_damaged_sqlite3_storage(drive: RichDrive, tmp_path: Path, seed: int) -> None:
+    """A rosbag2 sqlite3 database cut short or with flipped bytes: records or a DriveError."""
+    rng = np.random.default_rng(seed)
+    bag = write_drive(drive, tmp_path / "bag", "rosbag2", storage="sqlite3")
+    storage = next(bag.glob("*.db3"))
+    blob = storage.read_bytes()
+    full = expected_stream(drive)
+    outcomes: Counter[str] = Counter()
+    tracemalloc.start()
+    try:
+        for i, at in enumerate(rng.integers(0, len(blob), 16).tolist()):
+            for fault in ("cut", "flip"):
+                damaged = tmp_path / f"{fault}{i}"
+                shutil.copytree(bag, damaged)
+                target = damaged / storage.name
+                target.write_bytes(
+                    blob[:at] if fault == "cut" else flip(storage, target, at, rng).read_bytes()
+                )
+                outcome = attempt(damaged)
+                outcomes[outcome.kind] += 1
+                if outcome.stream is not None and fault == "cut":
+                    assert_subset(outcome.stream, full)
+    finally:
+        tracemalloc.stop()
+    assert sum(outcomes.values()) == 32

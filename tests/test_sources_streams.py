@@ -326,3 +326,98 @@ def test_every_stream_of_a_rich_drive(tmp_path: Path, rng: np.random.Generator, 
     assert got.same_records(expected_stream(drive))
     texts = [r for r in got.texts if isinstance(r, TextMessage)]
     assert {t.role for t in texts} == {"ecs", "tcs"}
+
+
+# --- NavSatFix and CompressedImage batch parsers in ROS 1 serialization -----------------------------
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    frame_id=st.text(max_size=9),
+    position=st.tuples(*(st.floats(allow_nan=False, width=64) for _ in range(3))),
+    status=st.integers(-1, 2),
+    covariance_type=st.integers(0, 3),
+    image_format=st.sampled_from(["jpeg", "png", "rgb8; jpeg compressed bgr8", ""]),
+    data=st.binary(max_size=40),
+)
+def test_ros1_fix_and_image_parsers_equal_rosbags(
+    frame_id: str,
+    position: tuple[float, float, float],
+    status: int,
+    covariance_type: int,
+    image_format: str,
+    data: bytes,
+) -> None:
+    """The reader's batch parsers on ROS 1 bytes (the CDR ones are pinned in test_fast_paths)."""
+    from replay.sources.decode import fix_from_bytes, image_from_bytes
+
+    store = typestore_for(1)
+    t = store.types
+    head = t["std_msgs/msg/Header"](7, t["builtin_interfaces/msg/Time"](1_800_000_000, 5), frame_id)
+    fix_msg = t["sensor_msgs/msg/NavSatFix"](
+        header=head,
+        status=t["sensor_msgs/msg/NavSatStatus"](status=status, service=1),
+        latitude=position[0],
+        longitude=position[1],
+        altitude=position[2],
+        position_covariance=np.arange(9, dtype=np.float64),
+        position_covariance_type=covariance_type,
+    )
+    raw = bytes(store.serialize_ros1(fix_msg, "sensor_msgs/msg/NavSatFix"))
+    fix = fix_from_bytes(raw, "/gps", 1, ros_version=1)
+    assert fix is not None
+    assert (fix.t_ns, fix.lat, fix.lon, fix.alt, fix.status) == (1_800_000_000_000_000_005, *position, status)
+    assert fix.covariance == (None if covariance_type == 0 else tuple(float(v) for v in range(9)))
+    assert fix_from_bytes(raw[:-1], "/gps", 1, ros_version=1) is None
+    image_msg = t["sensor_msgs/msg/CompressedImage"](
+        header=head, format=image_format, data=np.frombuffer(data, np.uint8)
+    )
+    raw = bytes(store.serialize_ros1(image_msg, "sensor_msgs/msg/CompressedImage"))
+    image = image_from_bytes(raw, "/camera/front/image/compressed", 1, ros_version=1)
+    assert image is not None
+    assert (image.t_ns, image.format, image.data, image.camera) == (
+        1_800_000_000_000_000_005,
+        image_format,
+        data,
+        "front",
+    )
+    assert image_from_bytes(raw[:-1], "/camera/front/image/compressed", 1, ros_version=1) is None
+
+
+# --- rosbag2 messages compressed one by one ---------------------------------------------------------
+
+
+def test_per_message_zstd_in_bulk_and_one_by_one() -> None:
+    """Frames that declare their size decompress in one call; a frame without its size, or a corrupt
+    one, sends the window through the one-by-one path, which drops and counts only the bad one."""
+    import zstandard
+
+    from replay.sources.blocks import Messages, ReadStats
+    from replay.sources.rosbag2 import decompress_messages
+
+    payloads = [bytes([k]) * (k * 7) for k in range(50)]
+    frames = [zstandard.ZstdCompressor().compress(p) for p in payloads]
+    log = np.arange(50, dtype=np.int64)
+
+    def as_messages(raws: list[bytes]) -> Messages:
+        return Messages(*pack_messages_with_log(raws, log[: len(raws)]))
+
+    stats = ReadStats()
+    out = decompress_messages(as_messages(frames), stats)
+    assert [out.raw(k) for k in range(out.n)] == payloads and stats.corrupt_blocks == 0
+    no_size = zstandard.ZstdCompressor(write_content_size=False).compress(payloads[10])
+    out = decompress_messages(as_messages([*frames[:10], no_size, *frames[11:]]), stats)
+    assert [out.raw(k) for k in range(out.n)] == payloads and stats.corrupt_blocks == 0
+    broken = bytearray(frames[20])
+    broken[-3:] = b"\xff\xff\xff"
+    out = decompress_messages(as_messages([*frames[:20], bytes(broken), *frames[21:]]), stats)
+    assert [out.raw(k) for k in range(out.n)] == payloads[:20] + payloads[21:]
+    assert out.log_ns.tolist() == [k for k in range(50) if k != 20]
+    assert stats.corrupt_blocks == 1 and stats.lost_messages == 1
+
+
+def pack_messages_with_log(
+    raws: list[bytes], log: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    buf, starts, lengths = pack_messages(raws)
+    return buf, log, starts, lengths
