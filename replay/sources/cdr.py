@@ -37,6 +37,7 @@ U32 = struct.Struct("<I")
 U16 = struct.Struct("<H")  # NavSatStatus.service follows the int8 status
 #: latitude, longitude, altitude, position_covariance[9], position_covariance_type (uint8)
 NAVSAT_TAIL = struct.Struct("<12dB")
+NAVSAT_DOUBLES = 12
 #: sensor_msgs/msg/Imu after its Header: orientation (x, y, z, w), orientation_covariance[9],
 #: angular_velocity (x, y, z), angular_velocity_covariance[9], linear_acceleration (x, y, z),
 #: linear_acceleration_covariance[9]: 37 float64.
@@ -80,8 +81,8 @@ def header_batch(buf: np.ndarray, starts: np.ndarray, lengths: np.ndarray, ros_v
     """The Headers of N messages at ``buf[starts[i] : starts[i] + lengths[i]]``."""
     starts = np.asarray(starts, np.int64)
     ends = starts + np.asarray(lengths, np.int64)
-    ok = lengths >= 16
-    head = gather(buf, np.where(ok, starts, 0), 16)
+    ok = lengths >= CDR_HEADER.size
+    head = gather(buf, np.where(ok, starts, 0), CDR_HEADER.size)
     words = np.ascontiguousarray(head).view("<u4")  # (N, 4): encapsulation|seq, sec, nanosec, frame_id length
     strlen = words[:, 3].astype(np.int64)
     if ros_version == 2:
@@ -89,7 +90,7 @@ def header_batch(buf: np.ndarray, starts: np.ndarray, lengths: np.ndarray, ros_v
         sec = words[:, 1].view("<i4").astype(np.int64)
     else:
         sec = words[:, 1].astype(np.int64)
-    body = starts + 16 + strlen
+    body = starts + CDR_HEADER.size + strlen  # the ROS 1 header has the same size (seq for encapsulation)
     ok &= body <= ends
     stamp = sec * 1_000_000_000 + words[:, 2].astype(np.int64)
     return HeaderBatch(np.where(ok, stamp, 0), np.where(ok, body, starts), ok)
@@ -150,8 +151,9 @@ def navsatfix_batch(
     ok = header.ok & (tail_at + NAVSAT_TAIL.size <= ends)
     status = gather(buf, np.where(ok, status_at, 0), 1)[:, 0].view(np.int8)
     tail = gather(buf, np.where(ok, tail_at, 0), NAVSAT_TAIL.size)
-    values = np.ascontiguousarray(tail[:, : 12 * 8]).view("<f8").astype(np.float64)
-    return NavSatFixBatch(header.stamp_ns, status, values, tail[:, 12 * 8], ok)
+    doubles = NAVSAT_DOUBLES * 8
+    values = np.ascontiguousarray(tail[:, :doubles]).view("<f8").astype(np.float64)
+    return NavSatFixBatch(header.stamp_ns, status, values, tail[:, doubles], ok)
 
 
 class ImageBatch(NamedTuple):

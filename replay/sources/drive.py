@@ -187,7 +187,7 @@ class Drive:
         text = f"{self.path}: {line}"
         if text not in self.warnings:
             self.warnings.append(text)
-            logger.warning(text)
+            logger.debug(text)
 
     def _opening_warnings(self, stats: ReadStats) -> None:
         kind = self.kind
@@ -223,12 +223,15 @@ class Drive:
         ordered = reorder_timed(self._decoded(windows, context), self.config, stats)
         first: int | None = None
         last = -(2**63)
-        for start, end, record in segment_timed(ordered, self.config, stats):
-            if first is None:
-                first = start
-            if end > last:
-                last = end
-            yield record
+        try:
+            for start, end, record in segment_timed(ordered, self.config, stats):
+                if first is None:
+                    first = start
+                if end > last:
+                    last = end
+                yield record
+        except OSError as err:  # the disk, not the data: nothing more can be read
+            raise DriveError(f"{self.path}: read error: {err.strerror or err}") from err
         self._finish(context, before, first, last)
 
     def _decoded(

@@ -91,6 +91,8 @@ MESSAGE_RECORD = np.dtype(
 #: message_start_time, message_end_time, uncompressed_size, uncompressed_crc; then compression
 #: (string) and the compressed records (uint64 length, bytes).
 CHUNK_HEAD = struct.Struct("<QQQI")
+#: Bytes read to parse a Chunk record's fields before its records (the compression name is short).
+CHUNK_HEAD_MAX = 4096
 #: message_start_time, message_end_time, chunk_start_offset, chunk_length; then
 #: message_index_offsets (map<uint16, uint64>), message_index_length (uint64), compression
 #: (string), compressed_size, uncompressed_size (uint64).
@@ -393,7 +395,8 @@ class McapFile:
                 last_chunk = None
             try:
                 if op == Op.CHUNK:
-                    last_chunk = self._chunk_record(pos, window.get(body, min(length, 4096)), length)
+                    head = window.get(body, min(length, CHUNK_HEAD_MAX))
+                    last_chunk = self._chunk_record(pos, head, length)
                     self._chunks.append(last_chunk)
                 elif op == Op.MESSAGE:
                     self._bare_message(pos, window.get(body, MESSAGE_HEAD.size), length)
@@ -440,7 +443,7 @@ class McapFile:
     def _add_cut_chunk(self, pos: int, window: _ScanWindow, size: int) -> None:
         """The chunk the file ends in: kept for the messages its first part holds."""
         try:
-            chunk = self._chunk_record(pos, window.get(pos + RECORD.size, 4096), 2**62)
+            chunk = self._chunk_record(pos, window.get(pos + RECORD.size, CHUNK_HEAD_MAX), 2**62)
         except Malformed:
             return
         chunk.records_size = max(0, min(chunk.records_size, size - chunk.records_offset))
@@ -527,7 +530,7 @@ class McapFile:
     def verify_chunk(self, chunk: ChunkRef) -> bool:
         """Whether the Chunk record is where the summary's index says, with the same sizes; takes
         the record's CRC (the index does not carry it)."""
-        head = read_at(self._file, chunk.offset, RECORD.size + 4096)
+        head = read_at(self._file, chunk.offset, RECORD.size + CHUNK_HEAD_MAX)
         if len(head) < RECORD.size:
             return False
         op, length = RECORD.unpack_from(head)

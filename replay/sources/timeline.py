@@ -23,9 +23,10 @@ thresholds of :class:`TimelineConfig`:
     or another gap comes first (then they were an island); memory holds at most one such part. A
     drive in which no part ever qualifies (a handful of records) is kept whole, with its gaps.
 (d) **Late records.** Records come out of a reorder buffer (:func:`reorder`) that sorts what
-    arrives up to ``reorder_window_s`` behind (by the container's log-time floor); a record more
-    than ``gap_s`` behind the newest data already yielded is dropped and counted, one that is
-    less late is yielded late (counted; the aligner gives it to the current frame).
+    arrives up to ``reorder_window_s`` behind (by the container's log-time floor); a record whose
+    time is more than ``gap_s`` behind the latest record time yielded (a batch's first sample) is
+    dropped and counted (array records lose only their late samples); one that is less late is
+    yielded late and counted (the aligner gives it to the current frame).
 
 Memory is bounded by the records that exist, never by the span of the clock: no rule allocates
 anything per unit of time. Every count goes into one :class:`TimelineStats`, and
