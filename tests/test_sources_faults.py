@@ -352,3 +352,18 @@ def test_cut_and_damaged_sqlite3_storage(drive: RichDrive, tmp_path: Path, seed:
     finally:
         tracemalloc.stop()
     assert sum(outcomes.values()) == 32
+
+
+def test_rosbag2_compressed_file_by_file_and_cut(drive: RichDrive, tmp_path: Path) -> None:
+    """A ``.mcap.zstd`` storage file (compression mode "file") cut short: decompressed as far as
+    it goes, then read up to the cut like a bare MCAP file."""
+    drive = rich_drive(np.random.default_rng(11), seconds=12.0)  # several zstd blocks of 128 KiB
+    bag = write_drive(drive, tmp_path / "bag", "rosbag2", compression="zstd", compression_mode="file")
+    (storage,) = bag.glob("*.mcap.zstd")
+    blob = storage.read_bytes()
+    full = expected_stream(drive)
+    storage.write_bytes(blob[: len(blob) * 2 // 3])
+    got = attempt(bag).stream
+    assert got is not None
+    assert_subset(got, full)
+    assert got.partial and 0 < len(got.can) < len(full.can)

@@ -421,3 +421,39 @@ def pack_messages_with_log(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     buf, starts, lengths = pack_messages(raws)
     return buf, log, starts, lengths
+
+
+def test_a_split_rosbag2_reads_its_files_in_order(tmp_path: Path, rng: np.random.Generator) -> None:
+    """A bag recorded in several files (``ros2 bag record --max-bag-size``): metadata.yaml lists
+    them, and their records come in one time order, as from one file."""
+    from ruamel.yaml import YAML
+
+    whole = rich_drive(rng, seconds=4.0)
+    first, second = RichDrive(), RichDrive()
+    for name in ("gps", "images", "texts"):
+        items = getattr(whole, name)
+        getattr(first, name).extend(i for i in items if i.t_ns < T0 + 2 * 10**9)
+        getattr(second, name).extend(i for i in items if i.t_ns >= T0 + 2 * 10**9)
+    for name in ("can", "imu"):
+        items = getattr(whole, name)
+        getattr(first, name).extend(i for i in items if i[0] < T0 + 2 * 10**9)
+        getattr(second, name).extend(i for i in items if i[0] >= T0 + 2 * 10**9)
+    bag = tmp_path / "split"
+    parts = [write_drive(part, tmp_path / f"part{k}", "rosbag2") for k, part in enumerate((first, second))]
+    bag.mkdir()
+    yaml = YAML(typ="safe")
+    meta = yaml.load((parts[0] / "metadata.yaml").read_text())
+    names = []
+    for k, part in enumerate(parts):
+        (storage,) = part.glob("*.mcap")
+        names.append(f"split_{k}.mcap")
+        storage.rename(bag / names[-1])
+    meta["rosbag2_bagfile_information"]["relative_file_paths"] = names
+    meta["rosbag2_bagfile_information"]["message_count"] = 0
+    for topic in meta["rosbag2_bagfile_information"]["topics_with_message_count"]:
+        topic["message_count"] = 0  # unknown here: the report then counts what it reads
+    with (bag / "metadata.yaml").open("w") as f:
+        yaml.dump(meta, f)
+    got = read_stream(bag)
+    assert got.same_records(expected_stream(whole))
+    assert got.warnings == []

@@ -30,6 +30,7 @@ import logging
 import os
 import struct
 import zlib
+from array import array
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from enum import IntEnum
@@ -227,7 +228,8 @@ class McapFile:
         self.start_ns = 0
         self.end_ns = 0
         self._chunks: list[ChunkRef] = []
-        self._unchunked: dict[int, tuple[list[int], list[int], list[int]]] = {}
+        #: messages outside chunks, per channel: log times, payload offsets, lengths (8 bytes each)
+        self._unchunked: dict[int, tuple[array[int], array[int], array[int]]] = {}
         self._channel_counts: dict[int, int] | None = None
         try:
             self._file: BinaryIO = path.open("rb")
@@ -273,7 +275,8 @@ class McapFile:
         times = [(c.start_ns, c.end_ns) for c in self._chunks if c.start_ns or c.end_ns]
         for logs, _, _ in self._unchunked.values():
             if logs:
-                times.append((min(logs), max(logs)))
+                values = np.frombuffer(logs, np.int64)
+                times.append((int(values.min()), int(values.max())))
         if times:
             self.start_ns = min(t[0] for t in times)
             self.end_ns = max(t[1] for t in times)
@@ -454,7 +457,10 @@ class McapFile:
         if len(head) < MESSAGE_HEAD.size or length < MESSAGE_HEAD.size:
             raise Malformed("message record shorter than its header")
         channel_id, _, log_time, _ = MESSAGE_HEAD.unpack_from(head)
-        logs, starts, lengths = self._unchunked.setdefault(channel_id, ([], [], []))
+        found = self._unchunked.get(channel_id)
+        if found is None:
+            found = self._unchunked[channel_id] = (array("q"), array("q"), array("q"))
+        logs, starts, lengths = found
         logs.append(min(log_time, LATEST))
         starts.append(pos + MESSAGE_PAYLOAD)
         lengths.append(length - MESSAGE_HEAD.size)
@@ -494,11 +500,11 @@ class McapFile:
             topic = wanted.get(channel_id)
             if topic is None or not logs:
                 continue
-            log = np.asarray(logs, np.int64)
+            log = np.frombuffer(logs, np.int64)
             order = np.argsort(log, kind="stable")
             log = log[order]
-            begin = np.asarray(starts, np.int64)[order]
-            size = np.asarray(lengths, np.int64)[order]
+            begin = np.frombuffer(starts, np.int64)[order]
+            size = np.frombuffer(lengths, np.int64)[order]
             for lo in range(0, len(log), UNCHUNKED_RUN):
                 hi = lo + UNCHUNKED_RUN
                 loader = _RunLoader(self, topic, log[lo:hi], begin[lo:hi], size[lo:hi])

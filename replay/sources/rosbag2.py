@@ -40,7 +40,6 @@ from replay.sources.blocks import (
     chain_windows,
 )
 from replay.sources.compression import CorruptData, decompress_zstd_frames, open_zstd_file, zstd_message
-from replay.sources.mcap import MAGIC as MCAP_MAGIC
 from replay.sources.mcap import McapFile
 
 logger = logging.getLogger(__name__)
@@ -128,16 +127,18 @@ class Rosbag2:
     def _open_part(self, file: Path) -> McapFile | SqliteFile:
         if not file.is_file():
             raise ContainerError(f"storage file {file.name} is missing")
+        name = file.name
         if self.meta is not None and self.meta.compression_mode == "file":
             file = self._decompressed(file)
-        with file.open("rb") as f:
-            head = f.read(len(MCAP_MAGIC))
+        storage = self.meta.storage if self.meta is not None else None
+        if storage is None:
+            storage = "sqlite3" if file.suffix == ".db3" else "mcap"
         try:
-            if head == MCAP_MAGIC:
+            if storage == "mcap":
                 return McapFile(file)
             return SqliteFile(file)
         except ContainerError as err:
-            raise ContainerError(f"{file.name}: {err}") from err
+            raise ContainerError(f"{name}: {err}") from err
 
     def _decompressed(self, file: Path) -> Path:
         """A whole-file zstd storage file decompressed into a temporary file (as far as it goes)."""
