@@ -91,10 +91,9 @@ Decoder = Callable[[Stream, Messages, DecodeContext], list[DriveRecord]]
 
 
 def _stamp(msg: Any) -> int:
+    """A deserialized message's header stamp in ns (rosbags spells ROS 1 time as ROS 2's)."""
     stamp = msg.header.stamp
-    if hasattr(stamp, "nanosec"):
-        return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
-    return int(stamp.sec) * 1_000_000_000 + int(stamp.nsec)  # pragma: no cover - ROS 1 spelling
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
 
 
 # --- per message ------------------------------------------------------------------------------------
@@ -278,8 +277,9 @@ def _repair_can(
         frames["can_id"][i] = msg.id
         frames["is_extended"][i] = msg.is_extended
         frames["is_error"][i] = msg.is_error
-        frames["is_rtr"][i] = bool(getattr(msg, "is_rtr", False))
-        length = int(msg.len) if hasattr(msg, "len") else int(msg.dlc)
+        fd = stream.msgtype == CAN_FD_TYPE  # FdFrame: no remote frames, the length is "len"
+        frames["is_rtr"][i] = False if fd else bool(msg.is_rtr)
+        length = int(msg.len) if fd else int(msg.dlc)
         frames["dlc"][i] = min(length, len(payload), width)
         frames["data"][i] = 0
         frames["data"][i, : len(payload)] = payload

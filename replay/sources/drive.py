@@ -61,6 +61,8 @@ class Container(Protocol):
 
     start_ns: int
     end_ns: int
+    #: every file of the container (a rosbag2 directory: its metadata and storage files)
+    files: tuple[Path, ...]
 
     def ros_version(self, topic: str) -> int: ...
 
@@ -155,7 +157,7 @@ class Drive:
         self.kind = kind
         self.config = config
         self._container: Container | None = container
-        self.files: tuple[Path, ...] = tuple(getattr(container, "files", (path,)))
+        self.files: tuple[Path, ...] = container.files
         self.start_ns = container.start_ns
         self.end_ns = max(container.end_ns, container.start_ns)
         self.warnings: list[str] = []

@@ -223,6 +223,7 @@ class McapFile:
 
     def __init__(self, path: Path) -> None:
         self.path = path
+        self.files: tuple[Path, ...] = (path,)
         self.stats = ReadStats()
         self.channels: dict[int, Channel] = {}
         self.start_ns = 0

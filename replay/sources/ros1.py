@@ -147,6 +147,7 @@ class Ros1Bag:
 
     def __init__(self, path: Path) -> None:
         self.path = path
+        self.files: tuple[Path, ...] = (path,)
         self.stats = ReadStats()
         self.connections: dict[int, Connection] = {}
         self.start_ns = 0

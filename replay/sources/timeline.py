@@ -396,10 +396,14 @@ def _island(
     return held
 
 
+def _topic(record: DriveRecord) -> str:
+    return "" if isinstance(record, Gap) else record.topic
+
+
 def _drop_held(parts: list[_Part], stats: TimelineStats) -> None:
     for part in parts:
         for record in part.records:
-            topic = getattr(record, "topic", "")
+            topic = _topic(record)
             stats.rogue_dropped[topic] += count(record)
             if stats.first_rogue is None:
                 stats.first_rogue = (topic, span(record)[0])
@@ -410,7 +414,7 @@ def _drop_late(record: DriveRecord, limit: int, now: int, stats: TimelineStats) 
     first, _ = span(record)
     if first >= limit or isinstance(record, Gap):
         return record
-    topic = getattr(record, "topic", "")
+    topic = _topic(record)
     if isinstance(record, CanBatch | SignalSamples):
         keep = record.t_ns >= limit
         dropped = int((~keep).sum())
