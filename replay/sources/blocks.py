@@ -88,6 +88,7 @@ class ReadStats:
     first_corrupt: str = ""  # what was wrong with the first of them, where
     lost_messages: int = 0  # messages known to exist and not read (damaged index entries, ...)
     cut_at: int | None = None  # byte offset where a file cut short ends
+    cut_file: str = ""  # which file of the drive that is, when it has several
     scan: str = ""  # why the container was read by a linear scan instead of its index, if it was
     damaged_index: bool = False  # the scan was because the index is damaged (not merely absent)
     notes: list[str] = field(default_factory=list)  # other one-line remarks, in order
@@ -101,8 +102,8 @@ class ReadStats:
         if not self.first_corrupt:
             self.first_corrupt = f"{where}: {cause}"
 
-    def merge(self, other: ReadStats) -> None:
-        """Add ``other`` (another file of the same drive) to these counts."""
+    def merge(self, other: ReadStats, name: str = "") -> None:
+        """Add ``other`` (the counts of the drive's file ``name``) to these counts."""
         self.messages += other.messages
         if other.expected is not None:
             self.expected = (self.expected or 0) + other.expected
@@ -110,7 +111,7 @@ class ReadStats:
         self.first_corrupt = self.first_corrupt or other.first_corrupt
         self.lost_messages += other.lost_messages
         if other.cut_at is not None and self.cut_at is None:
-            self.cut_at = other.cut_at
+            self.cut_at, self.cut_file = other.cut_at, other.cut_file or name
         self.scan = self.scan or other.scan
         self.damaged_index = self.damaged_index or other.damaged_index
         self.notes.extend(other.notes)

@@ -195,7 +195,7 @@ class Drive:
         kind = self.kind
         if stats.cut_at is not None:
             self._warn(
-                f"truncated {kind} (cut inside the record at byte {stats.cut_at:,}); "
+                f"truncated {kind} (cut inside the record at byte {stats.cut_at:,}{_of(stats)}); "
                 "reading every complete message before the cut"
             )
         elif stats.scan.startswith("no footer"):
@@ -280,7 +280,7 @@ class Drive:
         if lost:
             parts.append(f"{lost:,} messages of damaged parts lost")
         if stats.cut_at is not None:
-            parts.append(f"cut inside the record at byte {stats.cut_at:,}")
+            parts.append(f"cut inside the record at byte {stats.cut_at:,}{_of(stats)}")
         if stats.scan and not (stats.cut_at is not None and stats.scan.startswith(("no footer", "no index"))):
             parts.append(f"read by a linear scan: {stats.scan}")
         self.read_report = "; ".join(parts)
@@ -304,3 +304,7 @@ class Drive:
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
         self.close()
+
+
+def _of(stats: ReadStats) -> str:
+    return f" of {stats.cut_file}" if stats.cut_file else ""

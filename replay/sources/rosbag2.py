@@ -171,7 +171,7 @@ class Rosbag2:
     def stats(self) -> ReadStats:
         total = ReadStats(notes=list(self.notes))
         for part in self._parts:
-            total.merge(part.stats)
+            total.merge(part.stats, part.path.name)
         return total
 
     def expected(self, topics: set[str]) -> int | None:
