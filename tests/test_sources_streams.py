@@ -457,3 +457,39 @@ def test_a_split_rosbag2_reads_its_files_in_order(tmp_path: Path, rng: np.random
     got = read_stream(bag)
     assert got.same_records(expected_stream(whole))
     assert got.warnings == []
+
+
+def test_mcap_with_ros1_messages(tmp_path: Path) -> None:
+    """MCAP's ros1 profile: channels whose message encoding is "ros1" are read with the ROS 1
+    layouts (schema names in ROS 1 spelling); other encodings are not offered as streams."""
+    from mcap.writer import Writer
+
+    store = typestore_for(1)
+    t = store.types
+    path = tmp_path / "ros1.mcap"
+    with path.open("wb") as f:
+        writer = Writer(f)
+        writer.start(profile="ros1", library="replay tests")
+        gps = writer.register_channel(
+            "/fix", "ros1", writer.register_schema("sensor_msgs/NavSatFix", "ros1msg", b"")
+        )
+        other = writer.register_channel("/json", "json", writer.register_schema("Thing", "jsonschema", b"{}"))
+        for k in range(20):
+            stamp = t["builtin_interfaces/msg/Time"](1_767_225_600 + k, 0)
+            msg = t["sensor_msgs/msg/NavSatFix"](
+                header=t["std_msgs/msg/Header"](k, stamp, "gps"),
+                status=t["sensor_msgs/msg/NavSatStatus"](status=0, service=1),
+                latitude=60.0 + k,
+                longitude=25.0,
+                altitude=1.0,
+                position_covariance=np.zeros(9),
+                position_covariance_type=0,
+            )
+            raw = bytes(store.serialize_ros1(msg, "sensor_msgs/msg/NavSatFix"))
+            writer.add_message(gps, (1_767_225_600 + k) * 10**9, raw, (1_767_225_600 + k) * 10**9)
+            writer.add_message(other, (1_767_225_600 + k) * 10**9, b"{}", (1_767_225_600 + k) * 10**9)
+        writer.finish()
+    with open_drive(path) as drive:
+        assert drive.streams["gps"] == ["/fix"]
+        fixes = list(drive.records())
+    assert [f.lat for f in fixes] == [60.0 + k for k in range(20)]  # type: ignore[union-attr]
