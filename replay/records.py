@@ -1,8 +1,10 @@
 """Records the drive reader yields, one per message, in time order.
 
 Every timestamp is an ``int`` of nanoseconds since the Unix epoch: the message's header stamp when
-non-zero, else the container's log time (the contract's clock). Image bytes are passed through
-untouched (never decoded or copied into numpy) so a camera stream costs almost nothing to read.
+non-zero, else the container's log time (the contract's clock); a stamp further than
+``TimelineConfig.max_stamp_skew_s`` (60 s) from its log time is not trusted and the log time is
+used (:mod:`replay.sources.timeline`). Image bytes are passed through untouched (never decoded or
+copied into numpy) so a camera stream costs almost nothing to read.
 """
 
 from __future__ import annotations
@@ -32,9 +34,12 @@ class CanBatch:
     """Consecutive raw CAN frames of one topic, as arrays (decoded in bulk).
 
     ``dlc`` is the payload length in bytes (0..8 for classic CAN, 0..64 for CAN FD); ``data`` is
-    (N, W) uint8 with W = 8 (classic) or 64 (CAN FD), zero-padded past ``dlc``. Remote (RTR) and
-    error frames are carried with their flags set, so the decoder can skip and count them. Ordering
-    across batches and other records is by ``t_ns[0]``; within a batch the times are non-decreasing.
+    (N, W) uint8 with W = 8 (classic ``can_msgs/msg/Frame``) or 64 (CAN FD,
+    ``ros2_socketcan_msgs/msg/FdFrame``), zero-padded past ``dlc``; one topic gives one width.
+    Remote (RTR) and error frames are carried with their flags set, so the decoder can skip and
+    count them (CAN FD has no remote frames: ``is_rtr`` is all False). Ordering across batches and
+    other records is by ``t_ns[0]``; within a batch the times are non-decreasing, and no two
+    consecutive frames are further apart than the reader's gap threshold (a gap cuts the batch).
     """
 
     topic: str
@@ -82,7 +87,10 @@ class SignalSamples:
     ``values`` maps a canonical signal name (:data:`estimator.observation.CANONICAL_SIGNALS`, in its
     canonical unit and sign) to a float64 array aligned with ``t_ns``. The aligner merges these like
     decoded CAN series; a signal the CAN signal map provides is taken from CAN, not from here.
-    ``t_ns`` (N,) int64 is non-decreasing; ordering across records is by ``t_ns[0]``.
+    ``t_ns`` (N,) int64 is non-decreasing; ordering across records is by ``t_ns[0]``. From an IMU
+    (``source="imu"``): ``yaw_rate`` (deg/s, positive left: angular_velocity.z), ``long_accel`` and
+    ``lat_accel`` (m/s^2: linear_acceleration.x and .y, REP-103 body frame, gravity not removed
+    from z, which is not used).
     """
 
     topic: str
