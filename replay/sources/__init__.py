@@ -12,9 +12,9 @@ step:
 ``cdr``             fast paths for CDR and ROS 1 bytes; ``can_wire``: the CAN frame wire formats
 ``timeline``        :class:`TimelineConfig` and the time rules (stamps, gaps, islands, late records)
 ``blocks``          what containers yield (windows of messages) and the merge of their blocks
-``mcap``            bare MCAP: indexed chunk reader and linear scan
+``mcap``            bare MCAP: indexed chunk reader and linear scan (``mcap_records``: the layouts)
 ``rosbag2``         rosbag2 directories: metadata, MCAP and sqlite3 storage, per-message/file zstd
-``ros1``            ROS 1 bags (format 2.0): chunks and index data, bz2/lz4
+``ros1``            ROS 1 bags (format 2.0): chunks and index data, bz2/lz4 (``ros1_records``)
 ``compression``     zstd / lz4 / bz2 with their real errors, bounded
 ``typestore``       rosbags (version-checked): typestores and the generic deserializer
 ==================  ================================================================================

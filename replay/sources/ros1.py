@@ -8,6 +8,7 @@ none/bz2/lz4, ``size``: their data is MessageData and Connection records), each 
 IndexData per connection in it (``ver`` 1, ``conn``, ``count``; data: ``count`` x (time, offset in
 the uncompressed chunk)), and at ``index_pos`` the Connection records and one ChunkInfo per chunk
 (``ver`` 1, ``chunk_pos``, ``start_time``, ``end_time``, ``count``; data: ``count`` x (conn, messages)).
+The layouts and their parsing are in :mod:`~replay.sources.ros1_records`.
 
 Indexed reading: the ChunkInfos give each chunk's position and time range; a chunk holding no
 selected connection is skipped without decompressing it; the IndexData after a chunk gives every
@@ -22,98 +23,40 @@ from __future__ import annotations
 
 import logging
 import os
-import struct
 from collections.abc import Iterator
 from dataclasses import dataclass, field
-from enum import IntEnum
 from pathlib import Path
 from typing import BinaryIO
 
 import numpy as np
 
 from replay.sources.blocks import Block, ContainerError, Messages, ReadStats, Window, merge_blocks, read_at
-from replay.sources.cdr import gather
 from replay.sources.compression import CorruptData, decompress, decompress_prefix
 from replay.sources.names import normalize_msgtype
+from replay.sources.ros1_records import (
+    CHUNK_INFO_ENTRY,
+    INDEX_ENTRY,
+    MAGIC,
+    U32,
+    U64,
+    Malformed,
+    Op,
+    field_value,
+    header_fields,
+    message_spans,
+    op_of,
+    time_value,
+    walk_chunk,
+    walk_holes,
+)
 
 logger = logging.getLogger(__name__)
 
-MAGIC = b"#ROSBAG V2.0\n"
+__all__ = ["MAGIC", "Ros1Bag"]
 
-
-class Op(IntEnum):
-    """ROS 1 bag record kinds (the ``op`` header field)."""
-
-    MESSAGE_DATA = 0x02
-    BAG_HEADER = 0x03
-    INDEX_DATA = 0x04
-    CHUNK = 0x05
-    CHUNK_INFO = 0x06
-    CONNECTION = 0x07
-
-
-U32 = struct.Struct("<I")
-U64 = struct.Struct("<Q")
-TIME = struct.Struct("<II")  # secs, nsecs
-INDEX_ENTRY = np.dtype([("sec", "<u4"), ("nsec", "<u4"), ("offset", "<u4")])
-CHUNK_INFO_ENTRY = np.dtype([("conn", "<u4"), ("count", "<u4")])
-#: A MessageData header: the fields op (1 byte), conn (uint32) and time (8 bytes), each with its
-#: uint32 length and "name=": 8 + 13 + 17 bytes.
-MESSAGE_HEADER_SIZE = 38
-#: Where the op field (``\x04\x00\x00\x00op=\x02``) can start within that header (any field order).
-MESSAGE_OP_FIELD = b"\x04\x00\x00\x00op=\x02"
-MESSAGE_OP_POSITIONS = (0, 13, 17, 30)
-#: ... and the time field (``\x0d\x00\x00\x00time=`` and 8 bytes).
-MESSAGE_TIME_FIELD = b"\x0d\x00\x00\x00time="
-MESSAGE_TIME_POSITIONS = (0, 8, 13, 21)
 #: Chunks that claim to decompress to more than this are corrupt.
 MAX_CHUNK_BYTES = 1 << 30
 MAX_HEADER_BYTES = 1 << 20
-
-
-class Malformed(ValueError):
-    """A record that does not parse."""
-
-
-def header_fields(blob: bytes) -> dict[str, bytes]:
-    """A record header's fields (name -> raw value)."""
-    fields: dict[str, bytes] = {}
-    pos = 0
-    while pos < len(blob):
-        if pos + U32.size > len(blob):
-            raise Malformed("header ends inside a field length")
-        (size,) = U32.unpack_from(blob, pos)
-        start, end = pos + U32.size, pos + U32.size + size
-        if end > len(blob):
-            raise Malformed("header field longer than its header")
-        name, sep, value = blob[start:end].partition(b"=")
-        if not sep:
-            raise Malformed("header field without '='")
-        fields[name.decode("latin-1")] = value
-        pos = end
-    return fields
-
-
-def _field(fields: dict[str, bytes], name: str, layout: struct.Struct) -> int:
-    value = fields.get(name)
-    if value is None or len(value) != layout.size:
-        raise Malformed(f"header field {name!r} missing or of the wrong size")
-    return int(layout.unpack(value)[0])
-
-
-def _time(fields: dict[str, bytes], name: str) -> int:
-    value = fields.get(name)
-    if value is None or len(value) != TIME.size:
-        raise Malformed(f"header field {name!r} missing or of the wrong size")
-    sec, nsec = TIME.unpack(value)
-    return sec * 1_000_000_000 + nsec
-
-
-def _op(fields: dict[str, bytes]) -> int:
-    value = fields.get("op")
-    if value is None or len(value) != 1:
-        raise Malformed("record without an op field")
-    return value[0]
 
 
 @dataclass(frozen=True, slots=True)
@@ -208,11 +151,11 @@ class Ros1Bag:
             raise ContainerError("not a ROS 1 bag of format 2.0")
         try:
             fields, _, _, end = self._record(len(MAGIC))
-            if _op(fields) != Op.BAG_HEADER:
+            if op_of(fields) != Op.BAG_HEADER:
                 raise Malformed("first record is not the bag header")
-            index_pos = _field(fields, "index_pos", U64)
-            conn_count = _field(fields, "conn_count", U32)
-            chunk_count = _field(fields, "chunk_count", U32)
+            index_pos = field_value(fields, "index_pos", U64)
+            conn_count = field_value(fields, "conn_count", U32)
+            chunk_count = field_value(fields, "chunk_count", U32)
         except Malformed as err:
             raise ContainerError(f"damaged bag header ({err})") from err
         self._data_start = end
@@ -245,23 +188,23 @@ class Ros1Bag:
         try:
             for _ in range(conn_count):
                 fields, data_pos, data_len, pos = self._record(pos)
-                if _op(fields) != Op.CONNECTION or pos > self._size:
+                if op_of(fields) != Op.CONNECTION or pos > self._size:
                     raise Malformed("expected a connection record")
                 connection = self._connection(fields, read_at(self._file, data_pos, data_len))
                 self.connections[connection.id] = connection
             for _ in range(chunk_count):
                 fields, data_pos, data_len, pos = self._record(pos)
-                if _op(fields) != Op.CHUNK_INFO or _field(fields, "ver", U32) != 1 or pos > self._size:
+                if op_of(fields) != Op.CHUNK_INFO or field_value(fields, "ver", U32) != 1 or pos > self._size:
                     raise Malformed("expected a chunk info record")
                 entries = np.frombuffer(read_at(self._file, data_pos, data_len), CHUNK_INFO_ENTRY)
-                chunk_pos = _field(fields, "chunk_pos", U64)
+                chunk_pos = field_value(fields, "chunk_pos", U64)
                 if not self._data_start <= chunk_pos < index_pos:
                     raise Malformed(f"chunk position {chunk_pos:,} outside the data")
                 counts = dict(zip(entries["conn"].tolist(), entries["count"].tolist(), strict=True))
                 for cid, n in counts.items():
                     declared[cid] = declared.get(cid, 0) + n
-                chunks.append(ChunkRef(chunk_pos, _time(fields, "start_time"), counts=counts))
-                ends.append(_time(fields, "end_time"))
+                chunks.append(ChunkRef(chunk_pos, time_value(fields, "start_time"), counts=counts))
+                ends.append(time_value(fields, "end_time"))
         except (Malformed, ValueError) as err:
             return f"damaged index ({err})"
         self._chunks = chunks
@@ -270,7 +213,7 @@ class Ros1Bag:
         return ""
 
     def _connection(self, fields: dict[str, bytes], data: bytes) -> Connection:
-        conn = _field(fields, "conn", U32)
+        conn = field_value(fields, "conn", U32)
         details = header_fields(data)
         try:
             topic = fields["topic"].decode()
@@ -286,7 +229,7 @@ class Ros1Bag:
         while pos < self._size:
             try:
                 fields, data_pos, data_len, end = self._record(pos)
-                op = _op(fields)
+                op = op_of(fields)
             except Malformed as err:
                 self.stats.cut_at = pos
                 if pos + U32.size <= self._size and "file ends" not in str(err):
@@ -315,16 +258,16 @@ class Ros1Bag:
         self, fields: dict[str, bytes], pos: int, data_pos: int, data_len: int, complete: bool
     ) -> ChunkRef:
         compression = fields.get("compression", b"").decode("latin-1")
-        size = _field(fields, "size", U32)
+        size = field_value(fields, "size", U32)
         chunk = ChunkRef(pos, 0, compression, size, data_pos, data_len, complete=complete)
         self._chunks.append(chunk)
         return chunk
 
     @staticmethod
     def _add_index(chunk: ChunkRef, fields: dict[str, bytes], data: bytes) -> None:
-        if _field(fields, "ver", U32) != 1:
+        if field_value(fields, "ver", U32) != 1:
             raise Malformed("index data of an unknown version")
-        conn = _field(fields, "conn", U32)
+        conn = field_value(fields, "conn", U32)
         if len(data) % INDEX_ENTRY.itemsize:
             raise Malformed("index data with a partial entry")
         entries = np.frombuffer(data, INDEX_ENTRY)
@@ -391,17 +334,17 @@ class Ros1Bag:
         where = f"chunk at byte {chunk.pos:,}"
         try:
             fields, data_pos, data_len, end = self._record(chunk.pos)
-            if _op(fields) != Op.CHUNK or end > self._size:
+            if op_of(fields) != Op.CHUNK or end > self._size:
                 raise Malformed("no chunk record where the index says")
             chunk.compression = fields.get("compression", b"").decode("latin-1")
-            chunk.size = _field(fields, "size", U32)
+            chunk.size = field_value(fields, "size", U32)
             chunk.data_pos, chunk.data_len = data_pos, data_len
             pos = end
             index: dict[int, tuple[np.ndarray, np.ndarray]] = {}
             chunk.index = index
             for _ in range(len(chunk.counts)):
                 fields, data_pos, data_len, pos = self._record(pos)
-                if _op(fields) != Op.INDEX_DATA or pos > self._size:
+                if op_of(fields) != Op.INDEX_DATA or pos > self._size:
                     break
                 self._add_index(chunk, fields, read_at(self._file, data_pos, data_len))
             if set(index) != set(chunk.counts):
@@ -454,146 +397,6 @@ class _ChunkLoader:
             out.setdefault(wanted[cid], []).append(Messages(buf, log, starts, lengths))
             bag.stats.messages += len(log)
         return out
-
-
-def message_spans(buf: np.ndarray, offsets: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
-    """(log times, data starts, data lengths) of the MessageData records at ``offsets`` of a chunk
-    (the times from the records' own headers), or None when any offset does not hold a whole
-    MessageData record (then the chunk is walked)."""
-    n = len(buf)
-    if not len(offsets):
-        return offsets, offsets, offsets
-    head_size = U32.size + MESSAGE_HEADER_SIZE + U32.size
-    if offsets.min() < 0 or offsets.max() + head_size > n:
-        return None
-    head = gather(buf, offsets, head_size)
-    header_len = head[:, : U32.size].view("<u4")[:, 0]
-    data_len = head[:, U32.size + MESSAGE_HEADER_SIZE :].view("<u4")[:, 0].astype(np.int64)
-    fields = head[:, U32.size : U32.size + MESSAGE_HEADER_SIZE]
-    is_message = _field_at(fields, MESSAGE_OP_FIELD, MESSAGE_OP_POSITIONS) >= 0
-    time_at = _field_at(fields, MESSAGE_TIME_FIELD, MESSAGE_TIME_POSITIONS)
-    starts = offsets + head_size
-    valid = (header_len == MESSAGE_HEADER_SIZE) & is_message & (time_at >= 0) & (starts + data_len <= n)
-    if not valid.all():
-        return None
-    value = time_at + len(MESSAGE_TIME_FIELD)
-    words = gather(head.reshape(-1), np.arange(len(offsets)) * head_size + U32.size + value, TIME.size)
-    sec_nsec = words.view("<u4").astype(np.int64)
-    return sec_nsec[:, 0] * 1_000_000_000 + sec_nsec[:, 1], starts, data_len
-
-
-def _field_at(fields: np.ndarray, pattern: bytes, positions: tuple[int, ...]) -> np.ndarray:
-    """Per row, where in the header ``pattern`` (a field's length and name) starts, or -1.
-
-    A bag's writer puts the fields in one order, so the position found in the first row is tried
-    on every row at once first; only rows that differ try the others."""
-    found = np.full(len(fields), -1, np.int64)
-    if not len(fields):
-        return found
-    first_row = fields[0].tobytes()
-    order = sorted(positions, key=lambda at: first_row[at : at + len(pattern)] != pattern)
-    for at in order:
-        todo = found < 0
-        if not todo.any():
-            break
-        hit = np.ones(len(fields), bool)
-        for begin in range(0, len(pattern), 8):  # compare 8 bytes at a time, as integers
-            piece = pattern[begin : begin + 8]
-            word = int.from_bytes(piece.ljust(8, b"\0"), "little")
-            columns = np.zeros((len(fields), 8), np.uint8)
-            columns[:, : len(piece)] = fields[:, at + begin : at + begin + len(piece)]
-            hit &= columns.view("<u8")[:, 0] == word
-        found[todo & hit] = at
-    return found
-
-
-@dataclass
-class ChunkWalk:
-    messages: dict[int, tuple[list[int], list[int], list[int]]]
-    connections: list[tuple[dict[str, bytes], bytes]]
-    damaged_at: int | None
-
-    def arrays(self) -> dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]]:
-        return {
-            cid: (np.asarray(log, np.int64), np.asarray(starts, np.int64), np.asarray(lengths, np.int64))
-            for cid, (log, starts, lengths) in self.messages.items()
-        }
-
-
-def walk_chunk(data: bytes, wanted: set[int] | None = None) -> ChunkWalk:
-    """Every record of a decompressed chunk, in order, up to its end or the first damaged record."""
-    messages: dict[int, tuple[list[int], list[int], list[int]]] = {}
-    connections: list[tuple[dict[str, bytes], bytes]] = []
-    n = len(data)
-    pos = 0
-    damaged: int | None = None
-    while pos < n:
-        if pos + U32.size > n:
-            damaged = pos
-            break
-        (header_len,) = U32.unpack_from(data, pos)
-        data_len_at = pos + U32.size + header_len
-        if data_len_at + U32.size > n:
-            damaged = pos
-            break
-        (data_len,) = U32.unpack_from(data, data_len_at)
-        start = data_len_at + U32.size
-        end = start + data_len
-        if end > n:
-            damaged = pos
-            break
-        try:
-            fields = header_fields(data[pos + U32.size : data_len_at])
-            op = _op(fields)
-            if op == Op.MESSAGE_DATA:
-                conn = _field(fields, "conn", U32)
-                if wanted is None or conn in wanted:
-                    found = messages.setdefault(conn, ([], [], []))
-                    found[0].append(_time(fields, "time"))
-                    found[1].append(start)
-                    found[2].append(data_len)
-            elif op == Op.CONNECTION:
-                connections.append((fields, data[start:end]))
-        except Malformed:
-            damaged = pos
-            break
-        pos = end
-    return ChunkWalk(messages, connections, damaged)
-
-
-def walk_holes(data: bytes, offsets: np.ndarray) -> ChunkWalk:
-    """The records of a chunk that its IndexData does not list (its connections): the messages at
-    ``offsets`` are stepped over with numpy, the rest walked. A bad offset walks the whole chunk."""
-    buf = np.frombuffer(data, np.uint8)
-    order = np.sort(np.asarray(offsets, np.int64))
-    n = len(buf)
-    if not len(order) or order[0] < 0 or order[-1] + 2 * U32.size > n:
-        return walk_chunk(data)
-    header_len = _u32_at(buf, order)
-    data_len_at = order + U32.size + header_len
-    if (data_len_at + U32.size > n).any():
-        return walk_chunk(data)
-    ends = data_len_at + U32.size + _u32_at(buf, data_len_at)
-    if (ends > n).any() or (ends[:-1] > order[1:]).any():
-        return walk_chunk(data)
-    holes = [(0, int(order[0]))] if order[0] > 0 else []
-    gaps = np.flatnonzero(ends[:-1] != order[1:])
-    holes += [(int(ends[i]), int(order[i + 1])) for i in gaps.tolist()]
-    if ends[-1] < n:
-        holes.append((int(ends[-1]), n))
-    walk = ChunkWalk({}, [], None)
-    for begin, end in holes:
-        part = walk_chunk(data[begin:end])
-        walk.connections.extend(part.connections)
-        if part.damaged_at is not None and walk.damaged_at is None:
-            walk.damaged_at = begin + part.damaged_at
-    return walk
-
-
-def _u32_at(buf: np.ndarray, offsets: np.ndarray) -> np.ndarray:
-    return (
-        np.ascontiguousarray(buf[offsets[:, None] + np.arange(U32.size)]).view("<u4")[:, 0].astype(np.int64)
-    )
 
 
 def _connections_in(chunk: ChunkRef) -> set[int] | None:
