@@ -165,7 +165,7 @@ class Ros1Bag:
             self.stats.damaged_index = True
             self.connections.clear()
             self._chunks = []
-            self._scan()
+            self._scan(index_pos)
             if index_pos >= self._size and self.stats.cut_at is None:  # the index was cut off
                 self.stats.cut_at = self._size
         times = [c.start_ns for c in self._chunks if c.start_ns]
@@ -222,11 +222,13 @@ class Ros1Bag:
             raise Malformed(f"connection record without topic or type ({err})") from err
         return Connection(conn, topic, normalize_msgtype(msgtype))
 
-    def _scan(self) -> None:
-        """Walk the records after the bag header: chunks, their IndexData, connections."""
+    def _scan(self, index_pos: int) -> None:
+        """Walk the records after the bag header: chunks, their IndexData, connections; up to the
+        index when the header points at one inside the file (all data is before it)."""
         pos = self._data_start
         last: ChunkRef | None = None
-        while pos < self._size:
+        data_end = index_pos if self._data_start < index_pos <= self._size else self._size
+        while pos < data_end:
             try:
                 fields, data_pos, data_len, end = self._record(pos)
                 op = op_of(fields)
