@@ -88,7 +88,7 @@ def analyse(
     tree = settings if isinstance(settings, SettingsTree) else SettingsTree.load(settings)
     setup = build_setup(settings=tree, models=models, dss_config=dss_config, dbc=dbc, signals=signals)
     path = Path(drive)
-    with open_drive(path, topics) as opened:
+    with open_drive(path, topics, timeline=tree.timeline) as opened:
         truth = truth_for(Path(labels) if labels is not None else None, path)
         pipeline = DrivePipeline(opened, setup, road_map=map_source(Path(map) if map else None, path),
                                  truth=truth, decoder=decoder_for(path, setup))

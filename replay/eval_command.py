@@ -105,7 +105,7 @@ def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | 
     try:
         truth = truth_for(None, path, required=True)
         check_drive(path)
-        with open_drive(path, topics) as drive:
+        with open_drive(path, topics, timeline=setup.settings.timeline) as drive:
             require_gps_or_can(drive)
             require_overlap(truth, drive)
             pipeline = DrivePipeline(drive, setup, road_map=road_map or map_source(None, path), truth=truth,

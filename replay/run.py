@@ -103,11 +103,13 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     evaluator = DriveEvaluator(pipeline.truth.intervals) if pipeline.truth is not None else None
     frames = 0
     last_t, last_frame = drive.start_ns, 0
+    first_t = drive.start_ns
     with collect_warnings() as logged:  # what modules log as it happens (replay.terminal)
         for block in pipeline.blocks():
             if frames == 0:
                 started = seconds_since_process_start()
                 log.debug("first frame after %.3f s (since the process started)", started)
+                first_t = int(block.observations.t_ns[0])
             sink.add(block)
             if evaluator is not None:
                 evaluate_block(evaluator, block)
@@ -128,7 +130,9 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
         summary = summary_markdown(report(evaluation.counts), evaluation.segments)
     sink.finish(evaluation, summary)
     sink.close()
-    return DriveRun(frames=frames, duration_s=total_s, wall_s=time.perf_counter() - progress.start,
+    # the span of the frames, not the container's declared times (which a rogue log time widens)
+    duration_s = (last_t - first_t) / 1e9 + 1.0 / pipeline.setup.rate_hz
+    return DriveRun(frames=frames, duration_s=duration_s, wall_s=time.perf_counter() - progress.start,
                     evaluation=evaluation, warnings=warnings, map_used=pipeline.road_map is not None)
 
 
@@ -155,8 +159,7 @@ def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_trut
     if serve:
         sinks.append(rr.GrpcServerSink(bind_ip=bind, port=SERVE_PORT))
     stream.set_sinks(*sinks, default_blueprint=blueprint)
-    stream.send_recording_name(drive.path.stem)
-    stream.send_recording_start_time_nanos(drive.start_ns)
+    stream.send_recording_name(drive.path.stem)  # the start time is the first frame's (RerunSink)
     return stream
 
 
@@ -204,7 +207,7 @@ def replay_one(
     guard = guard_run(args, [drive_path])
     check_drive(drive_path)
     out = guard.check(output_path(drive_path, output), "recording")
-    with open_drive(drive_path, dict(args.topic)) as drive:
+    with open_drive(drive_path, dict(args.topic), timeline=setup.settings.timeline) as drive:
         require_gps_or_can(drive)
         truth = truth_for(args.labels, drive_path)
         require_overlap(truth, drive)

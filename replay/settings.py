@@ -1,9 +1,12 @@
-"""One typed settings tree for a run, defined once: ``[align]``, ``[css]``, ``[rcs]``, ``[dss]``.
+"""One typed settings tree for a run, defined once: ``[timeline]``, ``[align]``, ``[css]``, ``[rcs]``,
+``[dss]``.
 
 Every tunable of the estimator lives here with its default, so a run's settings can be written
 into its outputs (provenance), hashed into the recording id, loaded from a TOML file
 (``--config run.toml``) and overridden field by field from the command line::
 
+    [timeline]
+    gap_s = 5.0             # silence in every stream this long ends a segment (replay.sources.timeline)
     [align]
     rate_hz = 10.0          # observation frames per second (the paper: 10 Hz)
     [css]
@@ -14,8 +17,9 @@ into its outputs (provenance), hashed into the recording id, loaded from a TOML 
     mode = "carry"
     window_s = 3.0
 
-The sections are the components' own frozen dataclasses (``CssConfig`` in :mod:`estimator.css`,
-``RcsConfig`` in :mod:`geo.rcs`) or the ones below; a file names only what it changes. An unknown
+The sections are the components' own frozen dataclasses (``TimelineConfig`` in
+:mod:`replay.sources.timeline`, ``CssConfig`` in :mod:`estimator.css`, ``RcsConfig`` in
+:mod:`geo.rcs`) or the ones below; a file names only what it changes. An unknown
 section or key, a value of the wrong type, a non-finite number or one out of its range is a
 :class:`SettingsError` naming the file, the line and the key: a setting is never parsed and
 ignored.
@@ -39,6 +43,7 @@ from typing import Any, Literal
 from estimator.css import CssConfig
 from geo.rcs import RcsConfig
 from replay.errors import ReplayError
+from replay.sources.timeline import TimelineConfig
 
 
 class SettingsError(ReplayError):
@@ -86,6 +91,7 @@ class DssSettings:
 class Settings:
     """The whole tree; ``Settings()`` is the tuned default of every field."""
 
+    timeline: TimelineConfig = field(default_factory=TimelineConfig)
     align: AlignSettings = field(default_factory=AlignSettings)
     css: CssConfig = field(default_factory=CssConfig)
     rcs: RcsConfig = field(default_factory=RcsConfig)
@@ -165,7 +171,7 @@ class Settings:
         return dataclasses.replace(self, **{section: updated})
 
 
-SECTIONS: tuple[str, ...] = ("align", "css", "rcs", "dss")
+SECTIONS: tuple[str, ...] = ("timeline", "align", "css", "rcs", "dss")
 
 
 def parse_assignment(text: str) -> tuple[str, Any]:

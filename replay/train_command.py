@@ -63,7 +63,7 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
     times: list[np.ndarray] = []
     rows: list[np.ndarray] = []
     check_drive(drive_path)
-    with open_drive(drive_path, topics) as drive:
+    with open_drive(drive_path, topics, timeline=settings.timeline) as drive:
         require_overlap(truth, drive)
         front = ContinuousFront(decoder, settings, path=drive_path, road_map=road_map)
         for block in front.blocks(drive):

@@ -245,3 +245,27 @@ def test_compiled_css_equals_the_python_filter(stem: str) -> None:
     assert compiled.stats == reference.stats
     with pytest.raises(Exception, match="runs compiled"):
         compiled.run_block(aligned[0].observations, aligned[0].projection, compiled=False)
+
+
+def test_a_drive_with_an_hour_gap_restarts_the_estimator(tmp_path: Path) -> None:
+    """A real MCAP with an hour of silence in every stream: no frames across it, one reset after it,
+    the recording's warning says so, and memory stays bounded by the frames that have data."""
+    from replay.drive_writer import DriveWriter
+
+    hour = 3600 * 1_000_000_000
+    path = tmp_path / "gap.mcap"
+    with DriveWriter(path) as writer:
+        for part, start in enumerate((T0_NS, T0_NS + hour)):
+            for k in range(100):
+                lat = 60.17 + (part * 100 + k) * 2e-5
+                writer.write_gps(GpsFix(start + k * 100 * MS, "", lat, 24.94, 0.0, 0, None))
+    with open_drive(path) as drive:
+        pipeline = DrivePipeline(drive, setup())
+        blocks = list(pipeline.blocks())
+        warnings = drive.warnings + pipeline.warnings()
+    frames = sum(len(b) for b in blocks)
+    assert 195 <= frames <= 202, frames  # two 10 s segments, not 36,000 synthetic frames
+    resets = [e for b in blocks for e in b.events if e.kind == "reset"]
+    assert (len(resets) == 1 and "3590" in resets[0].detail) or "3589" in resets[0].detail
+    assert [b.observations.segment for b in blocks if b.observations.segment_start] == [0, 1]
+    assert any("gap" in w for w in warnings), warnings

@@ -5,18 +5,10 @@
 * :mod:`replay.can.layout` reads a signal's bits from many payloads at once (numpy);
 * :mod:`replay.can.decoder` puts them together: :class:`CanDecoder`, :class:`CanStats`.
 
-The ROS wire format of ``can_msgs/msg/Frame`` (:func:`parse_can_buffer`, ...) is re-exported from
-:mod:`replay.can._wire_compat` until it moves to :mod:`replay.sources`.
+The ROS wire format of CAN frames (``can_msgs/msg/Frame``, CAN FD) is the reader's:
+:mod:`replay.sources.can_wire`.
 """
 
-from replay.can._wire_compat import (
-    CAN_CDR_EMPTY_ID,
-    CAN_TYPE,
-    parse_can_buffer,
-    parse_can_frames,
-    serialize_can_cdr,
-    serialize_can_ros1,
-)
 from replay.can.dbc import DbcProblem, LoadedDbc, load_dbc
 from replay.can.decoder import (
     DATA_DIR,
@@ -33,8 +25,6 @@ from replay.can.signal_map import MapEntry, load_signal_map
 from replay.errors import CanConfigError, DbcError, SignalMapError
 
 __all__ = [
-    "CAN_CDR_EMPTY_ID",
-    "CAN_TYPE",
     "DATA_DIR",
     "DEFAULT_DBC",
     "DEFAULT_SIGNALS",
@@ -53,8 +43,4 @@ __all__ = [
     "frame_key",
     "load_dbc",
     "load_signal_map",
-    "parse_can_buffer",
-    "parse_can_frames",
-    "serialize_can_cdr",
-    "serialize_can_ros1",
 ]

@@ -127,7 +127,7 @@ def _replay_into(ref: DriveRef, local: Path, shared: BatchShared, store: OutputS
     setup, options = shared.setup, shared.options
     name = ref.name
     truth = truth_for(None, local)
-    with open_drive(local, dict(options.topics)) as drive:
+    with open_drive(local, dict(options.topics), timeline=setup.settings.timeline) as drive:
         require_gps_or_can(drive)
         pipeline = DrivePipeline(drive, setup, road_map=map_source(options.map, local), truth=truth,
                                  ecs=options.ecs, tcs=options.tcs, decoder=decoder_for(local, setup))

@@ -172,6 +172,8 @@ class RerunSink:
 
     # -- the Sink protocol ---------------------------------------------------------------------
     def add(self, block: ResultBlock) -> None:
+        if self.frames == 0 and len(block):  # the drive's start: its first frame, not a declared time
+            self.stream.send_recording_start_time_nanos(int(block.observations.t_ns[0]))
         for view in self.views:
             view.add(block)
         self.frames += len(block)
