@@ -96,6 +96,9 @@ class DssBlock:
     estimate: list[str]  #: (n,)
     predicted_next: list[str | None]  #: (n,) most likely next metastate from the FSM
     scored: np.ndarray  #: (n,) bool
+    #: (n, K) length of each trained metastate's scored sequence after the row (``models.maneuvers``
+    #: order, members or not): 1 where it starts afresh (what :mod:`estimator.attribution` follows)
+    frames_scored: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.estimate)
@@ -320,6 +323,7 @@ class Dss:
         posterior = np.empty((n, m))
         estimate: list[str] = [self._estimate] * n
         scored = np.isfinite(np.add.reduce(x, axis=1))
+        frames_scored = np.empty((n, len(self._all)), dtype=np.int64)
         t = 0
         while t < n:
             end = t
@@ -332,11 +336,16 @@ class Dss:
                 loglik[t:end] = held_ll
                 posterior[t:end] = held_post
                 estimate[t:end] = [self._estimate] * (end - t)
+                frames_scored[t:end] = self._bank.frames_scored
             else:
+                before = self._bank.frames_scored
                 self._score_run(x[t:end], loglik[t:end], posterior[t:end], estimate, t)
+                grown = before[None, :] + np.arange(1, end - t + 1)[:, None]
+                window = self._bank.window_frames
+                frames_scored[t:end] = np.minimum(grown, window) if window else grown
             t = end
         predicted = [self._next_of[e] for e in estimate]
-        return DssBlock(members, loglik, posterior, estimate, predicted, scored)
+        return DssBlock(members, loglik, posterior, estimate, predicted, scored, frames_scored)
 
     def _score_run(self, x: np.ndarray, loglik: np.ndarray, posterior: np.ndarray,
                    estimate: list[str], offset: int) -> None:

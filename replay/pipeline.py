@@ -12,6 +12,8 @@ stages, each taking the previous stage's block and returning its own (the paper'
 7. ``estimate_metastate`` graft/prune where the external states ask for another DSS, the forward
                           step of every metastate, eq. 1's argmax, the predicted next metastate
 8. ``label``              the ground truth of each frame, when there is one
+9. ``explain``            (optional) each feature's part of every metastate's scored
+                          log-likelihood (:mod:`estimator.attribution`): why one beat another
 
 Sequential parts (the Kalman step, RC hysteresis, graft/prune, the recursions) stay exact and
 causal inside the block; the estimate does not depend on the block size (tests pin sizes 1, 7 and
@@ -28,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from estimator.attribution import AttributionBank, AttributionFrames
 from estimator.css import CssConfig, CssFilter
 from estimator.dss import Dss, DssBlock, DssEvent, DssStep
 from estimator.errors import ModelFileError
@@ -90,6 +93,8 @@ class DssFrames:
     loglik: np.ndarray  # (n, K)
     posterior: np.ndarray  # (n, K)
     scored: np.ndarray  # (n,) bool: False where a non-finite feature held the frame unscored
+    #: (n, K) length of each metastate's scored sequence (1 where it starts afresh)
+    frames_scored: np.ndarray | None = None
 
     def step(self, i: int) -> DssStep:
         members = self.members[i]
@@ -117,6 +122,8 @@ class ResultBlock:
     dss: DssFrames
     events: tuple[DssEvent, ...]  # grafts, prunes and resets, in order, with their frames
     truth: list[str] | None
+    #: step 9, when the pipeline explains: each metastate's scored log-likelihood in parts
+    explain: AttributionFrames | None = None
 
     def __len__(self) -> int:
         return len(self.aligned)
@@ -349,6 +356,7 @@ class DssStage:
         estimate: list[str] = []
         predicted: list[str | None] = []
         scored = np.ones(n, dtype=bool)
+        frames_scored = np.zeros((n, k), dtype=np.int64)
         start = 0
         while start < n:
             now = external.at(start)
@@ -366,8 +374,11 @@ class DssStage:
             estimate.extend(run.estimate)
             predicted.extend(run.predicted_next)
             scored[start:end] = run.scored
+            if run.frames_scored is not None:
+                frames_scored[start:end] = run.frames_scored
             start = end
-        return DssFrames(self._maneuvers, members, estimate, predicted, loglik, posterior, scored)
+        return DssFrames(self._maneuvers, members, estimate, predicted, loglik, posterior, scored,
+                         frames_scored)
 
     def _reconfigure(self, external: dict[str, str], t_ns: int, frame: int) -> list[DssEvent]:
         """Graft and prune towards the DSS configuration of these external states."""
@@ -377,6 +388,18 @@ class DssStage:
         if set(target) == set(self.dss.members):
             return []
         return self.dss.configure(target, t_ns, frame, dict(before), dict(external))
+
+
+class ExplainStage:
+    """Step 9: every metastate's scored log-likelihood split into per-feature parts, over the same
+    scored sequences as the DSS's forward bank (it follows ``DssFrames.frames_scored``)."""
+
+    def __init__(self, setup: EstimatorSetup) -> None:
+        self.bank = AttributionBank(setup.models, setup.window_frames)
+
+    def run(self, features: np.ndarray, dss: DssFrames) -> AttributionFrames:
+        assert dss.frames_scored is not None
+        return self.bank.run(features, dss.frames_scored == 1, dss.scored)
 
 
 # ---- the pipeline ----------------------------------------------------------------------------------
@@ -468,6 +491,7 @@ class DrivePipeline:
         ecs: str | None = None,
         tcs: str | None = None,
         block_frames: int | None = None,
+        explain: bool = False,
     ) -> None:
         self.drive = drive
         self.setup = setup
@@ -478,6 +502,7 @@ class DrivePipeline:
         )
         self.features = self.front.features
         self.dss = DssStage(setup, self.front.external.states)
+        self.explain = ExplainStage(setup) if explain else None
 
     @property
     def context(self) -> GeoContext | None:
@@ -499,7 +524,8 @@ class DrivePipeline:
             yield from block.results()
 
     def process(self, aligned: AlignedBlock) -> ResultBlock:
-        """The named steps for one block: the continuous front (1-6), the DSS (7), the truth (8)."""
+        """The named steps for one block: the continuous front (1-6), the DSS (7), the truth (8),
+        the attribution (9, when asked for)."""
         front = self.front.process(aligned)
         obs = aligned.observations
         events: list[DssEvent] = []
@@ -507,8 +533,9 @@ class DrivePipeline:
             events.append(self.dss.restart(int(obs.t_ns[0]), int(obs.index[0]), aligned.gap))
         dss = self.dss.run(obs, front.features, front.external, events)
         truth = self.truth.truth_at(obs.t_ns) if self.truth is not None else None
+        explain = self.explain.run(front.features, dss) if self.explain is not None else None
         return ResultBlock(aligned, front.context, front.css, front.rc, front.external, self.features.names,
-                           front.features, dss, tuple(events), truth)
+                           front.features, dss, tuple(events), truth, explain)
 
     def warnings(self) -> list[str]:
         """What the drive's data lacked or held that could not be used, one line each (no repeats)."""
