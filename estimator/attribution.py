@@ -289,7 +289,12 @@ class MarginSummary:
             items.append(f"{len(self.parts) - top} others {rest:+.1f}")
         text = f"{self.winner} {verb} {self.loser} by {abs(self.margin):.1f} nats: {', '.join(items)}"
         if np.isfinite(self.posterior_winner) and np.isfinite(self.posterior_loser):
-            text += f" (posterior {self.posterior_winner:.2f} vs {self.posterior_loser:.2f})"
+            text += f" (posterior {self.posterior_winner:.2f} vs {self.posterior_loser:.2f}"
+            if self.posterior_winner < self.posterior_loser:
+                text += ": the estimate is held until another member leads by the switch margin"
+            elif self.margin < 0:
+                text += ": the DSS posterior favours it against this window's evidence"
+            text += ")"
         return text
 
 

@@ -136,6 +136,9 @@ def build_replay_parser() -> argparse.ArgumentParser:
     view.add_argument("--spawn", action="store_true", help="also stream to a Rerun viewer spawned now")
     view.add_argument("--serve", action="store_true", help="also serve the recording over gRPC for a "
                       "viewer to connect to (kept open until Ctrl-C)")
+    view.add_argument("--no-tiles", action="store_true",
+                      help="for offline viewing: show the map and track in local metres instead of on "
+                      "online map tiles (Rerun's map view always fetches OpenStreetMap tiles)")
     view.add_argument("--bind", default="127.0.0.1", metavar="ADDR",
                       help="address --serve listens on (default: 127.0.0.1, this machine only). The "
                       "recording holds the GPS track and camera images, personal data, and the server has "

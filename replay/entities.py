@@ -23,6 +23,13 @@ VEHICLE_TRACK: Final = "/vehicle/track"
 #: Static polylines of the whole filtered track, one strip per run of one estimate (in its colour).
 VEHICLE_TRAIL: Final = "/vehicle/track/trail"
 
+#: ``--no-tiles``: the same map and track in local metres (east, north up) for a 2D view that needs
+#: no online map tiles (Rerun's map view always fetches them).
+LOCAL_ROOT: Final = "/local"
+LOCAL_ROADS: Final = "/local/map/roads"
+LOCAL_INTERSECTIONS: Final = "/local/map/intersections"
+LOCAL_TRACK: Final = "/local/track"
+
 CSS_ROOT: Final = "/css"
 #: The features fed to the HMMs live below the CSS (no canonical signal is called "features").
 CSS_FEATURES_ROOT: Final = "/css/features"
@@ -50,6 +57,10 @@ TCS_STATE: Final = "/tcs/state"
 CAMERA_ROOT: Final = "/camera"
 
 TRUTH_MANEUVER: Final = "/truth/maneuver"
+#: Scalars: log-likelihood margin of the estimate over the true maneuver (where it is another member).
+TRUTH_MARGIN: Final = "/truth/margin"
+#: Scalars: each feature's part of that margin.
+TRUTH_EXPLAIN_ROOT: Final = "/truth/explain"
 EVAL_MISMATCH: Final = "/eval/mismatch"
 EVAL_SUMMARY: Final = "/eval/summary"
 #: Static TextDocument: tool version, SHA-256 of every input file, every setting.
@@ -100,6 +111,12 @@ def posterior_path(maneuver: str) -> str:
 def explain_path(feature: str) -> str:
     """``/explain/<feature>``: the feature's part of the estimate's margin over the runner-up."""
     return f"{EXPLAIN_ROOT}/{_parts(feature)}"
+
+
+@functools.lru_cache(maxsize=1024)
+def truth_explain_path(feature: str) -> str:
+    """``/truth/explain/<feature>``: the feature's part of the estimate's margin over the truth."""
+    return f"{TRUTH_EXPLAIN_ROOT}/{_parts(feature)}"
 
 
 @functools.lru_cache(maxsize=1024)  # called per frame with a few dozen names

@@ -53,14 +53,15 @@ class DriveOutcome:
 
 def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | None = None,
                  road_map: MapResolver | None = None, ecs: str | None = None,
-                 tcs: str | None = None) -> DriveOutcome:
-    """Run one labelled drive through the pipeline into its evaluation (errors become the outcome)."""
+                 tcs: str | None = None, explain: bool = False) -> DriveOutcome:
+    """Run one labelled drive through the pipeline into its evaluation (errors become the outcome);
+    *explain*: with each mismatch stretch's attribution (replay.explain)."""
     try:
         truth = truth_for(None, path, required=True)
         with open_drive(path, topics) as drive:
             require_gps_or_can(drive)
             pipeline = DrivePipeline(drive, setup, road_map=road_map or map_source(None, path), truth=truth,
-                                     ecs=ecs, tcs=tcs)
+                                     ecs=ecs, tcs=tcs, explain=explain)
             run = run_drive(pipeline, NullSink(), quiet=True)
     except DRIVE_ERRORS as err:
         return DriveOutcome(path, error=str(err))
@@ -72,9 +73,10 @@ def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | 
 def eval_command(args: argparse.Namespace) -> int:
     setup = load_setup(args)
     shared_map = map_source(args.map, args.drives[0]) if args.map is not None else None
+    explain = args.mismatches is not None or getattr(args, "report", None) is not None
     outcomes = [
         evaluate_one(path, setup, topics=dict(args.topic), road_map=_as_resolver(shared_map),
-                     ecs=args.ecs, tcs=args.tcs)
+                     ecs=args.ecs, tcs=args.tcs, explain=explain)
         for path in args.drives
     ]
     return report_outcomes(args, outcomes)

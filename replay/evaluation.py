@@ -33,6 +33,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from estimator.attribution import MarginSummary
 from estimator.vocabulary import MANEUVERS, RC_UNKNOWN, STRAIGHT
 from replay.labels import LabelInterval
 
@@ -58,6 +59,9 @@ class MismatchSegment:
     rc: str
     members: tuple[str, ...]
     truth_in_dss: bool
+    #: why the estimate won (replay.explain.StretchExplainer): the mean margin's parts, and as a line
+    attribution: MarginSummary | None = None
+    explanation: str = ""
 
     @property
     def frames(self) -> int:
@@ -384,6 +388,9 @@ MISMATCH_CSV_HEADER = (
     "rc",
     "members",
     "truth_in_dss",
+    "compared_with",
+    "margin_nats",
+    "explanation",
 )
 
 
@@ -395,6 +402,8 @@ def write_mismatch_csv(
     """Write the mismatch stretches as CSV (members joined by ``;``, truth_in_dss ``true``/``false``).
 
     ``drives`` names the drive of each segment (the ``drive`` column; empty when not given).
+    ``compared_with``, ``margin_nats`` and ``explanation`` hold the stretch's attribution (the
+    mean log-likelihood margin of the estimate over the truth, or the runner-up, and its parts).
     """
     if drives is not None and len(drives) != len(segments):
         raise ValueError(f"{len(drives)} drive names for {len(segments)} segments")
@@ -415,6 +424,9 @@ def write_mismatch_csv(
                     s.rc,
                     ";".join(s.members),
                     "true" if s.truth_in_dss else "false",
+                    s.attribution.loser if s.attribution is not None else "",
+                    f"{s.attribution.margin:.3f}" if s.attribution is not None else "",
+                    s.explanation,
                 )
             )
 
@@ -474,13 +486,13 @@ def summary_markdown(
         out.append(f"{not_in_dss} of them with the true maneuver not in the DSS. Longest first:")
         out += [
             "",
-            "| start frame | duration | truth | shown as | RC | truth in DSS |",
-            "|---:|---:|---|---|---|---|",
+            "| start frame | duration | truth | shown as | RC | truth in DSS | why (attribution) |",
+            "|---:|---:|---|---|---|---|---|",
         ]
         for s in sorted(segments, key=lambda s: s.end_ns - s.start_ns, reverse=True)[:longest]:
             out.append(
                 f"| {s.start_frame} | {s.duration_s:.1f} s | {s.truth} | {s.estimate} | {s.rc} "
-                f"| {'yes' if s.truth_in_dss else '**no**'} |"
+                f"| {'yes' if s.truth_in_dss else '**no**'} | {s.explanation.replace('|', '/')} |"
             )
         out += ["", "Every stretch is in the event log (`/eval/mismatch`): click one to jump to it."]
     return "\n".join(out)

@@ -22,9 +22,10 @@ from typing import Any
 
 from replay.errors import DriveError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
+from replay.explain import StretchExplainer
 from replay.pipeline import DrivePipeline, ResultBlock
 from replay.setup import EstimatorSetup, load_setup, map_source, output_path, truth_for
-from replay.sink import RerunSink, Sink
+from replay.sink import RerunSink, Sink, default_views
 from replay.sources import Drive, camera_name, open_drive
 
 log = logging.getLogger(__name__)
@@ -82,12 +83,15 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     total_s = max((drive.end_ns - drive.start_ns) / 1e9, 0.0)
     progress = Progress(total_s, enabled=not quiet)
     evaluator = DriveEvaluator(pipeline.truth.intervals) if pipeline.truth is not None else None
+    explainer = StretchExplainer() if evaluator is not None and pipeline.explain is not None else None
     frames = 0
     last_t, last_frame = drive.start_ns, 0
     for block in pipeline.blocks():
         sink.add(block)
         if evaluator is not None:
             evaluate_block(evaluator, block)
+        if explainer is not None:
+            explainer.add(block)
         frames += len(block)
         last_t, last_frame = int(block.observations.t_ns[-1]), int(block.observations.index[-1])
         progress.update((last_t - drive.start_ns) / 1e9, frames)
@@ -100,6 +104,8 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     for warning in warnings:
         sink.warn(last_t, last_frame, warning)
     evaluation = evaluator.finish() if evaluator is not None else None
+    if evaluation is not None and explainer is not None:
+        evaluation = explainer.attach(evaluation)  # why the estimate won on each mismatch stretch
     summary = None
     if evaluation is not None:
         summary = summary_markdown(report(evaluation.counts), evaluation.segments)
@@ -123,7 +129,7 @@ def atomic_output(final: Path) -> Iterator[Path]:
 
 
 def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_truth: bool,
-                   spawn: bool, serve: bool, bind: str = "127.0.0.1") -> Any:
+                   spawn: bool, serve: bool, bind: str = "127.0.0.1", tiles: bool = True) -> Any:
     """A RecordingStream saving to *path* (and a viewer / gRPC server on request), blueprint sent.
 
     The recording id is the drive's name and a hash of the settings and input files: two runs
@@ -137,7 +143,7 @@ def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_trut
                     else f"replay-{drive.path.name}")
     stream = rr.RecordingStream("replay", recording_id=recording_id)
     cameras = [camera_name(topic) for topic in drive.streams.get("camera", [])]
-    blueprint = default_blueprint(setup.models.maneuvers, cameras, have_truth)
+    blueprint = default_blueprint(setup.models.maneuvers, cameras, have_truth, tiles=tiles)
     sinks: list[rr.FileSink | rr.GrpcSink | rr.GrpcServerSink] = [rr.FileSink(str(path))]
     if spawn:
         rr.spawn(connect=False)
@@ -163,13 +169,16 @@ def replay_command(args: argparse.Namespace) -> int:
         setup = load_setup(args)
         truth = truth_for(args.labels, drive_path)
         road_map = map_source(args.map, drive_path)
-        pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs)
+        pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs,
+                                 explain=True)
         with atomic_output(out) as partial:
+            tiles = not getattr(args, "no_tiles", False)
             stream = open_recording(partial, drive, setup, have_truth=truth is not None,
-                                    spawn=args.spawn, serve=args.serve, bind=args.bind)
+                                    spawn=args.spawn, serve=args.serve, bind=args.bind, tiles=tiles)
             provenance = setup.provenance.markdown(drive_path) if setup.provenance is not None else None
+            views = default_views(setup.models.maneuvers, pipeline.features.names, tiles=tiles)
             sink = RerunSink(stream, maneuvers=setup.models.maneuvers, feature_names=pipeline.features.names,
-                             provenance_markdown=provenance)
+                             provenance_markdown=provenance, views=views)
             run = run_drive(pipeline, sink, quiet=args.quiet)
             stream.flush()
             for warning in run.warnings:

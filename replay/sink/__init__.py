@@ -26,8 +26,10 @@ from replay.sink.views import (
     CameraView,
     CssView,
     EventView,
+    ExplainView,
     FeatureView,
     GpsView,
+    LocalMapView,
     LoglikView,
     MapView,
     PosteriorView,
@@ -88,16 +90,27 @@ class NullSink:
         pass
 
 
-def default_views(maneuvers: Sequence[str], feature_names: Sequence[str]) -> list[View]:
-    """The views of the default recording, in the order they are flushed."""
+def part_names_of(feature_names: Sequence[str]) -> tuple[str, ...]:
+    """The attribution's parts: the features and the hidden-state term (estimator.attribution)."""
+    from estimator.attribution import HIDDEN_STATE
+
+    return (*feature_names, HIDDEN_STATE)
+
+
+def default_views(maneuvers: Sequence[str], feature_names: Sequence[str], *,
+                  tiles: bool = True) -> list[View]:
+    """The views of the default recording, in the order they are flushed (``tiles=False``: the map
+    also in local metres, for a viewer without online map tiles)."""
     return [
         MapView(),
+        *([] if tiles else [LocalMapView()]),
         GpsView(),
         TrackView(),
         CssView(),
         FeatureView(feature_names),
         LoglikView(maneuvers),
         PosteriorView(maneuvers),
+        ExplainView(part_names_of(feature_names)),
         StateLanesView(maneuvers),
         RcBasisView(),
         CameraView(),
@@ -208,7 +221,8 @@ class RerunSink:
         text, lane = Rows(), Rows()
         for seg in evaluation.segments:
             level = "WARN" if seg.truth_in_dss else "ERROR"
-            text.add(seg.start_frame, seg.start_ns, (seg.describe(), level))
+            line = f"{seg.describe()}. Why: {seg.explanation}" if seg.explanation else seg.describe()
+            text.add(seg.start_frame, seg.start_ns, (line, level))
             lane.add(seg.start_frame, seg.start_ns, f"{seg.truth}→{seg.estimate}")
             lane.add(seg.end_frame, seg.end_ns, "")
         self.stream.send_columns(

@@ -47,6 +47,23 @@ RAW_ENCODINGS: dict[str, tuple[ColorModel, str, int]] = {
 COMPRESSED_MEDIA_TYPES: dict[str, str] = {"jpeg": "image/jpeg", "jpg": "image/jpeg", "png": "image/png"}
 
 
+#: Colours of the attribution's parts (``/explain/<feature>``), one per feature in model order
+#: (matplotlib's tab20, whose pairs keep neighbours apart); the hidden-state term is white.
+FEATURE_PALETTE: tuple[Rgb, ...] = (
+    (31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189), (140, 86, 75),
+    (227, 119, 194), (188, 189, 34), (23, 190, 207), (174, 199, 232), (255, 187, 120), (152, 223, 138),
+    (255, 152, 150), (197, 176, 213), (196, 156, 148), (247, 182, 210), (219, 219, 141), (158, 218, 229),
+)
+HIDDEN_STATE_COLOR: Rgb = (250, 250, 250)
+
+
+def part_color(index: int, name: str) -> Rgb:
+    """The colour of attribution part *name*, the *index*-th of its list."""
+    from estimator.attribution import HIDDEN_STATE
+
+    return HIDDEN_STATE_COLOR if name == HIDDEN_STATE else FEATURE_PALETTE[index % len(FEATURE_PALETTE)]
+
+
 def rgb_array(colors: Sequence[Rgb]) -> np.ndarray:
     return np.asarray(colors, dtype=np.uint8).reshape(-1, 3)
 

@@ -31,6 +31,7 @@ from replay.sink.style import (
     Rgb,
     compressed_media_type,
     maneuver_color,
+    part_color,
     rgb_array,
 )
 
@@ -185,6 +186,78 @@ class TrackView:
             self._trail_blocks += 1
 
 
+class LocalMapView:
+    """``/local/...``: the map and the filtered track in local metres (x east, y north), for a 2D view
+    that needs no online map tiles (``--no-tiles``). y is logged negated: Rerun's 2D views point y down.
+    """
+
+    def __init__(self) -> None:
+        self._road_map: RoadMap | None = None
+        self._projection: object = None
+        self.logged = False
+        self.rows = Rows()
+        self._trail: list[tuple[float, float, str]] = []
+        self._trail_blocks = 0
+
+    def add(self, block: ResultBlock) -> None:
+        context = block.context
+        if context is None:
+            return
+        if not self.logged and self._road_map is None and context.road_map is not None:
+            self._road_map, self._projection = context.road_map, context.projection
+        css = block.css
+        ok = css.initialised & np.isfinite(css.x) & np.isfinite(css.y)
+        frames, times = _frames_times(block)
+        estimate = block.dss.estimate
+        for i in np.flatnonzero(ok).tolist():
+            point = (float(css.x[i]), -float(css.y[i]), estimate[i])
+            self.rows.add(int(frames[i]), int(times[i]), point)
+            self._trail.append(point)
+
+    def flush(self, stream: rr.RecordingStream) -> None:
+        if self._road_map is not None and not self.logged:
+            self._log_map(stream, self._road_map, self._projection)
+            self.logged = True
+        if len(self.rows):
+            payloads = self.rows.payloads
+            stream.send_columns(
+                ep.LOCAL_TRACK, indexes=self.rows.indexes(),
+                columns=rr.Points2D.columns(positions=np.array([p[:2] for p in payloads], np.float32),
+                                            colors=rgb_array([maneuver_color(p[2]) for p in payloads]),
+                                            radii=np.full(len(payloads), -4.0, np.float32)),
+            )
+            self.rows.clear()
+        if len(self._trail) >= 2:
+            strips = [np.array([p[:2] for p in self._trail], np.float32)]
+            stream.log(f"{ep.LOCAL_TRACK}/trail/{self._trail_blocks:05d}",
+                       rr.LineStrips2D(strips, colors=[(200, 200, 200)], radii=rr.Radius.ui_points(1.5)),
+                       static=True)
+            self._trail_blocks += 1
+            self._trail = self._trail[-1:]
+
+    @staticmethod
+    def _log_map(stream: rr.RecordingStream, road_map: RoadMap, projection: object) -> None:
+        to_local = projection.to_local  # type: ignore[attr-defined]
+        strips, colors = [], []
+        for way in road_map.ways:
+            if len(way.lat) < 2:
+                continue
+            x, y = to_local(np.asarray(way.lat, float), np.asarray(way.lon, float))
+            strips.append(np.column_stack([x, -y]).astype(np.float32))
+            colors.append(ROAD_COLORS.get(way.highway, OTHER_ROAD_COLOR))
+        if strips:
+            stream.log(ep.LOCAL_ROADS, rr.LineStrips2D(strips, colors=rgb_array(colors),
+                                                       radii=rr.Radius.ui_points(1.5)), static=True)
+        points = road_map.intersections
+        if points:
+            x, y = to_local(np.array([p.lat for p in points]), np.array([p.lon for p in points]))
+            stream.log(ep.LOCAL_INTERSECTIONS,
+                       rr.Points2D(np.column_stack([x, -y]),
+                                   colors=rgb_array([INTERSECTION_COLORS.get(p.kind, UNKNOWN_COLOR)
+                                                     for p in points]),
+                                   radii=rr.Radius.ui_points(2.5)), static=True)
+
+
 #: The filtered CSS signals logged per frame (``/css/<name>``), before the raw CAN signals.
 CSS_LOGGED: tuple[str, ...] = ("x", "y", "heading_deg", "speed", "accel", "yaw_rate_deg_s")
 
@@ -275,6 +348,46 @@ class PosteriorView:
     def flush(self, stream: rr.RecordingStream) -> None:
         self.posterior.flush(stream)
         self.margin.flush(stream)
+
+
+class ExplainView:
+    """``/explain/<feature>``: each feature's part of ``/dss/margin`` (the estimate over the runner-up),
+    and with labels ``/truth/margin`` and ``/truth/explain/<feature>``, the same against the true
+    maneuver where it is another DSS member (:mod:`estimator.attribution`; the parts of a frame sum to
+    its margin). Needs a pipeline that explains (``DrivePipeline(..., explain=True)``); else empty.
+    """
+
+    def __init__(self, part_names: Sequence[str]) -> None:
+        self.part_names = tuple(part_names)
+        self.vs_runner = GappedSeries([ep.explain_path(n) for n in self.part_names])
+        self.vs_truth = GappedSeries([ep.truth_explain_path(n) for n in self.part_names])
+        self.truth_margin = GappedSeries([ep.TRUTH_MARGIN])
+        self._styled = False
+
+    def add(self, block: ResultBlock) -> None:
+        from replay.explain import explain_block
+
+        explained = explain_block(block)
+        if explained is None:
+            return
+        frames, times = _frames_times(block)
+        self.vs_runner.add(frames, times, explained.vs_runner)
+        if block.truth is not None:
+            self.vs_truth.add(frames, times, explained.vs_truth)
+            self.truth_margin.add(frames, times, explained.margin_truth[:, None])
+
+    def flush(self, stream: rr.RecordingStream) -> None:
+        if not self._styled:
+            self._styled = True
+            for i, name in enumerate(self.part_names):
+                style = rr.SeriesLines(colors=[part_color(i, name)], names=[name])
+                stream.log(ep.explain_path(name), style, static=True)
+                stream.log(ep.truth_explain_path(name), style, static=True)
+            style = rr.SeriesLines(colors=[(230, 230, 230)], names=["margin over the truth"], widths=[2.0])
+            stream.log(ep.TRUTH_MARGIN, style, static=True)
+        self.vs_runner.flush(stream)
+        self.vs_truth.flush(stream)
+        self.truth_margin.flush(stream)
 
 
 class StateLanesView:

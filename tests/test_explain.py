@@ -1,0 +1,118 @@
+"""The attribution in the replay: per-frame ``/explain/<feature>`` series and a summary per mismatch.
+
+On the bundled drives (shipped models, default settings) the parts logged at ``/explain/*`` sum to
+``/dss/margin`` within 1e-6 nats at every frame; on the demo drive every mismatch stretch has a
+summary, and each summary's margin is the mean margin computed from the DSS's own
+log-likelihoods (independently of the parts).
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+import pytest
+from rrd_helpers import read_recording
+
+from replay import entities as ep
+from replay.cli import build_replay_parser
+from replay.explain import explain_block
+from replay.pipeline import DrivePipeline
+from replay.run import run_drive
+from replay.setup import load_setup, map_source, truth_for
+from replay.sink import NullSink
+from replay.sources import open_drive
+
+REPO = Path(__file__).resolve().parents[1]
+DEMO = REPO / "recordings" / "demo_helsinki.mcap"
+SHORT = REPO / "recordings" / "short_city.mcap"
+TOL = 1e-6
+
+
+def _pipeline(drive: Path, *options: str) -> DrivePipeline:
+    args = build_replay_parser().parse_args([str(drive), *options])
+    setup = load_setup(args)
+    opened = open_drive(drive)
+    return DrivePipeline(opened, setup, road_map=map_source(None, drive), truth=truth_for(None, drive),
+                         explain=True)
+
+
+@pytest.mark.slow
+def test_every_mismatch_stretch_of_the_demo_drive_has_a_summary() -> None:
+    if not DEMO.is_file():
+        pytest.skip("needs the bundled demo drive")
+    pipeline = _pipeline(DEMO)
+    # the margins of each frame, from the DSS's log-likelihoods alone (not from the parts)
+    truth_margin: dict[int, float] = {}
+    for block in pipeline.blocks():
+        column = {m: k for k, m in enumerate(block.dss.maneuvers)}
+        assert block.truth is not None
+        for i, (t, e) in enumerate(zip(block.truth, block.dss.estimate, strict=True)):
+            if t != e and t in column and not np.isnan(block.dss.loglik[i, column[t]]):
+                frame = int(block.observations.index[i])
+                truth_margin[frame] = float(block.dss.loglik[i, column[e]] - block.dss.loglik[i, column[t]])
+    pipeline.drive.close()
+    pipeline = _pipeline(DEMO)
+    run = run_drive(pipeline, NullSink())
+    pipeline.drive.close()
+    assert run.evaluation is not None and run.evaluation.segments
+    for segment in run.evaluation.segments:
+        assert segment.explanation, f"no summary for {segment.describe()}"
+        assert segment.attribution is not None, segment.describe()
+        summary = segment.attribution
+        assert summary.winner == segment.estimate
+        assert sum(v for _, v in summary.parts) == pytest.approx(summary.margin, abs=TOL)
+        if segment.truth_in_dss:
+            assert summary.loser == segment.truth
+            frames = [f for f in range(segment.start_frame, segment.end_frame) if f in truth_margin]
+            assert summary.frames == len(frames)
+            assert summary.margin == pytest.approx(np.mean([truth_margin[f] for f in frames]), abs=TOL)
+        else:
+            assert segment.explanation.startswith(f"{segment.truth} not in the DSS")
+
+
+@pytest.mark.parametrize("drive", ["short_city.mcap", "short_highway.mcap"])
+def test_parts_sum_to_the_margin_at_every_frame(drive: str) -> None:
+    pipeline = _pipeline(REPO / "recordings" / drive)
+    from replay.sink.views import winner_margin
+
+    frames = 0
+    for block in pipeline.blocks():
+        explained = explain_block(block)
+        assert explained is not None
+        margin = winner_margin(block.dss.loglik, block.dss.estimate, block.dss.maneuvers)
+        assert np.array_equal(np.isnan(margin), np.isnan(explained.margin_runner))
+        ok = ~np.isnan(margin)
+        np.testing.assert_allclose(explained.margin_runner[ok], margin[ok], atol=TOL)
+        truth_ok = ~np.isnan(explained.margin_truth)
+        assert np.all(explained.truth_col[truth_ok] >= 0)
+        frames += len(block)
+    pipeline.drive.close()
+    assert frames > 100
+
+
+@pytest.mark.slow
+def test_the_recording_holds_the_parts_and_the_why_of_each_mismatch(tmp_path: Path) -> None:
+    out = tmp_path / "short.rrd"
+    env = {**os.environ, "RERUN_ANALYTICS": "0", "PYTHONPATH": str(REPO)}
+    result = subprocess.run([sys.executable, "-m", "replay.cli", str(SHORT), "-o", str(out), "-q"],
+                            capture_output=True, text=True, timeout=600, env=env, cwd=REPO)
+    assert result.returncode == 0, result.stderr
+    entities = read_recording(out)
+    margin = {row["frame"]: row["Scalars:scalars"][0] for row in entities[ep.DSS_MARGIN].rows}
+    parts: dict[int, float] = defaultdict(float)
+    explain_paths = [p for p in entities if p.startswith(ep.EXPLAIN_ROOT + "/")]
+    assert ep.explain_path("hidden_state") in explain_paths and ep.explain_path("speed") in explain_paths
+    for path in explain_paths:
+        for row in entities[path].rows:
+            if row["Scalars:scalars"]:
+                parts[row["frame"]] += row["Scalars:scalars"][0]
+    assert set(parts) == set(margin)
+    assert max(abs(parts[f] - margin[f]) for f in margin) < TOL
+    texts = [row["TextLog:text"][0] for row in entities[ep.EVAL_MISMATCH].rows if row.get("TextLog:text")]
+    assert texts and all(". Why: " in text for text in texts)
+    assert entities[ep.TRUTH_MARGIN].rows, "the margin over the truth where the estimate is wrong"
