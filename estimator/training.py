@@ -397,6 +397,14 @@ def train_metastates(
     if STRAIGHT not in segments_by_maneuver:
         raise TrainingError(f"no {STRAIGHT} segments: it is in every DSS and must be trained")
     rng = np.random.default_rng(random_state)
+    # -- (debug branch) every maneuver with too few examples named at once, not only the first --
+    too_few = [f"{m}: {len(segments_by_maneuver[m])} training segment(s), need at least {hyper.min_examples}"
+               for m in MANEUVERS if m in segments_by_maneuver
+               and len(segments_by_maneuver[m]) < hyper.min_examples
+               and (hyper.on_too_few == "error" or m == STRAIGHT)]
+    if too_few:
+        raise TrainingError("; ".join(too_few))
+    # -- end --
     segments: dict[str, list[np.ndarray]] = {}
     for maneuver in (m for m in MANEUVERS if m in segments_by_maneuver):
         segs = [np.asarray(s, dtype=float) for s in segments_by_maneuver[maneuver]]
@@ -433,7 +441,17 @@ def train_metastates(
     for maneuver, segs in segments.items():
         started = time.perf_counter()
         normalised = [(s - mean) / std for s in segs]
-        p, report, finals = _fit_one(maneuver, normalised, hyper, rng)
+        # -- (debug branch) a degenerate fit names its maneuver --
+        try:
+            p, report, finals = _fit_one(maneuver, normalised, hyper, rng)
+        except (ValueError, FloatingPointError, np.linalg.LinAlgError) as err:
+            raise TrainingError(f"{maneuver}: degenerate Baum-Welch fit on {len(segs)} segment(s): "
+                                f"{err}") from err
+        degenerate = p.problems(f)
+        if degenerate:
+            raise TrainingError(f"{maneuver}: degenerate Baum-Welch fit on {len(segs)} segment(s): "
+                                f"{'; '.join(degenerate)}")
+        # -- end --
         if report.hit_n_iter:
             message = (f"{maneuver}: Baum-Welch stopped at n_iter={hyper.n_iter} without converging "
                        f"(last gain {report.history[-1] - report.history[-2]:.3g} >= tol)")

@@ -29,11 +29,26 @@ other commands:
   replay train ...      train metastate HMMs on labelled drives
   replay eval ...       score the estimator on labelled drives
   replay batch ...      a fleet of drives into recordings and Parquet tables, on Ray
+  replay compare ...    one drive through two estimators into one recording (which one is right)
 run `replay COMMAND --help` for each.
 
 exit codes: 0 success, 2 bad input or usage, 3 some drives of a multi-drive command failed (each
 named, the others reported), 1 internal error.
 """
+
+
+class DefaultsFormatter(argparse.RawDescriptionHelpFormatter):
+    """Every option's help ends with its default: the text's own ``default: ...`` when it has one
+    (a default described in words), else the value argparse holds (none / off / the value)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        text = action.help or ""
+        if (not action.option_strings or action.required or "default" in text.lower()
+                or action.default is argparse.SUPPRESS or (action.nargs == 0 and action.const is None)):
+            return text
+        default = action.default
+        shown = "off" if default is False else "none" if default is None or default == [] else "%(default)s"
+        return f"{text} (default: {shown})"
 
 
 def _topic_override(text: str) -> tuple[str, str]:
@@ -73,18 +88,21 @@ def settings_options() -> argparse.ArgumentParser:
     defaults = _defaults()
     parser = argparse.ArgumentParser(add_help=False)
     est = parser.add_argument_group("estimator settings (defaults defined once in replay/settings.py)")
-    est.add_argument("--config", type=Path, metavar="TOML",
+    # action="append": `replay compare` and `replay eval` take each of these twice (one per side);
+    # every other command takes one (replay.compare.split_sides turns the lists into values)
+    est.add_argument("--config", type=Path, metavar="TOML", action="append",
                      help="settings file with [align], [css], [rcs], [dss] tables (replay/settings.py); "
-                     "options below override it")
+                     "options below override it (default: none, every setting at its default)")
     est.add_argument("--set", action="append", type=_assignment, default=[], metavar="SECTION.KEY=VALUE",
-                     help="override one setting, e.g. --set dss.switch_margin=4 (repeatable)")
-    est.add_argument("--dss-mode", choices=("reset", "carry"), default=None,
+                     help="override one setting, e.g. --set dss.switch_margin=4 (repeatable; comparing two "
+                     "estimators, --set b:dss.switch_margin=4 sets side b only; default: none)")
+    est.add_argument("--dss-mode", choices=("reset", "carry"), default=None, action="append",
                      help="reset: the paper's reset at every graft/prune; carry: keep the evidence across "
                      f"them (default: {defaults.dss.mode})")
-    est.add_argument("--window", type=float, default=None, metavar="SECONDS",
+    est.add_argument("--window", type=float, default=None, metavar="SECONDS", action="append",
                      help="score each metastate on a sliding window of this many seconds; 0 = since the "
                      f"last reset, as in the paper (default: {defaults.dss.window_s:g})")
-    est.add_argument("--rate", type=_positive_float, default=None, metavar="HZ",
+    est.add_argument("--rate", type=_positive_float, default=None, metavar="HZ", action="append",
                      help="observation frame rate (default: "
                      f"{defaults.align.rate_hz:g}, as in the paper)")
     return parser
@@ -97,9 +115,10 @@ def input_options(*, models: bool = True) -> argparse.ArgumentParser:
     inputs.add_argument("--map", type=Path, help="OpenStreetMap extract (.osm.pbf / .osm); default: "
                         "a map beside the drive whose area contains the drive's first GPS fix")
     if models:
-        inputs.add_argument("--models", type=Path, help="metastate model file from `replay train` "
-                            "(default: the shipped models)")
-        inputs.add_argument("--dss-config", type=Path,
+        inputs.add_argument("--models", type=Path, action="append", help="metastate model file from "
+                            "`replay train` (default: the shipped estimator/data/models.npz; twice with "
+                            "`replay compare` / `replay eval`: compare two)")
+        inputs.add_argument("--dss-config", type=Path, action="append",
                             help="DSS configuration TOML (default: the shipped estimator/data/dss.toml)")
     inputs.add_argument("--dbc", type=Path, help="DBC file of the vehicle (default: the reference vehicle)")
     inputs.add_argument("--signals", type=Path,
@@ -126,7 +145,7 @@ def build_replay_parser() -> argparse.ArgumentParser:
         description="Replay a drive log (MCAP, rosbag2 directory or ROS 1 bag) through the extended "
         "HSS+HMM driver-behaviour estimator and write a Rerun recording (.rrd).",
         epilog=EPILOG,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        formatter_class=DefaultsFormatter,
         parents=[input_options(), settings_options(), common_options()],
     )
     parser.add_argument("--version", action="version", version=f"replay {_version()}")
@@ -166,7 +185,7 @@ def build_train_parser() -> argparse.ArgumentParser:
         description="Train one Gaussian-mixture HMM per maneuver (Baum-Welch) and the metastate FSM on "
         "labelled drives; write a model file (.npz arrays + JSON metadata, never a pickle).",
         parents=[input_options(models=False), settings_options(), fleet_options(), common_options()],
-        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        formatter_class=DefaultsFormatter,
     )
     parser.add_argument("drives", nargs="+",
                         help="labelled " + DRIVES_HELP + " (<stem>.labels.csv beside each)")
@@ -174,13 +193,18 @@ def build_train_parser() -> argparse.ArgumentParser:
     parser.add_argument("--seed", type=int, default=0, help="random seed of Baum-Welch initialisation")
     parser.add_argument("--strict", action="store_true",
                         help="exit 2 when any drive cannot be read (default: train on the others, exit 3)")
+    from estimator.training import TrainingConfig
+
+    config = TrainingConfig()
+    by_maneuver = ", ".join(f"{m} {n}" for m, n in config.n_states_by_maneuver.items())
     parser.add_argument("--states", type=int, default=None, help="hidden states per metastate HMM "
-                        "(default: the training configuration's, estimator/training.py)")
+                        f"(default: {config.n_states}" + (f"; {by_maneuver}" if by_maneuver else "")
+                        + ", estimator/training.py TrainingConfig)")
     parser.add_argument("--mix", type=int, default=None, help="Gaussian mixture components per state "
-                        "(default: the training configuration's)")
+                        f"(default: {config.n_mix})")
     parser.add_argument("--min-examples", type=int, default=None,
-                        help="fewest labelled examples a maneuver needs "
-                        "(default: the training configuration's)")
+                        help="fewest labelled examples (segments) a maneuver needs; every maneuver with "
+                        f"fewer is named at once (default: {config.min_examples})")
     return parser
 
 
@@ -209,6 +233,7 @@ def build_batch_parser() -> argparse.ArgumentParser:
         description="Replay a fleet of drives into recordings and tables (Parquet) under one folder, "
         "in parallel on Ray; resumable (unchanged drives are skipped).",
         parents=[input_options(), settings_options(), fleet_options(), common_options()],
+        formatter_class=DefaultsFormatter,
     )
     parser.add_argument("drives", nargs="+", help=DRIVES_HELP)
     parser.add_argument("--out-dir", required=True, help="output folder or object-store URL (layout: "
@@ -228,13 +253,36 @@ def build_eval_parser() -> argparse.ArgumentParser:
         description="Run the estimator over labelled drives and report frame accuracy, per-maneuver "
         "precision/recall/F1, event detection and latency, and the confusion matrix.",
         parents=[input_options(), settings_options(), fleet_options(), common_options()],
+        formatter_class=DefaultsFormatter,
     )
     parser.add_argument("drives", nargs="+", help="labelled " + DRIVES_HELP)
     parser.add_argument("--json", action="store_true", help="print one JSON object (the contract's shape)")
-    parser.add_argument("--mismatches", type=Path, help="write every misclassified stretch to this CSV")
+    parser.add_argument("--mismatches", type=Path, help="write every misclassified stretch to this CSV, "
+                        "with why the estimate won (comparing two estimators: one CSV per side)")
+    parser.add_argument("--report", type=Path, metavar="DIR", help="also write an HTML report with "
+                        "figures to DIR (viewable offline; DIR/index.html)")
+    parser.add_argument("--name", action="append", metavar="NAME", help="comparing two estimators (an option "
+                        "above given twice): their names, twice (default: from what differs, else a and b)")
     parser.add_argument("--strict", action="store_true",
                         help="exit 2 when any drive fails (default: report the others, exit 3)")
     return parser
+
+
+def build_compare_parser() -> argparse.ArgumentParser:
+    from replay.compare import build_compare_parser as build
+
+    parser = build([input_options(), settings_options(), common_options()], DefaultsFormatter)
+    parser.add_argument("--name", action="append", metavar="NAME",
+                        help="the two sides' names, twice (default: from what differs, else a and b)")
+    return parser
+
+
+def parse_one_side(parser: argparse.ArgumentParser, argv: Sequence[str]) -> argparse.Namespace:
+    """Parse a single-estimator command line (an option given twice is an error naming compare)."""
+    from replay.compare import split_sides
+
+    sides, _ = split_sides(parser.parse_args(argv), max_sides=1)
+    return sides[0]
 
 
 def _setup_logging(verbose: bool, quiet: bool) -> None:
@@ -243,7 +291,7 @@ def _setup_logging(verbose: bool, quiet: bool) -> None:
 
 
 def _run_replay(argv: Sequence[str]) -> int:
-    args = build_replay_parser().parse_args(argv)
+    args = parse_one_side(build_replay_parser(), argv)
     _setup_logging(args.verbose, args.quiet)
     from replay.run import replay_command
 
@@ -251,7 +299,7 @@ def _run_replay(argv: Sequence[str]) -> int:
 
 
 def _run_train(argv: Sequence[str]) -> int:
-    args = build_train_parser().parse_args(argv)
+    args = parse_one_side(build_train_parser(), argv)
     _setup_logging(args.verbose, args.quiet)
     from replay.train_command import train_command
 
@@ -261,13 +309,25 @@ def _run_train(argv: Sequence[str]) -> int:
 def _run_eval(argv: Sequence[str]) -> int:
     args = build_eval_parser().parse_args(argv)
     _setup_logging(args.verbose, args.quiet)
+    from replay.compare import compare_eval_command, split_sides
     from replay.eval_command import eval_command
 
-    return eval_command(args)
+    sides, names = split_sides(args)
+    if len(sides) == 2:  # two estimators: both figure sets and their differences
+        return compare_eval_command(sides, names, args)
+    return eval_command(sides[0])
+
+
+def _run_compare(argv: Sequence[str]) -> int:
+    args = build_compare_parser().parse_args(argv)
+    _setup_logging(args.verbose, args.quiet)
+    from replay.compare import compare_command
+
+    return compare_command(args)
 
 
 def _run_batch(argv: Sequence[str]) -> int:
-    args = build_batch_parser().parse_args(argv)
+    args = parse_one_side(build_batch_parser(), argv)
     _setup_logging(args.verbose, args.quiet)
     from replay.fleet.batch import batch_command
 
@@ -295,6 +355,7 @@ COMMANDS: dict[str, Callable[[Sequence[str]], int]] = {
     "train": _run_train,
     "eval": _run_eval,
     "batch": _run_batch,
+    "compare": _run_compare,
 }
 
 

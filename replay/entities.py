@@ -67,7 +67,12 @@ EVAL_SUMMARY: Final = "/eval/summary"
 PROVENANCE: Final = "/provenance"
 #: A compare recording: each estimator's /dss/... paths under its name, and where they differ.
 COMPARE_ROOT: Final = "/compare"
+#: StateChange lane: where the two estimates differ, and which one matches the truth.
 COMPARE_DIFFERS: Final = "/compare/differs"
+#: TextLog: each labelled event one estimator detects and the other misses (fixed / broken).
+COMPARE_EVENTS: Final = "/compare/events"
+#: TextDocument: both figure sets and their differences.
+COMPARE_SUMMARY: Final = "/compare/summary"
 
 _UNSAFE = re.compile(r"[^A-Za-z0-9_.\-]")
 

@@ -34,6 +34,7 @@ from replay.evaluation import (
 from replay.fleet.engine import TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.pipeline import DrivePipeline
+from replay.provenance import warn_training_drives
 from replay.run import require_gps_or_can, run_drive
 from replay.setup import EstimatorSetup, MapResolver, load_setup, map_source, truth_for
 from replay.sink import NullSink
@@ -107,11 +108,18 @@ def eval_command(args: argparse.Namespace) -> int:
     storage_options = json.loads(args.storage_options) if args.storage_options else {}
     refs = expand_drives(args.drives, storage_options)
     setup = load_setup(args)
+    warn_training_drives(setup.models, [ref.uri for ref in refs])
     if args.map is not None:
         map_source(args.map, Path("."))  # a bad --map fails now, before any drive runs
     explain = args.mismatches is not None or getattr(args, "report", None) is not None
     shared = EvalShared(setup, dict(args.topic), args.map, args.ecs, args.tcs, storage_options, explain)
-    return report_outcomes(args, run_fleet(eval_task, refs, shared, args))
+    outcomes = run_fleet(eval_task, refs, shared, args)
+    if getattr(args, "report", None) is not None:  # the HTML report (replay/report.py)
+        from replay.compare import SideResult
+        from replay.report import write_report
+
+        write_report(args.report, [SideResult("estimate", setup, outcomes)], command=sys.argv)
+    return report_outcomes(args, outcomes)
 
 
 def run_fleet(task: Callable[[DriveRef, Any], DriveOutcome], refs: Sequence[DriveRef], shared: Any,

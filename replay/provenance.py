@@ -9,11 +9,14 @@ from __future__ import annotations
 
 import hashlib
 import json
-from collections.abc import Mapping
+import logging
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
 from typing import Any
+
+_log = logging.getLogger(__name__)
 
 #: The distribution name in pyproject.toml.
 DISTRIBUTION = "maneuver-replay"
@@ -101,3 +104,39 @@ class Provenance:
             lines += [f"{key} = {json.dumps(value)}" for key, value in values.items()]
         lines += ["```"]
         return "\n".join(lines)
+
+
+def _same_file_key(path: str) -> str:
+    """A drive's identity for the training-overlap check: its resolved path (URLs as they are)."""
+    if "://" in path:
+        return path
+    try:
+        return str(Path(path).resolve())
+    except OSError:
+        return path
+
+
+def warn_training_drives(models: Any, drives: Sequence[str], side: str | None = None) -> list[str]:
+    """Warn (and return the warnings) for each drive among the models' training drives
+    (``models.provenance["drives"]``): its figures are not those of a drive the models never saw.
+
+    The same resolved path is an overlap; the same file name elsewhere is named as a likely one.
+    """
+    trained = [str(d) for d in (getattr(models, "provenance", {}) or {}).get("drives", [])]
+    by_key = {_same_file_key(d): d for d in trained}
+    by_name: dict[str, str] = {}
+    for d in trained:
+        by_name.setdefault(Path(d.rstrip("/")).name, d)
+    who = f" ({side})" if side else ""
+    messages = []
+    for drive in drives:
+        if _same_file_key(drive) in by_key:
+            messages.append(f"{drive}: this drive was among the models' training drives{who}: its figures "
+                            "are not held-out figures")
+        elif Path(drive.rstrip("/")).name in by_name:
+            same_name = by_name[Path(drive.rstrip("/")).name]
+            messages.append(f"{drive}: a drive of this name ({same_name}) was among the models' training "
+                            f"drives{who}: if it is the same drive, its figures are not held-out figures")
+    for message in messages:
+        _log.warning("%s", message)
+    return messages

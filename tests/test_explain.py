@@ -19,7 +19,7 @@ import pytest
 from rrd_helpers import read_recording
 
 from replay import entities as ep
-from replay.cli import build_replay_parser
+from replay.cli import build_replay_parser, parse_one_side
 from replay.explain import explain_block
 from replay.pipeline import DrivePipeline
 from replay.run import run_drive
@@ -34,7 +34,7 @@ TOL = 1e-6
 
 
 def _pipeline(drive: Path, *options: str) -> DrivePipeline:
-    args = build_replay_parser().parse_args([str(drive), *options])
+    args = parse_one_side(build_replay_parser(), [str(drive), *options])
     setup = load_setup(args)
     opened = open_drive(drive)
     return DrivePipeline(opened, setup, road_map=map_source(None, drive), truth=truth_for(None, drive),

@@ -137,11 +137,13 @@ class GappedSeries:
 
 
 class StateLane:
-    """A ``StateChange`` lane: a row only where the value differs from the last one logged."""
+    """A ``StateChange`` lane: a row only where the value differs from the last one logged
+    (*initial*: the value taken as logged before the first row, e.g. "" for a lane that is empty
+    until something happens)."""
 
-    def __init__(self, path: str) -> None:
+    def __init__(self, path: str, initial: Any = None) -> None:
         self.path = path
-        self._last: Any = None
+        self._last: Any = initial
         self.rows = Rows()
 
     def add(self, frames: Sequence[int], times: Sequence[int], values: Sequence[Any]) -> None:

@@ -394,11 +394,13 @@ class StateLanesView:
     """The state timelines: estimate, predicted next, truth, DSS members, RC / ECS / TCS.
 
     A lane gets a row only where its value changes; ``/dss/members`` has one lane per maneuver
-    (its name while it is a member, "" while it is not).
+    (its name while it is a member, "" while it is not). ``dss=False`` keeps the truth lane only,
+    ``truth=False`` everything else (a compare recording logs one truth and two estimators).
     """
 
-    def __init__(self, maneuvers: Sequence[str]) -> None:
+    def __init__(self, maneuvers: Sequence[str], *, dss: bool = True, truth: bool = True) -> None:
         self.maneuvers = tuple(maneuvers)
+        self.with_dss, self.with_truth = dss, truth
         self.estimate = StateLane(ep.DSS_ESTIMATE)
         self.predicted = StateLane(ep.DSS_PREDICTED)
         self.truth = StateLane(ep.TRUTH_MANEUVER)
@@ -411,13 +413,15 @@ class StateLanesView:
         frames, times = _frames_times(block)
         f, t = frames.tolist(), times.tolist()
         dss = block.dss
+        if block.truth is not None and self.with_truth:
+            self.truth.add(f, t, block.truth)
+        if not self.with_dss:
+            return
         self.estimate.add(f, t, dss.estimate)
         known = [i for i, p in enumerate(dss.predicted_next) if p is not None]
         self.predicted.add(
             [f[i] for i in known], [t[i] for i in known], [dss.predicted_next[i] for i in known]
         )
-        if block.truth is not None:
-            self.truth.add(f, t, block.truth)
         lanes = {}
         for members in dict.fromkeys(dss.members):
             chosen = set(members)
