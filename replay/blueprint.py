@@ -70,7 +70,7 @@ def likelihood_panels(maneuvers: Sequence[str], have_truth: bool, *, root: str =
     if have_truth:
         panels.append(rrb.TimeSeriesView(
             origin=root + "/truth", contents=[root + ep.TRUTH_MARGIN, root + ep.TRUTH_EXPLAIN_ROOT + "/**"],
-            name="Why not the truth: margin over the true maneuver and each feature's part" + suffix,
+            name="Why not the truth" + suffix,
             plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.LeftTop), axis_x=axis,
         ))
     panels.append(rrb.TimeSeriesView(
@@ -93,17 +93,19 @@ def state_views(have_truth: bool, focus_ns: tuple[int, int] | None = None) -> rr
         rrb.StateTimelineView(origin="/", contents=top, name=title, time_view=axis),
         rrb.StateTimelineView(origin="/", contents=below, name="DSS members · RC · ECS · TCS · mismatches",
                               time_view=axis),
-        row_shares=[len(top) + 1, 8],
+        row_shares=[1, 1],
     )
 
 
 def default_blueprint(maneuvers: Sequence[str], cameras: Sequence[str], have_truth: bool, *,
-                      tiles: bool = True, focus_ns: tuple[int, int] | None = None) -> rrb.Blueprint:
+                      tiles: bool = True, focus_ns: tuple[int, int] | None = None,
+                      span_ns: tuple[int, int] | None = None) -> rrb.Blueprint:
     """Build the default blueprint for a drive with *cameras* (names) and, if *have_truth*, labels.
 
     Send it with the recording: ``stream.send_blueprint(default_blueprint(...))``. *focus_ns*
     (start, end): the time panel selects that span and the plots show only it (what a report's
-    "open the recording at this stretch" blueprint file holds).
+    "open the recording at this stretch" blueprint file holds). *span_ns*: the drive's time span,
+    which the state lanes show whole (a state timeline view shows a few seconds by default).
     """
     camera_views = [rrb.Spatial2DView(origin=ep.camera_path(name), name=f"Camera {name}") for name in cameras]
     left_bottom: rrb.Container | rrb.View
@@ -130,12 +132,12 @@ def default_blueprint(maneuvers: Sequence[str], cameras: Sequence[str], have_tru
     return rrb.Blueprint(
         rrb.Vertical(
             rrb.Horizontal(map_view(tiles),
-                           rrb.Tabs(*likelihood_panels(maneuvers, have_truth, focus_ns=focus_ns), *signals,
-                                    active_tab=0),
+                           rrb.Tabs(*likelihood_panels(maneuvers, have_truth, focus_ns=focus_ns or span_ns),
+                                    *signals, active_tab=0),
                            column_shares=[1, 1]),
-            rrb.Horizontal(left_bottom, state_views(have_truth, focus_ns), column_shares=[1, 1]),
+            rrb.Horizontal(left_bottom, state_views(have_truth, focus_ns or span_ns), column_shares=[2, 3]),
             bottom,
-            row_shares=[3, 2, 1],
+            row_shares=[5, 5, 2],
         ),
         # The time panel stays open (it is how a user scrubs and sees the timelines); the
         # blueprint and selection panels start collapsed to give the views the room.
@@ -156,18 +158,20 @@ def _time_panel(focus_ns: tuple[int, int] | None = None) -> rrb.TimePanel:
 
 
 def compare_blueprint(names: Sequence[str], maneuvers: Sequence[str], cameras: Sequence[str],
-                      have_truth: bool, *, tiles: bool = True) -> rrb.Blueprint:
+                      have_truth: bool, *, tiles: bool = True,
+                      span_ns: tuple[int, int] | None = None) -> rrb.Blueprint:
     """The layout of a compare recording: both estimates, where they differ and the truth on top;
     each side's why (posterior, margin and its parts) in a tab of its own."""
+    axis = _axis(span_ns)
     roots = [f"{ep.COMPARE_ROOT}/{name}" for name in names]
     top = [root + ep.DSS_ESTIMATE for root in roots] + [ep.COMPARE_DIFFERS]
     if have_truth:
         top.append(ep.TRUTH_MANEUVER)
     lanes = rrb.StateTimelineView(origin="/", contents=top, name=f"{names[0]} · {names[1]} · where they "
-                                  "differ" + (" · truth" if have_truth else ""))
+                                  "differ" + (" · truth" if have_truth else ""), time_view=axis)
     members = rrb.StateTimelineView(
-        origin="/", contents=[root + path for root in roots for path in (ep.DSS_MEMBERS, ep.RCS_STATE)],
-        name="DSS members and RC of each side")
+        origin="/", contents=[root + path for root in roots for path in (ep.RCS_STATE, ep.DSS_MEMBERS)],
+        name="RC and DSS members of each side", time_view=axis)
     if tiles:
         maps: rrb.Container | rrb.View = rrb.Tabs(*(
             rrb.MapView(origin="/", contents=["/map/**", ep.VEHICLE_GPS, root + "/vehicle/**"],
@@ -175,8 +179,8 @@ def compare_blueprint(names: Sequence[str], maneuvers: Sequence[str], cameras: S
             for name, root in zip(names, roots, strict=True)))
     else:
         maps = map_view(tiles=False)
-    panels = [likelihood_panels(maneuvers, have_truth, root=root, suffix=f": {name}") for root, name in
-              zip(roots, names, strict=True)]
+    panels = [likelihood_panels(maneuvers, have_truth, root=root, suffix=f": {name}", focus_ns=span_ns)
+              for root, name in zip(roots, names, strict=True)]
     why = rrb.Tabs(*(panel for pair in zip(*panels, strict=True) for panel in pair), active_tab=0)
     camera: list[rrb.View] = [rrb.Spatial2DView(origin=ep.camera_path(c), name=f"Camera {c}")
                               for c in cameras]
@@ -191,7 +195,7 @@ def compare_blueprint(names: Sequence[str], maneuvers: Sequence[str], cameras: S
     return rrb.Blueprint(
         rrb.Vertical(
             rrb.Horizontal(maps, why, column_shares=[1, 1]),
-            rrb.Horizontal(rrb.Vertical(lanes, members, row_shares=[1, 2]),
+            rrb.Horizontal(rrb.Vertical(lanes, members, row_shares=[3, 2]),
                            *(camera[:1] or []), column_shares=[2, 1] if camera else [1]),
             rrb.Horizontal(logs, rrb.Tabs(*documents), column_shares=[2, 1]),
             row_shares=[3, 2, 1],

@@ -312,6 +312,10 @@ def _run_eval(argv: Sequence[str]) -> int:
     from replay.compare import compare_eval_command, split_sides
     from replay.eval_command import eval_command
 
+    if args.report is not None:
+        from replay.report import check_dependencies
+
+        check_dependencies()
     sides, names = split_sides(args)
     if len(sides) == 2:  # two estimators: both figure sets and their differences
         return compare_eval_command(sides, names, args)

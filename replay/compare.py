@@ -536,7 +536,7 @@ def compare_command(args: argparse.Namespace) -> int:
             stream = rr.RecordingStream("replay", recording_id=compare_recording_id(drive_path, setups))
             cameras = [camera_name(t) for t in drive_a.streams.get("camera", [])]
             blueprint = compare_blueprint(names, setups[0].models.maneuvers, cameras, truth is not None,
-                                          tiles=tiles)
+                                          tiles=tiles, span_ns=(drive_a.start_ns, drive_a.end_ns))
             stream.set_sinks(rr.FileSink(str(partial)), default_blueprint=blueprint)
             stream.send_recording_name(f"{drive_path.stem}: {names[0]} vs {names[1]}")
             stream.send_recording_start_time_nanos(drive_a.start_ns)

@@ -114,6 +114,14 @@ def latencies_s(side: SideResult) -> list[float]:
 # ---- figures (pictures) --------------------------------------------------------------------------
 
 
+def check_dependencies() -> None:
+    """Fail before any drive runs when the report's plotting library is missing."""
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError as err:
+        raise ReplayError(f"--report needs matplotlib: pip install 'maneuver-replay[report]' ({err})") from err
+
+
 def _pyplot() -> Any:
     import matplotlib
 

@@ -145,7 +145,8 @@ def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_trut
                     else f"replay-{drive.path.name}")
     stream = rr.RecordingStream("replay", recording_id=recording_id)
     cameras = [camera_name(topic) for topic in drive.streams.get("camera", [])]
-    blueprint = default_blueprint(setup.models.maneuvers, cameras, have_truth, tiles=tiles)
+    blueprint = default_blueprint(setup.models.maneuvers, cameras, have_truth, tiles=tiles,
+                                  span_ns=(drive.start_ns, drive.end_ns))
     sinks: list[rr.FileSink | rr.GrpcSink | rr.GrpcServerSink] = [rr.FileSink(str(path))]
     if spawn:
         rr.spawn(connect=False)

@@ -22,21 +22,36 @@ TOL = 1e-9
 
 def _models(params: dict[str, MetastateParams], n_features: int) -> MetastateModels:
     names = tuple(f"f{i}" for i in range(n_features))
-    return MetastateModels(params=params, feature_names=names, feature_units=("1",) * n_features,
-                           feature_mean=np.zeros(n_features), feature_std=np.ones(n_features))
+    return MetastateModels(
+        params=params,
+        feature_names=names,
+        feature_units=("1",) * n_features,
+        feature_mean=np.zeros(n_features),
+        feature_std=np.ones(n_features),
+    )
 
 
 def _single_gaussian(mean: list[float], var: list[float]) -> MetastateParams:
     """A one-state, one-component HMM: every frame is N(mean, diag var), nothing else."""
     f = len(mean)
-    return MetastateParams(np.ones(1), np.ones((1, 1)), np.ones((1, 1)),
-                           np.array(mean, float).reshape(1, 1, f), np.array(var, float).reshape(1, 1, f))
+    return MetastateParams(
+        np.ones(1),
+        np.ones((1, 1)),
+        np.ones((1, 1)),
+        np.array(mean, float).reshape(1, 1, f),
+        np.array(var, float).reshape(1, 1, f),
+    )
 
 
 def test_two_single_gaussian_metastates_give_the_hand_computed_parts() -> None:
     # Straight: speed ~ N(0, 1), blinker ~ N(0, 0.25), yaw ~ N(0, 4); LeftLaneChange: blinker on
-    models = _models({"Straight": _single_gaussian([0.0, 0.0, 0.0], [1.0, 0.25, 4.0]),
-                      "LeftLaneChange": _single_gaussian([0.5, 1.0, 1.0], [1.0, 0.25, 1.0])}, 3)
+    models = _models(
+        {
+            "Straight": _single_gaussian([0.0, 0.0, 0.0], [1.0, 0.25, 4.0]),
+            "LeftLaneChange": _single_gaussian([0.5, 1.0, 1.0], [1.0, 0.25, 1.0]),
+        },
+        3,
+    )
     x = np.array([[0.1, 0.9, 0.5], [0.2, 1.1, 1.5], [-0.3, 1.0, 0.0], [0.0, 0.0, 0.2]])
     for window in (None, 4, 2):
         bank = AttributionBank(models, window)
@@ -45,7 +60,7 @@ def test_two_single_gaussian_metastates_give_the_hand_computed_parts() -> None:
             lo = 0 if window is None else max(0, t - window + 1)
             for k, params in enumerate(models.params[m] for m in models.maneuvers):
                 mu, sd = params.means[0, 0], np.sqrt(params.covars[0, 0])
-                expected = norm.logpdf(x[lo:t + 1], mu, sd).sum(axis=0)  # per feature, by hand
+                expected = norm.logpdf(x[lo : t + 1], mu, sd).sum(axis=0)  # per feature, by hand
                 np.testing.assert_allclose(out.parts[t, k, :3], expected, atol=TOL)
                 assert out.parts[t, k, 3] == pytest.approx(0.0, abs=TOL)  # one state: no hidden term
         # the margin of LeftLaneChange over Straight, split per feature, sums to the margin
@@ -69,8 +84,9 @@ def _random_params(rng: np.random.Generator, n: int, m: int, f: int, left_to_rig
     weights = rng.uniform(0.2, 1.0, (n, m))
     weights /= weights.sum(axis=1, keepdims=True)
     start = rng.uniform(0.1, 1.0, n)
-    return MetastateParams(start / start.sum(), trans, weights, rng.normal(0, 1.5, (n, m, f)),
-                           rng.uniform(0.3, 2.0, (n, m, f)))
+    return MetastateParams(
+        start / start.sum(), trans, weights, rng.normal(0, 1.5, (n, m, f)), rng.uniform(0.3, 2.0, (n, m, f))
+    )
 
 
 def _brute_force_parts(p: MetastateParams, x: np.ndarray) -> np.ndarray:
@@ -104,11 +120,14 @@ def _brute_force_parts(p: MetastateParams, x: np.ndarray) -> np.ndarray:
 
 
 @pytest.mark.parametrize("left_to_right", [False, True])
-def test_mixture_hmm_parts_equal_the_brute_force_definition(rng: np.random.Generator,
-                                                            left_to_right: bool) -> None:
+def test_mixture_hmm_parts_equal_the_brute_force_definition(
+    rng: np.random.Generator, left_to_right: bool
+) -> None:
     f = 2
-    params = {"Straight": _random_params(rng, 2, 2, f, left_to_right),
-              "Stop": _random_params(rng, 3, 2, f, left_to_right)}
+    params = {
+        "Straight": _random_params(rng, 2, 2, f, left_to_right),
+        "Stop": _random_params(rng, 3, 2, f, left_to_right),
+    }
     models = _models(params, f)
     x = rng.normal(0, 1.5, (5, f))
     out = AttributionBank(models, None).run(x, np.zeros((5, 2), bool))
@@ -120,7 +139,7 @@ def test_mixture_hmm_parts_equal_the_brute_force_definition(rng: np.random.Gener
     out = AttributionBank(models, 3).run(x, np.zeros((5, 2), bool))
     for k, maneuver in enumerate(models.maneuvers):
         for t in range(2, 5):
-            expected = _brute_force_parts(params[maneuver], x[t - 2:t + 1]).sum(axis=0)
+            expected = _brute_force_parts(params[maneuver], x[t - 2 : t + 1]).sum(axis=0)
             np.testing.assert_allclose(out.parts[t, k], expected, atol=TOL)
 
 
@@ -142,13 +161,18 @@ def test_restarts_and_held_frames_follow_the_scored_sequence(rng: np.random.Gene
         i = rows.index(t)
         for k, m in enumerate(models.maneuvers):
             first = max(0, i - 2) if m == "Straight" else max(rows.index(4) if t >= 4 else 0, i - 2)
-            assert out.loglik[t, k] == pytest.approx(hmm[m].score(x[rows[first:i + 1]]), abs=1e-9)
+            assert out.loglik[t, k] == pytest.approx(hmm[m].score(x[rows[first : i + 1]]), abs=1e-9)
 
 
 def test_far_off_frames_stay_exact_in_log_space(rng: np.random.Generator) -> None:
     """A state whose probability underflows float64 still explains a later frame (hmmlearn agrees)."""
-    p = MetastateParams(np.array([1.0, 0.0]), np.array([[0.5, 0.5], [0.0, 1.0]]), np.ones((2, 1)),
-                        np.array([[[0.0]], [[40.0]]]), np.ones((2, 1, 1)))
+    p = MetastateParams(
+        np.array([1.0, 0.0]),
+        np.array([[0.5, 0.5], [0.0, 1.0]]),
+        np.ones((2, 1)),
+        np.array([[[0.0]], [[40.0]]]),
+        np.ones((2, 1, 1)),
+    )
     models = _models({"Straight": p}, 1)
     x = np.array([[40.0], [40.0], [40.0], [0.0], [0.0]])  # far from state 0, then back to it
     out = AttributionBank(models, 5).run(x, np.zeros((5, 1), bool))

@@ -37,8 +37,9 @@ def _pipeline(drive: Path, *options: str) -> DrivePipeline:
     args = parse_one_side(build_replay_parser(), [str(drive), *options])
     setup = load_setup(args)
     opened = open_drive(drive)
-    return DrivePipeline(opened, setup, road_map=map_source(None, drive), truth=truth_for(None, drive),
-                         explain=True)
+    return DrivePipeline(
+        opened, setup, road_map=map_source(None, drive), truth=truth_for(None, drive), explain=True
+    )
 
 
 @pytest.mark.slow
@@ -99,8 +100,14 @@ def test_parts_sum_to_the_margin_at_every_frame(drive: str) -> None:
 def test_the_recording_holds_the_parts_and_the_why_of_each_mismatch(tmp_path: Path) -> None:
     out = tmp_path / "short.rrd"
     env = {**os.environ, "RERUN_ANALYTICS": "0", "PYTHONPATH": str(REPO)}
-    result = subprocess.run([sys.executable, "-m", "replay.cli", str(SHORT), "-o", str(out), "-q"],
-                            capture_output=True, text=True, timeout=600, env=env, cwd=REPO)
+    result = subprocess.run(
+        [sys.executable, "-m", "replay.cli", str(SHORT), "-o", str(out), "-q"],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=env,
+        cwd=REPO,
+    )
     assert result.returncode == 0, result.stderr
     entities = read_recording(out)
     margin = {row["frame"]: row["Scalars:scalars"][0] for row in entities[ep.DSS_MARGIN].rows}
