@@ -119,7 +119,8 @@ def check_dependencies() -> None:
     try:
         import matplotlib  # noqa: F401
     except ImportError as err:
-        raise ReplayError(f"--report needs matplotlib: pip install 'maneuver-replay[report]' ({err})") from err
+        raise ReplayError(f"--report needs matplotlib: pip install 'maneuver-replay[report]' "
+                          f"({err})") from err
 
 
 def _pyplot() -> Any:
