@@ -32,6 +32,7 @@ import logging
 import math
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -315,7 +316,7 @@ class Aligner:
             c = fix.covariance  # row-major 3x3 ENU: the horizontal block is east/north
             gps.covariance[row] = ((c[0], c[1]), (c[3], c[4]))
 
-    def warnings(self, path: object) -> list[str]:
+    def warnings(self, path: str | Path) -> list[str]:
         """This drive's alignment and CAN decoding warnings, one line each."""
         return [*self.stats.warnings(path), *self.can_stats.warnings(path, tuple(self.decoder.signals))]
 

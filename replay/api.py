@@ -82,7 +82,7 @@ def analyse(
     from replay.pipeline import DrivePipeline
     from replay.run import run_drive
     from replay.settings import Settings as SettingsTree
-    from replay.setup import build_setup, map_source, truth_for
+    from replay.setup import build_setup, decoder_for, map_source, truth_for
     from replay.tables import DriveSummary, DriveTables, TableSink, drives_table
 
     tree = settings if isinstance(settings, SettingsTree) else SettingsTree.load(settings)
@@ -91,7 +91,7 @@ def analyse(
     with open_drive(path, topics) as opened:
         truth = truth_for(Path(labels) if labels is not None else None, path)
         pipeline = DrivePipeline(opened, setup, road_map=map_source(Path(map) if map else None, path),
-                                 truth=truth)
+                                 truth=truth, decoder=decoder_for(path, setup))
         provenance = setup.provenance.to_json() if setup.provenance is not None else None
         sink = TableSink(path.stem, setup.models.maneuvers, pipeline.features.names, provenance)
         run = run_drive(pipeline, sink, quiet=True)

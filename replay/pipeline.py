@@ -27,20 +27,20 @@ from __future__ import annotations
 import logging
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from estimator.attribution import AttributionBank, AttributionFrames
 from estimator.css import CssConfig, CssFilter
 from estimator.dss import Dss, DssBlock, DssEvent, DssStep
-from estimator.errors import ModelFileError
 from estimator.features import FeatureExtractor
 from estimator.observation import CssBlock, CssState, Observation, ObservationBlock
 from estimator.vocabulary import RC_UNKNOWN
 from geo.external import ExternalStates
 from geo.osm_map import RoadMap
 from geo.projection import LocalProjection
-from geo.rcs import RcDecision, RcsConfig, RoadwayClassifier
+from geo.rcs import RcDecision, RcsConfig, RoadBlock, RoadwayClassifier
 from replay.align import AlignedBlock, Aligner, FrameBundle
 from replay.can import CanDecoder
 from replay.labels import Labels
@@ -115,7 +115,7 @@ class ResultBlock:
     aligned: AlignedBlock
     context: GeoContext | None
     css: CssBlock
-    rc: list[RcDecision | None]  # the classifier's decision per frame; None without map or position
+    road: RoadBlock | None  # the classifier's decisions (None without a map)
     external: ExternalBlock
     feature_names: tuple[str, ...]
     features: np.ndarray  # (n, F) the models' features
@@ -147,7 +147,7 @@ class ResultBlock:
                 css=self.css.frame(i),
                 feature_names=self.feature_names,
                 features=self.features[i],
-                rc=self.rc[i],
+                rc=self.road.decision(i) if self.road is not None else None,
                 external=self.external.at(i),
                 events=tuple(by_frame.get(bundle.observation.index, ())),
                 dss=self.dss.step(i),
@@ -192,7 +192,7 @@ class LocateStage:
     not used (a warning says so); without it, the resolver looks for a map beside the drive.
     """
 
-    def __init__(self, road_map: RoadMap | MapResolver | None, rcs: RcsConfig, path: object) -> None:
+    def __init__(self, road_map: RoadMap | MapResolver | None, rcs: RcsConfig, path: str | Path) -> None:
         self._source = road_map
         self._rcs = rcs
         self._path = path
@@ -236,18 +236,16 @@ class CssStage:
 
 
 class RoadStage:
-    """Step 4: the RC decision of each frame that has a filtered position (None otherwise)."""
+    """Step 4: the RC decision of each frame that has a filtered position (the classifier keeps its
+    state through the others), vectorised over the block (``RoadwayClassifier.update_many``)."""
 
-    def run(self, css: CssBlock, context: GeoContext | None) -> list[RcDecision | None]:
-        n = len(css)
+    def run(self, css: CssBlock, context: GeoContext | None) -> RoadBlock | None:
         if context is None or context.classifier is None:
-            return [None] * n
-        classifier = context.classifier
+            return None
         usable = css.initialised & np.isfinite(css.x) & np.isfinite(css.y)
-        t_ns, x, y, heading = css.t_ns.tolist(), css.x.tolist(), css.y.tolist(), css.heading.tolist()
-        return [
-            classifier.update(t_ns[i], x[i], y[i], heading[i]) if usable[i] else None for i in range(n)
-        ]
+        x = np.where(usable, css.x, np.nan)  # NaN: no position, no update
+        y = np.where(usable, css.y, np.nan)
+        return context.classifier.update_many(css.t_ns, x, y, css.heading)
 
 
 class ExternalStage:
@@ -257,21 +255,19 @@ class ExternalStage:
         self.states = ExternalStates.create(ecs=ecs, tcs=tcs)
         self._rc = RC_UNKNOWN
 
-    def run(
-        self, block: AlignedBlock, rc: list[RcDecision | None], context: GeoContext | None
-    ) -> ExternalBlock:
-        mapped = context is not None and context.classifier is not None
+    def run(self, block: AlignedBlock, road: RoadBlock | None) -> ExternalBlock:
         rcs, ecs, tcs = [], [], []
         t_ns = block.observations.t_ns.tolist()
+        updated = road.updated.tolist() if road is not None else None
+        states = road.state.tolist() if road is not None else None
         for i, texts in enumerate(block.texts):
             for text in texts:
                 self.states.observe(text)
             now = self.states.at(t_ns[i])
-            decision = rc[i]
-            if decision is not None:
-                self._rc = decision.state
-            elif not mapped:
+            if updated is None or states is None:
                 self._rc = RC_UNKNOWN
+            elif updated[i]:
+                self._rc = str(states[i])
             rcs.append(self._rc)
             ecs.append(now["ecs"])
             tcs.append(now["tcs"])
@@ -284,30 +280,19 @@ class ExternalStage:
 
 class FeatureStage:
     """Step 6: the feature vectors, in the order and subset the models were trained on (*wanted*;
-    None: every feature the extractor computes, as training wants them)."""
+    None: every feature this version computes, as training wants them). A model naming a feature
+    this version cannot compute is a ModelFileError."""
 
     def __init__(self, rate_hz: float, wanted: tuple[str, ...] | None = None) -> None:
-        self.extractor = FeatureExtractor(rate_hz=rate_hz)
-        known = tuple(self.extractor.names)
-        wanted = known if wanted is None else wanted
-        missing = [name for name in wanted if name not in known]
-        if missing:
-            raise ModelFileError(
-                f"the models use feature(s) {missing} that this version does not compute "
-                f"(it computes {list(known)}); retrain with `replay train`"
-            )
-        self.names = wanted
-        self._columns = np.array([known.index(name) for name in wanted], dtype=np.intp)
-        self._all = wanted == known
+        self.extractor = FeatureExtractor(rate_hz=rate_hz, names=wanted)
+        self.names = self.extractor.names
+        self.units = self.extractor.units
 
     def restart(self) -> None:
         self.extractor.reset()
 
-    def run(self, block: ObservationBlock, css: CssBlock) -> np.ndarray:
-        out = np.empty((len(block), len(self.extractor.names)))
-        for i in range(len(block)):
-            out[i] = self.extractor.step(block.frame(i), css.frame(i))
-        return out if self._all else out[:, self._columns]
+    def run(self, block: ObservationBlock, css: CssBlock, road: RoadBlock | None) -> np.ndarray:
+        return self.extractor.extract_block(block, css, road)
 
 
 class DssStage:
@@ -412,7 +397,7 @@ class FrontBlock:
     aligned: AlignedBlock
     context: GeoContext | None
     css: CssBlock
-    rc: list[RcDecision | None]
+    road: RoadBlock | None
     external: ExternalBlock
     features: np.ndarray
 
@@ -429,7 +414,7 @@ class ContinuousFront:
         decoder: CanDecoder,
         settings: Settings,
         *,
-        path: object = "",
+        path: str | Path = "",
         road_map: RoadMap | MapResolver | None = None,
         ecs: str | None = None,
         tcs: str | None = None,
@@ -460,10 +445,10 @@ class ContinuousFront:
             self.restart()
         context = self.locate.run(aligned.projection)
         css = self.css.run(obs, context)
-        rc = self.road.run(css, context)
-        external = self.external.run(aligned, rc, context)
-        features = self.features.run(obs, css)
-        return FrontBlock(aligned, context, css, rc, external, features)
+        road = self.road.run(css, context)
+        external = self.external.run(aligned, road)
+        features = self.features.run(obs, css, road)
+        return FrontBlock(aligned, context, css, road, external, features)
 
     def restart(self) -> None:
         """A new segment after a gap: the filters start again."""
@@ -491,13 +476,14 @@ class DrivePipeline:
         ecs: str | None = None,
         tcs: str | None = None,
         block_frames: int | None = None,
+        decoder: CanDecoder | None = None,
         explain: bool = False,
     ) -> None:
         self.drive = drive
         self.setup = setup
         self.truth = truth
         self.front = ContinuousFront(
-            setup.decoder, setup.settings, path=drive.path, road_map=road_map, ecs=ecs, tcs=tcs,
+            decoder or setup.decoder, setup.settings, path=drive.path, road_map=road_map, ecs=ecs, tcs=tcs,
             feature_names=tuple(setup.models.feature_names), block_frames=block_frames,
         )
         self.features = self.front.features
@@ -534,7 +520,7 @@ class DrivePipeline:
         dss = self.dss.run(obs, front.features, front.external, events)
         truth = self.truth.truth_at(obs.t_ns) if self.truth is not None else None
         explain = self.explain.run(front.features, dss) if self.explain is not None else None
-        return ResultBlock(aligned, front.context, front.css, front.rc, front.external, self.features.names,
+        return ResultBlock(aligned, front.context, front.css, front.road, front.external, self.features.names,
                            front.features, dss, tuple(events), truth, explain)
 
     def warnings(self) -> list[str]:

@@ -26,11 +26,26 @@ from replay.errors import DriveError, UsageError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.explain import StretchExplainer
 from replay.pipeline import DrivePipeline, ResultBlock
-from replay.setup import EstimatorSetup, load_setup, map_source, output_path, truth_for
+from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink, default_views
 from replay.sources import Drive, camera_name, open_drive
 
 log = logging.getLogger(__name__)
+
+
+def seconds_since_process_start() -> float:
+    """Wall time since this process started (Linux: /proc; elsewhere since this module loaded)."""
+    try:
+        fields = Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()
+        ticks = os.sysconf("SC_CLK_TCK")
+        started = int(fields[19]) / ticks  # starttime, clock ticks after boot (field 22)
+        uptime = float(Path("/proc/uptime").read_text().split()[0])
+        return uptime - started
+    except (OSError, ValueError, IndexError):
+        return time.perf_counter() - _LOADED
+
+
+_LOADED = time.perf_counter()
 
 
 @dataclass(frozen=True)
@@ -89,6 +104,8 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     frames = 0
     last_t, last_frame = drive.start_ns, 0
     for block in pipeline.blocks():
+        if frames == 0:
+            log.debug("first frame after %.3f s (since the process started)", seconds_since_process_start())
         sink.add(block)
         if evaluator is not None:
             evaluate_block(evaluator, block)
@@ -203,7 +220,7 @@ def replay_one(
         truth = truth_for(args.labels, drive_path)
         road_map = map_source(args.map, drive_path)
         pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs,
-                                 explain=True)
+                                 decoder=decoder_for(drive_path, setup), explain=True)
         with atomic_output(out) as partial:
             tiles = not getattr(args, "no_tiles", False)
             stream = open_recording(partial, drive, setup, have_truth=truth is not None,

@@ -37,7 +37,7 @@ from replay.labels import Labels
 from replay.pipeline import ContinuousFront
 from replay.provenance import InputFile, tool_version
 from replay.settings import Settings
-from replay.setup import MapResolver, map_source, settings_from_args, truth_for
+from replay.setup import MapResolver, map_source, settings_from_args, truth_for, vehicle_decoder
 from replay.sources import open_drive
 
 log = logging.getLogger(__name__)
@@ -82,6 +82,8 @@ class TrainShared:
     topics: Mapping[str, str]
     map: Path | None
     storage_options: Mapping[str, Any]
+    #: --dbc / --signals given: every drive uses them (else a vehicle description beside a drive wins)
+    explicit_vehicle: bool = False
 
 
 @dataclasses.dataclass(frozen=True)
@@ -98,7 +100,8 @@ def features_task(ref: DriveRef, shared: TrainShared) -> TrainOutcome:
             local = materialise(ref, Path(scratch), shared.storage_options)
             truth = truth_for(None, local, required=True)
             assert truth is not None
-            drive = labelled_drive(local, truth, shared.decoder, shared.settings, topics=dict(shared.topics),
+            decoder = shared.decoder if shared.explicit_vehicle else vehicle_decoder(local, shared.decoder)
+            drive = labelled_drive(local, truth, decoder, shared.settings, topics=dict(shared.topics),
                                    road_map=map_source(shared.map, local))
         except DRIVE_ERRORS as err:
             return TrainOutcome(ref.uri, error=str(err))
@@ -113,7 +116,8 @@ def train_command(args: argparse.Namespace) -> int:
     hyper = dataclasses.replace(hyper, **{k: v for k, v in overrides.items() if v is not None})
     storage_options = json.loads(args.storage_options) if args.storage_options else {}
     refs = expand_drives(args.drives, storage_options)
-    shared = TrainShared(decoder, settings, dict(args.topic), args.map, storage_options)
+    shared = TrainShared(decoder, settings, dict(args.topic), args.map, storage_options,
+                         explicit_vehicle=args.dbc is not None or args.signals is not None)
     engine = make_engine(args.workers, args.address, len(refs))
     outcomes: dict[int, TrainOutcome] = {}
     try:
@@ -132,7 +136,9 @@ def train_command(args: argparse.Namespace) -> int:
         print(f"replay: error: {error}", file=sys.stderr)
     if not drives:
         raise DriveError(f"none of the {len(refs)} drives could be read for training (each listed above)")
-    segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments) for d in drives))
+    speed = drives[0].feature_names.index("speed")  # Stop is cut into its braking and standing phases
+    segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments,
+                                             speed=d.features[:, speed]) for d in drives))
     rate = settings.align.rate_hz
     if not args.quiet:
         counts = ", ".join(f"{m} {len(segments.get(m, []))}" for m in MANEUVERS)
@@ -141,7 +147,7 @@ def train_command(args: argparse.Namespace) -> int:
     fsm = learn_fsm([d.labels for d in drives], tuple(m for m in MANEUVERS if m in segments))
     models = train_metastates(
         segments, drives[0].feature_names, drives[0].feature_units, hyper, random_state=args.seed,
-        drives=[str(d.path) for d in drives], fsm=fsm,
+        drives=[str(d.path) for d in drives], fsm=fsm, feature_set=FEATURE_SET_VERSION,
     )
     inputs = [InputFile.of("dbc", args.dbc or DEFAULT_DBC),
               InputFile.of("signals", args.signals or DEFAULT_SIGNALS)]

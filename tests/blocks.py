@@ -16,7 +16,7 @@ from estimator.dss import DssEvent
 from estimator.observation import SIGNAL_NAMES, CssBlock, GpsBlock, ObservationBlock
 from geo.osm_map import RoadMap
 from geo.projection import LocalProjection
-from geo.rcs import RcDecision
+from geo.rcs import RcDecision, RoadBlock
 from replay.align import AlignedBlock
 from replay.pipeline import DssFrames, ExternalBlock, GeoContext, ResultBlock
 from replay.records import CameraImage, GpsFix
@@ -104,6 +104,9 @@ def _block(script: Script, frames: list[int], context: GeoContext) -> ResultBloc
         n, len(script.feature_names))
     events = tuple(e for e in script.events if e.frame in set(frames))
     truth = [script.truth_at(i) for i in frames] if script.truth_at is not None else None
-    rc = [script.basis_at(i) for i in frames]
-    return ResultBlock(aligned, context, css, rc, external, script.feature_names, features, dss, events,
+    decisions = [script.basis_at(i) for i in frames]
+    road = None
+    if any(d is not None for d in decisions):
+        road = RoadBlock.from_decisions(decisions, [d.state if d else "Unknown" for d in decisions])
+    return ResultBlock(aligned, context, css, road, external, script.feature_names, features, dss, events,
                        truth)

@@ -45,7 +45,7 @@ from replay.fleet.store import OutputStore
 from replay.mcap_out import McapSink
 from replay.pipeline import DrivePipeline
 from replay.run import open_recording, require_gps_or_can, run_drive
-from replay.setup import EstimatorSetup, load_setup, map_source, truth_for
+from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, truth_for
 from replay.sink import RerunSink, Sink
 from replay.sources import open_drive
 from replay.tables import DriveSummary, TableSink, TeeSink, drives_table
@@ -129,7 +129,7 @@ def _replay_into(ref: DriveRef, local: Path, shared: BatchShared, store: OutputS
     with open_drive(local, dict(options.topics)) as drive:
         require_gps_or_can(drive)
         pipeline = DrivePipeline(drive, setup, road_map=map_source(options.map, local), truth=truth,
-                                 ecs=options.ecs, tcs=options.tcs)
+                                 ecs=options.ecs, tcs=options.tcs, decoder=decoder_for(local, setup))
         provenance = setup.provenance.to_json() if setup.provenance is not None else None
         tables = TableSink(name, setup.models.maneuvers, pipeline.features.names, provenance)
         sinks: list[Sink] = [tables]

@@ -447,18 +447,18 @@ class RcBasisView:
 
     def add(self, block: ResultBlock) -> None:
         frames, times = _frames_times(block)
-        distance = np.full(len(block), np.nan)
-        for i, decision in enumerate(block.rc):
-            if decision is None:
-                continue
-            if math.isfinite(decision.intersection_distance_m):
-                distance[i] = decision.intersection_distance_m
-            state = block.external.rc[i]
-            if state != self._last:
-                text = f"RC {self._last or 'start'} → {state}: {describe_basis(decision)}"
-                self.rows.add(int(frames[i]), int(times[i]), text)
-                self._last = state
+        road = block.road
+        if road is None:
+            return
+        distance = np.where(road.updated & np.isfinite(road.intersection_distance_m),
+                            road.intersection_distance_m, np.nan)
         self.distance.add(frames, times, distance[:, None])
+        rc = block.external.rc
+        for i in np.flatnonzero(road.updated).tolist():
+            if rc[i] != self._last:
+                text = f"RC {self._last or 'start'} → {rc[i]}: {describe_basis(road.decision(i))}"
+                self.rows.add(int(frames[i]), int(times[i]), text)
+                self._last = rc[i]
 
     def flush(self, stream: rr.RecordingStream) -> None:
         self.distance.flush(stream)
@@ -489,6 +489,9 @@ def describe_basis(decision: object) -> str:
     ramp = getattr(decision, "ramp_node_id", None)
     if ramp is not None:
         parts.append(f"ramp node {ramp}")
+    basis = getattr(decision, "basis", "")
+    if basis:
+        parts.append(str(basis))
     return "; ".join(parts)
 
 
