@@ -482,8 +482,11 @@ def write_report(out_dir: str | Path, sides: Sequence[SideResult], *, command: S
         raise ReplayError(f"{out}: no drive could be evaluated, no report written")
     reports = [(s.name, report(c)) for c, s in pooled if c is not None]
     figures: dict[str, Any] = {"sides": [s.name for s in sides], "figures": {}}
-    if len(sides) == 1:
+    if len(sides) == 1:  # exactly what `replay eval --json` prints (replay.eval_command.report_outcomes)
+        from replay.eval_command import per_drive_figures
+
         data: dict[str, Any] = dict(reports[0][1])
+        data["per_drive"] = [per_drive_figures(o) for o in sides[0].outcomes if o.evaluation is not None]
         failed = [{"drive": o.path, "error": o.error} for o in sides[0].outcomes if o.evaluation is None]
         if failed:
             data["failed"] = failed

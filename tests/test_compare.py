@@ -180,6 +180,7 @@ def test_eval_with_two_model_files_prints_both_and_their_differences(
             main(["eval", str(SHORT), str(HIGHWAY), "--models", str(models), "--json", "--workers", "1"]) == 0
         )
         single[models] = json.loads(capsys.readouterr().out)
+        del single[models]["per_drive"]  # the comparison has its own per-drive rows
     assert a == single[SHIPPED] and b == single[other], "each side's figures are its plain eval's"
     assert data["difference"]["frame_accuracy"] == pytest.approx(b["frame_accuracy"] - a["frame_accuracy"])
     for m, d in data["difference"]["per_maneuver"].items():
