@@ -37,6 +37,7 @@ from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.labels import require_overlap
 from replay.outputs import atomic_write, check_drive, guard_run
 from replay.pipeline import DrivePipeline
+from replay.provenance import warn_training_drives
 from replay.run import require_gps_or_can, run_drive
 from replay.setup import EstimatorSetup, MapResolver, decoder_for, load_setup, map_source, truth_for
 from replay.sink import NullSink
@@ -82,6 +83,8 @@ class EvalShared:
     ecs: str | None = None
     tcs: str | None = None
     storage_options: Mapping[str, Any] = field(default_factory=dict)
+    #: with each mismatch stretch's attribution (replay.explain: --mismatches, --report)
+    explain: bool = False
 
 
 def eval_task(ref: DriveRef, shared: EvalShared) -> DriveOutcome:
@@ -93,15 +96,16 @@ def eval_task(ref: DriveRef, shared: EvalShared) -> DriveOutcome:
         except DRIVE_ERRORS as err:
             return DriveOutcome(ref.uri, error=str(err))
         outcome = evaluate_one(local, shared.setup, topics=dict(shared.topics), road_map=road_map,
-                               ecs=shared.ecs, tcs=shared.tcs)
+                               ecs=shared.ecs, tcs=shared.tcs, explain=shared.explain)
     return DriveOutcome(ref.uri, outcome.evaluation, outcome.warnings, outcome.error, outcome.partial,
                         outcome.internal)
 
 
 def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | None = None,
                  road_map: RoadMap | MapResolver | None = None, ecs: str | None = None,
-                 tcs: str | None = None) -> DriveOutcome:
-    """Run one labelled drive through the pipeline into its evaluation (errors become the outcome)."""
+                 tcs: str | None = None, explain: bool = False) -> DriveOutcome:
+    """Run one labelled drive through the pipeline into its evaluation (errors become the outcome);
+    *explain*: with each mismatch stretch's attribution (replay.explain)."""
     try:
         truth = truth_for(None, path, required=True)
         check_drive(path)
@@ -109,7 +113,7 @@ def evaluate_one(path: Path, setup: EstimatorSetup, *, topics: dict[str, str] | 
             require_gps_or_can(drive)
             require_overlap(truth, drive)
             pipeline = DrivePipeline(drive, setup, road_map=road_map or map_source(None, path), truth=truth,
-                                     ecs=ecs, tcs=tcs, decoder=decoder_for(path, setup))
+                                     ecs=ecs, tcs=tcs, decoder=decoder_for(path, setup), explain=explain)
             run = run_drive(pipeline, NullSink(), quiet=True)
             partial = bool(getattr(drive, "partial", False))
     except DRIVE_ERRORS as err:
@@ -129,10 +133,18 @@ def eval_command(args: argparse.Namespace) -> int:
     if args.mismatches is not None:
         guard.check(args.mismatches, "mismatch CSV")
     setup = load_setup(args)
+    warn_training_drives(setup.models, [ref.uri for ref in refs])
     if args.map is not None:
         map_source(args.map, Path("."))  # a bad --map fails now, before any drive runs
-    shared = EvalShared(setup, dict(args.topic), args.map, args.ecs, args.tcs, storage_options)
-    return report_outcomes(args, run_fleet(eval_task, refs, shared, args))
+    explain = args.mismatches is not None or getattr(args, "report", None) is not None
+    shared = EvalShared(setup, dict(args.topic), args.map, args.ecs, args.tcs, storage_options, explain)
+    outcomes = run_fleet(eval_task, refs, shared, args)
+    if getattr(args, "report", None) is not None:  # the HTML report (replay/report.py)
+        from replay.compare import SideResult
+        from replay.report import write_report
+
+        write_report(args.report, [SideResult("estimate", setup, outcomes)], command=sys.argv)
+    return report_outcomes(args, outcomes)
 
 
 def run_fleet(task: Callable[[DriveRef, Any], DriveOutcome], refs: Sequence[DriveRef], shared: Any,
