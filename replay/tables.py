@@ -111,6 +111,12 @@ class TableSink:
                 "rc": pa.array([s.rc for s in segments], pa.string()),
                 "members": pa.array([list(s.members) for s in segments], pa.list_(pa.string())),
                 "truth_in_dss": pa.array([s.truth_in_dss for s in segments], pa.bool_()),
+                # why the estimate won (replay.explain): the metastate it beat, the mean margin, the line
+                "compared_with": pa.array(
+                    [s.attribution.loser if s.attribution else None for s in segments], pa.string()),
+                "margin_nats": pa.array(
+                    [s.attribution.margin if s.attribution else None for s in segments], pa.float64()),
+                "explanation": pa.array([s.explanation or None for s in segments], pa.string()),
             }
         )
 

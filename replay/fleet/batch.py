@@ -129,8 +129,12 @@ def _replay_into(ref: DriveRef, local: Path, shared: BatchShared, store: OutputS
     truth = truth_for(None, local)
     with open_drive(local, dict(options.topics), timeline=setup.settings.timeline) as drive:
         require_gps_or_can(drive)
+        # explained as `replay DRIVE` is (the recording's /explain and the mismatches' why) when it
+        # has a recording or labels; tables-only runs without labels skip the cost
+        explain = options.recordings or truth is not None
         pipeline = DrivePipeline(drive, setup, road_map=map_source(options.map, local), truth=truth,
-                                 ecs=options.ecs, tcs=options.tcs, decoder=decoder_for(local, setup))
+                                 ecs=options.ecs, tcs=options.tcs, decoder=decoder_for(local, setup),
+                                 explain=explain)
         provenance = setup.provenance.to_json() if setup.provenance is not None else None
         tables = TableSink(name, setup.models.maneuvers, pipeline.features.names, provenance)
         sinks: list[Sink] = [tables]
