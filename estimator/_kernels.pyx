@@ -17,6 +17,8 @@ benchmarks/bench_estimator.py).
 from libc.math cimport exp, log, INFINITY
 
 cdef double UNDERFLOW_GUARD = 1e-200
+#: Below this a probability is also kept as its logarithm (attribution_block).
+cdef double EXACT_BELOW = 1e-200
 
 
 cdef inline void matvec4(const double* p, const double* a, double* out) noexcept nogil:
@@ -182,3 +184,234 @@ def carry_block(
             current = best
         estimate[f] = current
     return current
+
+
+def attribution_block(
+    const double[:, :, ::1] log_b,        # (R, K, N) each scored row's log b_j(o)
+    const double[:, :, :, ::1] expected,  # (R, K, N, F) E_j(f) = sum_m r_j(m) log N_f
+    const double[:, :, ::1] h,            # (R, K, N) -KL(r_j || w_j)
+    const unsigned char[:, ::1] restart,  # (R, K) the scored sequence starts afresh at this row
+    double[:, :, ::1] log_post,           # (K, S, N) log filtered state posterior (updated)
+    double[:, :, ::1] cum,                # (K, S, F + 1) parts accumulated since each slot's start
+    const double[:, :, ::1] trans,        # (K, N, N)
+    const double[:, :, ::1] log_trans,    # (K, N, N)
+    const double[:, ::1] log_start,       # (K, N)
+    long t,                               # scored frames so far
+    bint windowed,
+    double tiny,
+    double[:, :, ::1] parts,              # (R, K, F + 1) out: the oldest slot's parts per row
+    double[:, :, ::1] g,                  # (K, S, N) scratch: the posterior, linear
+    unsigned char[:, ::1] exact,          # (K, S) scratch: the posterior has entries only logs hold
+):
+    """``AttributionBank._advance`` (estimator/attribution.py) over R scored rows; returns t.
+
+    The same quantities, with fewer logarithms: the filtered posterior is kept linear (``g``), so
+    ``pred = g A`` and ``joint = pred * exp(log b - max log b)`` need no exp or log, and the
+    hidden-state term is ``-KL = sum_j g(j) (log c - log b_j + h_j)``: one logarithm per slot and
+    metastate. Where a probability is too small for a double (below ``EXACT_BELOW``) the posterior is
+    also kept in log space, and that slot's next step runs exactly in log space, as the reference
+    does everywhere.
+    """
+    cdef Py_ssize_t n_rows = log_b.shape[0], k_count = log_b.shape[1], n = log_b.shape[2]
+    cdef Py_ssize_t n_feat = expected.shape[3], slots = log_post.shape[1]
+    cdef Py_ssize_t r, k, s, i, j, f, restart_slot, oldest
+    cdef double bshift, value, peak, total, log_c, kl, acc
+    cdef double pred[64]
+    cdef double log_pred[64]
+    cdef double scaled[64]
+    cdef double joint[64]
+    cdef bint fresh, slow, reachable
+    if n > 64:
+        raise ValueError(f"at most 64 hidden states per metastate, got {n}")
+    # the posterior, linear, from the log posterior (exact where a double holds it)
+    for k in range(k_count):
+        for s in range(slots):
+            exact[k, s] = 0
+            for i in range(n):
+                g[k, s, i] = exp(log_post[k, s, i])
+                if log_post[k, s, i] > -INFINITY and g[k, s, i] < EXACT_BELOW:
+                    exact[k, s] = 1
+    for r in range(n_rows):
+        restart_slot = t % slots if windowed else -1
+        for k in range(k_count):
+            bshift = -INFINITY
+            for j in range(n):
+                if log_b[r, k, j] > bshift:
+                    bshift = log_b[r, k, j]
+            if bshift == -INFINITY or bshift == INFINITY or bshift != bshift:
+                bshift = 0.0
+            for j in range(n):
+                scaled[j] = exp(log_b[r, k, j] - bshift)
+            for s in range(slots):
+                fresh = s == restart_slot or restart[r, k]
+                slow = False
+                if fresh:
+                    for j in range(n):
+                        log_pred[j] = log_start[k, j]
+                        pred[j] = exp(log_start[k, j])
+                    for f in range(n_feat + 1):
+                        cum[k, s, f] = 0.0
+                elif exact[k, s]:
+                    slow = True
+                else:
+                    for j in range(n):
+                        value = 0.0
+                        for i in range(n):
+                            value = value + g[k, s, i] * trans[k, i, j]
+                        pred[j] = value
+                        if value < tiny:
+                            reachable = False
+                            for i in range(n):
+                                if g[k, s, i] > 0.0 and trans[k, i, j] > 0.0:
+                                    reachable = True
+                            if reachable:  # a double cannot hold it: this slot runs in log space
+                                slow = True
+                    if slow:
+                        for i in range(n):
+                            log_post[k, s, i] = log(g[k, s, i]) if g[k, s, i] > 0.0 else -INFINITY
+                if not slow:
+                    total = 0.0
+                    for j in range(n):
+                        joint[j] = pred[j] * scaled[j]
+                        total = total + joint[j]
+                    if total < EXACT_BELOW:
+                        slow = True
+                        if not fresh:
+                            for i in range(n):
+                                log_post[k, s, i] = log(g[k, s, i]) if g[k, s, i] > 0.0 else -INFINITY
+                if not slow:
+                    log_c = log(total) + bshift  # log P(o_t | scored past)
+                    kl = 0.0
+                    exact[k, s] = 0
+                    for j in range(n):
+                        value = joint[j] / total
+                        g[k, s, j] = value
+                        if value > 0.0:
+                            kl = kl + value * (log_c - log_b[r, k, j] + h[r, k, j])
+                        # a posterior a double cannot hold (or that underflowed to 0 in the product)
+                        if value < EXACT_BELOW and pred[j] > 0.0 and log_b[r, k, j] > -INFINITY:
+                            exact[k, s] = 1
+                    if exact[k, s]:  # keep the log posterior too: exact where the linear one fades
+                        for j in range(n):
+                            if pred[j] > 0.0 and log_b[r, k, j] > -INFINITY:
+                                log_post[k, s, j] = log(pred[j]) + log_b[r, k, j] - log_c
+                            else:
+                                log_post[k, s, j] = -INFINITY
+                else:
+                    if not fresh:  # log pred(j) = logsumexp_i (log P(i | past) + log A_ij)
+                        for j in range(n):
+                            peak = -INFINITY
+                            for i in range(n):
+                                if log_post[k, s, i] + log_trans[k, i, j] > peak:
+                                    peak = log_post[k, s, i] + log_trans[k, i, j]
+                            if peak > -INFINITY:
+                                acc = 0.0
+                                for i in range(n):
+                                    acc = acc + exp(log_post[k, s, i] + log_trans[k, i, j] - peak)
+                                log_pred[j] = log(acc) + peak
+                            else:
+                                log_pred[j] = -INFINITY
+                    peak = -INFINITY
+                    for j in range(n):
+                        joint[j] = log_pred[j] + log_b[r, k, j]
+                        if joint[j] > peak:
+                            peak = joint[j]
+                    if peak == -INFINITY or peak == INFINITY or peak != peak:
+                        peak = 0.0
+                    total = 0.0
+                    for j in range(n):
+                        joint[j] = exp(joint[j] - peak)
+                        total = total + joint[j]
+                    log_c = log(total) + peak
+                    kl = 0.0
+                    exact[k, s] = 0
+                    for j in range(n):
+                        value = log_pred[j] + log_b[r, k, j] - log_c  # log g(j)
+                        g[k, s, j] = joint[j] / total
+                        if g[k, s, j] > 0.0:
+                            kl = kl + g[k, s, j] * (log_pred[j] - value + h[r, k, j])
+                        log_post[k, s, j] = value
+                        if value > -INFINITY and g[k, s, j] < EXACT_BELOW:
+                            exact[k, s] = 1
+                for f in range(n_feat):
+                    acc = 0.0
+                    for j in range(n):
+                        acc = acc + g[k, s, j] * expected[r, k, j, f]
+                    cum[k, s, f] = cum[k, s, f] + acc
+                cum[k, s, n_feat] = cum[k, s, n_feat] + kl
+        t += 1
+        oldest = t % slots
+        for k in range(k_count):
+            for f in range(n_feat + 1):
+                parts[r, k, f] = cum[k, oldest, f]
+    # back to the log posterior the reference keeps (exact entries already are)
+    for k in range(k_count):
+        for s in range(slots):
+            if not exact[k, s]:
+                for i in range(n):
+                    log_post[k, s, i] = log(g[k, s, i]) if g[k, s, i] > 0.0 else -INFINITY
+    return t
+
+
+def attribution_emissions(
+    const double[:, ::1] z,               # (R, F) normalised features
+    const double[:, :, :, ::1] mu,        # (K, N, M, F)
+    const double[:, :, :, ::1] half_prec, # (K, N, M, F) 1 / (2 v)
+    const double[:, :, :, ::1] norm_const,  # (K, N, M, F) -log(2 pi v) / 2
+    const double[:, :, ::1] log_w,        # (K, N, M) log mixture weights (-inf: padded)
+    double[:, :, ::1] log_b,              # (R, K, N) out: log b_j(o)
+    double[:, :, :, ::1] expected,        # (R, K, N, F) out: sum_m r_j(m) log N_f
+    double[:, :, ::1] h,                  # (R, K, N) out: -KL(r_j || w_j)
+):
+    """``AttributionBank._emissions`` (estimator/attribution.py) for R rows."""
+    cdef Py_ssize_t n_rows = z.shape[0], n_feat = z.shape[1]
+    cdef Py_ssize_t k_count = mu.shape[0], n = mu.shape[1], m_count = mu.shape[2]
+    cdef Py_ssize_t r, k, j, c, f
+    cdef double diff, total, peak, value, lr
+    cdef double comp[64]
+    cdef double dens[64 * 64]
+    cdef double resp[64]
+    if m_count > 64 or n_feat > 64:
+        raise ValueError("at most 64 mixture components and 64 features")
+    for r in range(n_rows):
+        for k in range(k_count):
+            for j in range(n):
+                peak = -INFINITY
+                for c in range(m_count):
+                    if log_w[k, j, c] == -INFINITY:
+                        comp[c] = -INFINITY
+                        for f in range(n_feat):
+                            dens[c * n_feat + f] = 0.0
+                        continue
+                    total = 0.0
+                    for f in range(n_feat):
+                        diff = z[r, f] - mu[k, j, c, f]
+                        value = norm_const[k, j, c, f] - diff * diff * half_prec[k, j, c, f]
+                        dens[c * n_feat + f] = value
+                        total = total + value
+                    comp[c] = log_w[k, j, c] + total  # log w_jm N_jm(o)
+                    if comp[c] > peak:
+                        peak = comp[c]
+                if peak == -INFINITY:  # a padded state: never entered
+                    log_b[r, k, j] = -INFINITY
+                    h[r, k, j] = 0.0
+                    for f in range(n_feat):
+                        expected[r, k, j, f] = 0.0
+                    continue
+                total = 0.0
+                for c in range(m_count):
+                    resp[c] = exp(comp[c] - peak) if comp[c] > -INFINITY else 0.0
+                    total = total + resp[c]
+                log_b[r, k, j] = log(total) + peak
+                value = 0.0
+                for c in range(m_count):
+                    resp[c] = resp[c] / total
+                    if resp[c] > 0.0:
+                        lr = comp[c] - log_b[r, k, j]  # log r_j(m)
+                        value = value + resp[c] * (log_w[k, j, c] - lr)
+                h[r, k, j] = value
+                for f in range(n_feat):
+                    value = 0.0
+                    for c in range(m_count):
+                        value = value + resp[c] * dens[c * n_feat + f]
+                    expected[r, k, j, f] = value

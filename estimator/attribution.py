@@ -37,6 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from estimator import accel
 from estimator.errors import EstimatorError
 from estimator.models import MetastateModels
 
@@ -157,14 +158,29 @@ class AttributionBank:
         expected = np.einsum("tknm,tknmf->tknf", r, dens)
         return log_b, expected, h
 
+    def _emissions_compiled(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`_emissions` in the compiled kernel (the same values, to rounding)."""
+        assert accel.kernels is not None
+        z = (np.asarray(features, dtype=np.float64).reshape(-1, self._f) - self._mean) / self._std
+        rows, (k, n, _) = len(z), self._log_w.shape
+        log_b, h = np.empty((rows, k, n)), np.empty((rows, k, n))
+        expected = np.empty((rows, k, n, self._f))
+        accel.kernels.attribution_emissions(
+            np.ascontiguousarray(z), self._mu, self._half_prec, self._norm_const, self._log_w,
+            log_b, expected, h,
+        )
+        return log_b, expected, h
+
     # -- the recursion ------------------------------------------------------------------------
     def run(self, features: np.ndarray, restart: np.ndarray,
-            scored: np.ndarray | None = None) -> AttributionFrames:
+            scored: np.ndarray | None = None, *, compiled: bool = True) -> AttributionFrames:
         """Score rows of raw *features* (B, F).
 
         ``restart[t, k]``: metastate k's scored sequence starts afresh at row t (a reset, a graft,
         the drive's first frame). ``scored[t]`` False: row t is not scored (the DSS held it); its
-        output repeats the previous row's.
+        output repeats the previous row's. The recursion runs in the compiled kernel
+        (:func:`estimator._kernels.attribution_block`) when it is built, else here in numpy (the
+        reference, ``compiled=False``).
         """
         x = np.asarray(features, dtype=np.float64).reshape(-1, self._f)
         b = len(x)
@@ -172,9 +188,31 @@ class AttributionBank:
         scored = np.ones(b, dtype=bool) if scored is None else np.asarray(scored, dtype=bool)
         parts = np.empty((b, self._k, self._f + 1))
         rows = np.flatnonzero(scored)
+        use_kernel = compiled and accel.kernels is not None
         if len(rows):
-            log_b, expected, h = self._emissions(x[rows])
+            log_b, expected, h = self._emissions_compiled(x[rows]) if use_kernel else self._emissions(x[rows])
         slots = self._log_post.shape[1]
+        if use_kernel:
+            if len(rows):
+                restarts = restart[rows].copy()
+                restarts[0] |= self._fresh
+                self._fresh[:] = False
+                scored_parts = np.empty((len(rows), self._k, self._f + 1))
+                self._t = accel.kernels.attribution_block(
+                    np.ascontiguousarray(log_b), np.ascontiguousarray(expected), np.ascontiguousarray(h),
+                    restarts.view(np.uint8), self._log_post, self._cum, self._trans, self._log_trans,
+                    self._log_start, self._t, bool(self.window_frames), _TINY, scored_parts,
+                    np.empty_like(self._log_post), np.empty(self._log_post.shape[:2], np.uint8),
+                )
+                # unscored rows repeat the row before them (the held one from the previous block first)
+                index = np.cumsum(scored) - 1
+                parts[scored] = scored_parts
+                parts[~scored & (index >= 0)] = scored_parts[index[~scored & (index >= 0)]]
+                parts[index < 0] = self._last_parts
+                self._last_parts = scored_parts[-1].copy()
+            else:
+                parts[:] = self._last_parts
+            return AttributionFrames(self.maneuvers, self.part_names, parts, parts.sum(axis=2))
         held = self._last_parts
         r = 0
         for t in range(b):

@@ -269,3 +269,33 @@ def test_a_drive_with_an_hour_gap_restarts_the_estimator(tmp_path: Path) -> None
     assert (len(resets) == 1 and "3590" in resets[0].detail) or "3589" in resets[0].detail
     assert [b.observations.segment for b in blocks if b.observations.segment_start] == [0, 1]
     assert any("gap" in w for w in warnings), warnings
+
+
+@pytest.mark.skipif(__import__("estimator.accel").accel.kernels is None, reason="kernels not built")
+@pytest.mark.parametrize("window", [None, 30])
+def test_compiled_attribution_equals_the_numpy_reference(rng: np.random.Generator, window: int | None) -> None:
+    """The compiled attribution (a linear posterior, log space where a double cannot hold it) gives
+    the parts of the exact log-space reference, across blocks, restarts, held rows and frames every
+    state explains thousands of nats worse."""
+    from estimator.attribution import AttributionBank
+
+    models = setup().models
+    x = models.feature_mean + 0.7 * models.feature_std * rng.normal(size=(1500, models.n_features))
+    x[50:54] *= 30.0
+    x[900:910] *= 60.0
+    restart = np.zeros((len(x), len(models.maneuvers)), dtype=bool)
+    restart[700, 2] = restart[701, 5] = True
+    scored = np.ones(len(x), dtype=bool)
+    scored[[7, 8, 99, 100, 600]] = False
+    reference, compiled = AttributionBank(models, window), AttributionBank(models, window)
+    sizes = [100, 7, 1, 333]
+    want, got = [], []
+    start = 0
+    while start < len(x):
+        end = start + sizes[len(want) % len(sizes)]
+        want.append(reference.run(x[start:end], restart[start:end], scored[start:end], compiled=False).parts)
+        got.append(compiled.run(x[start:end], restart[start:end], scored[start:end], compiled=True).parts)
+        start = end
+    a, b = np.concatenate(want), np.concatenate(got)
+    assert np.array_equal(np.isnan(a), np.isnan(b))
+    np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-6)
