@@ -273,7 +273,8 @@ def test_a_drive_with_an_hour_gap_restarts_the_estimator(tmp_path: Path) -> None
 
 @pytest.mark.skipif(__import__("estimator.accel").accel.kernels is None, reason="kernels not built")
 @pytest.mark.parametrize("window", [None, 30])
-def test_compiled_attribution_equals_the_numpy_reference(rng: np.random.Generator, window: int | None) -> None:
+def test_compiled_attribution_equals_the_numpy_reference(rng: np.random.Generator,
+                                                         window: int | None) -> None:
     """The compiled attribution (a linear posterior, log space where a double cannot hold it) gives
     the parts of the exact log-space reference, across blocks, restarts, held rows and frames every
     state explains thousands of nats worse."""
