@@ -188,17 +188,17 @@ class AttributionBank:
         scored = np.ones(b, dtype=bool) if scored is None else np.asarray(scored, dtype=bool)
         parts = np.empty((b, self._k, self._f + 1))
         rows = np.flatnonzero(scored)
-        use_kernel = compiled and accel.kernels is not None
+        kernels = accel.kernels if compiled else None
         if len(rows):
-            log_b, expected, h = self._emissions_compiled(x[rows]) if use_kernel else self._emissions(x[rows])
+            log_b, expected, h = self._emissions_compiled(x[rows]) if kernels else self._emissions(x[rows])
         slots = self._log_post.shape[1]
-        if use_kernel:
+        if kernels is not None:
             if len(rows):
                 restarts = restart[rows].copy()
                 restarts[0] |= self._fresh
                 self._fresh[:] = False
                 scored_parts = np.empty((len(rows), self._k, self._f + 1))
-                self._t = accel.kernels.attribution_block(
+                self._t = kernels.attribution_block(
                     np.ascontiguousarray(log_b), np.ascontiguousarray(expected), np.ascontiguousarray(h),
                     restarts.view(np.uint8), self._log_post, self._cum, self._trans, self._log_trans,
                     self._log_start, self._t, bool(self.window_frames), _TINY, scored_parts,

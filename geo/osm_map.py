@@ -36,8 +36,6 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
-import osmium
-from scipy.spatial import cKDTree
 
 from geo.errors import MapError
 
@@ -171,6 +169,8 @@ def _read_osm(path: Path) -> tuple[dict[int, tuple[float, float]], list[_RawWay]
     nodes: dict[int, tuple[float, float]] = {}
     ways: list[_RawWay] = []
     try:
+        import osmium  # imported here: a run without a map never pays for it
+
         for obj in osmium.FileProcessor(str(path), osmium.osm.NODE | osmium.osm.WAY):
             if isinstance(obj, osmium.osm.Node):
                 if obj.location.valid():
@@ -288,6 +288,8 @@ def _cluster_junctions(found: list[Intersection]) -> tuple[Intersection, ...]:
             parent[i] = parent[parent[i]]
             i = parent[i]
         return i
+
+    from scipy.spatial import cKDTree  # here: ~0.3 s of imports a run without a map never pays
 
     for a, b in cKDTree(xy).query_pairs(JUNCTION_CLUSTER_M):
         parent[root(a)] = root(b)

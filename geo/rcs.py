@@ -38,10 +38,10 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, fields
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.spatial import cKDTree
 
 from geo.osm_map import Intersection, RoadMap
 from geo.projection import LocalProjection
@@ -317,6 +317,8 @@ class RoadwayClassifier:
         self._seg_ux, self._seg_uy = d[:, 0] / length, d[:, 1] / length  # unit direction = (cos, sin) heading
         self._seg_len = length
         self._seg_oneway = self._way_oneway[self._seg_way]
+        from scipy.spatial import cKDTree  # here: ~0.3 s of imports a run without a map never pays
+
         self._seg_tree = cKDTree((self._seg_a + self._seg_b) / 2)
 
     def _build_junctions(self) -> None:
@@ -338,7 +340,7 @@ class RoadwayClassifier:
 
     def _node_table(
         self, nodes: list[Intersection], junction_ways: dict[int, set[int]]
-    ) -> tuple[cKDTree | None, np.ndarray]:
+    ) -> tuple[Any, np.ndarray]:
         """KD-tree of node positions, and sorted (node index, way code) keys for incidence tests."""
         if not nodes:
             return None, np.empty(0, dtype=np.int64)
@@ -348,6 +350,8 @@ class RoadwayClassifier:
         for index, node in enumerate(nodes):
             ids = junction_ways[node.junction_id]
             keys.extend(index * self._n_codes + code_of[w] for w in ids if w in code_of)
+        from scipy.spatial import cKDTree
+
         return cKDTree(np.column_stack((x, y))), np.unique(np.array(keys, dtype=np.int64))
 
     def _build_graph(self) -> None:

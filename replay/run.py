@@ -172,6 +172,10 @@ def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_trut
 
 #: The gRPC port of ``--serve`` (Rerun's default).
 SERVE_PORT = 9876
+#: Frames the recording's views buffer before they send: 5 minutes at 10 Hz into a file (fewer,
+#: larger chunks); 1 minute when a viewer watches it live (--spawn, --serve).
+FLUSH_FRAMES = 3000
+LIVE_FLUSH_FRAMES = 600
 
 
 def replay_command(args: argparse.Namespace) -> int:
@@ -227,8 +231,9 @@ def replay_one(
                                     spawn=args.spawn, serve=args.serve, bind=args.bind, tiles=tiles)
             provenance = setup.provenance.markdown(drive_path) if setup.provenance is not None else None
             views = default_views(setup.models.maneuvers, pipeline.features.names, tiles=tiles)
+            flush_every = LIVE_FLUSH_FRAMES if args.spawn or args.serve else FLUSH_FRAMES
             sink = RerunSink(stream, maneuvers=setup.models.maneuvers, feature_names=pipeline.features.names,
-                             provenance_markdown=provenance, views=views)
+                             provenance_markdown=provenance, views=views, flush_every_frames=flush_every)
             run = run_drive(pipeline, sink, quiet=args.quiet)
             stream.flush()
             for warning in run.warnings:

@@ -76,16 +76,19 @@ class ScalarSeries:
         frames, times = np.concatenate(self._frames), np.concatenate(self._times)
         values = np.concatenate(self._values)
         self._frames, self._times, self._values = [], [], []
+        every_row: list[rr.TimeColumn] | None = None  # shared by the entities with a row every frame
+        finite_all = np.isfinite(values)
         for column, path in enumerate(self.paths):
-            v = values[:, column]
-            finite = np.isfinite(v)
+            finite = finite_all[:, column]
             if not finite.any():
                 continue
-            stream.send_columns(
-                path,
-                indexes=time_columns(frames[finite], times[finite]),
-                columns=rr.Scalars.columns(scalars=v[finite].copy()),
-            )
+            if finite.all():
+                every_row = every_row or time_columns(frames, times)
+                indexes = every_row
+            else:
+                indexes = time_columns(frames[finite], times[finite])
+            stream.send_columns(path, indexes=indexes,
+                                columns=rr.Scalars.columns(scalars=values[finite, column]))
 
 
 class GappedSeries:
@@ -124,16 +127,22 @@ class GappedSeries:
         frames, times = np.concatenate(self._frames), np.concatenate(self._times)
         values, kinds = np.concatenate(self._values), np.concatenate(self._kinds)
         self._frames, self._times, self._values, self._kinds = [], [], [], []
+        every_row: list[rr.TimeColumn] | None = None  # shared by the entities with a row every frame
         for column, path in enumerate(self.paths):
             kind = kinds[:, column]
             rows = kind != NO_ROW
             if not rows.any():
                 continue
             has_value = kind[rows] == VALUE
-            columns = rr.Scalars.columns(scalars=values[:, column][kind == VALUE].copy())
+            columns = rr.Scalars.columns(scalars=values[kind == VALUE, column])
             if not has_value.all():
                 columns = columns.partition(has_value.astype(np.int64))
-            stream.send_columns(path, indexes=time_columns(frames[rows], times[rows]), columns=columns)
+            if rows.all():
+                every_row = every_row or time_columns(frames, times)
+                indexes = every_row
+            else:
+                indexes = time_columns(frames[rows], times[rows])
+            stream.send_columns(path, indexes=indexes, columns=columns)
 
 
 class StateLane:
