@@ -27,7 +27,8 @@ from geo.projection import LocalProjection  # noqa: E402
 from geo.rcs import RoadwayClassifier  # noqa: E402
 
 T = TypeVar("T")
-EXTRACTS = ("helsinki_centre.osm.pbf", "e18_interchange.osm.pbf")
+EXTRACTS = ("helsinki_centre.osm.pbf", "e18_interchange.osm.pbf", "a10_koenigs_wusterhausen.osm")
+BLOCK = 600  # frames per update_many call (a minute at 10 Hz)
 
 
 def best_of(repeats: int, func: Callable[[], T]) -> tuple[float, T]:
@@ -58,12 +59,19 @@ def bench(path: Path, positions: int, seed: int) -> None:
     for k in range(n_update):
         rc.update(k * 100_000_000, float(xy[k, 0]), float(xy[k, 1]), float(heading[k]))
     update_s = time.perf_counter() - start
+    rc.reset()
+    start = time.perf_counter()
+    t_ns = np.arange(n_update, dtype=np.int64) * 100_000_000
+    for k in range(0, n_update, BLOCK):
+        rc.update_many(t_ns[k:k + BLOCK], xy[k:k + BLOCK, 0], xy[k:k + BLOCK, 1], heading[k:k + BLOCK])
+    block_s = time.perf_counter() - start
     states = Counter(out["state"].tolist())
     print(f"{path.name}: {len(road_map.ways)} ways, {len(road_map.intersections)} intersections")
     print(f"  load              {load_s * 1000:8.1f} ms (best of 5)")
     print(f"  classifier build  {build_s * 1000:8.1f} ms ({len(starts)} indexed segments)")
     print(f"  classify_many     {positions / many_s:10,.0f} positions/s ({positions:,} in {many_s:.2f} s)")
     print(f"  update            {n_update / update_s:10,.0f} positions/s (one call each)")
+    print(f"  update_many       {n_update / block_s:10,.0f} positions/s (blocks of {BLOCK})")
     print("  states            " + ", ".join(f"{s} {n / positions:.1%}" for s, n in states.most_common()))
 
 

@@ -37,7 +37,13 @@ from estimator.dss_config import DssConfiguration  # noqa: E402
 from estimator.features import ALL_NAMES, ALL_UNITS, FEATURE_SET_VERSION, FeatureExtractor  # noqa: E402
 from estimator.fsm import learn_fsm  # noqa: E402
 from estimator.models import MetastateModels  # noqa: E402
-from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates  # noqa: E402
+from estimator.training import (  # noqa: E402
+    TrainingConfig,
+    cut_segments,
+    merge_segments,
+    segment_maneuvers,
+    train_metastates,
+)
 from estimator.vocabulary import MANEUVERS, RC_UNKNOWN  # noqa: E402
 from geo.rcs import RcsConfig, RoadwayClassifier  # noqa: E402
 from replay.evaluation import DriveEvaluator, combine, report  # noqa: E402
@@ -69,8 +75,9 @@ def drives_in(folders: Iterable[Path]) -> list[Path]:
 
 
 def cache_path(drive: Path, cache: Path = CACHE) -> Path:
-    return cache / f"{drive.parent.parent.name if drive.parent.name == 'vehicle_b' else drive.parent.name}" \
-        f"{'_vb' if drive.parent.name == 'vehicle_b' else ''}" / f"{drive.stem}.npz"
+    vb = drive.parent.name == "vehicle_b"
+    folder = f"{drive.parent.parent.name}_vb" if vb else drive.parent.name
+    return cache / folder / f"{drive.stem}.npz"
 
 
 def build_cache(drive: Path, rcs: RcsConfig, cache: Path = CACHE, rate_hz: float = 10.0) -> Path:
@@ -109,8 +116,8 @@ def build_cache(drive: Path, rcs: RcsConfig, cache: Path = CACHE, rate_hz: float
         name = f"{drive.stem}.labels.csv" if conv == CONVENTIONS[0] else f"{drive.stem}.labels.{conv}.csv"
         labels = load_labels(drive.with_name(name))
         truth[conv] = np.array(labels.truth_at(times), dtype="U16")
-        truth[conv + "/intervals"] = np.array([(iv.start_ns, iv.end_ns, MANEUVERS.index(iv.maneuver))
-                                               for iv in labels.intervals], dtype=np.int64).reshape(-1, 3)
+        rows_iv = [(iv.start_ns, iv.end_ns, MANEUVERS.index(iv.maneuver)) for iv in labels.intervals]
+        truth[conv + "/intervals"] = np.array(rows_iv, dtype=np.int64).reshape(-1, 3)
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(out, features=np.array(rows), t_ns=np.array(times, dtype=np.int64),
                         rc=np.array(rc_states, dtype="U16"), names=np.array(ALL_NAMES),
@@ -138,8 +145,9 @@ class Cached:
         drive = str(z["drive"])
         intervals = {c: [LabelInterval(int(a), int(b), MANEUVERS[int(m)]) for a, b, m in z[c + "/intervals"]]
                      for c in CONVENTIONS}
-        return cls(path, drive, area_of(Path(drive).name), "vehicle_b" if "vehicle_b" in drive else "reference",
-                   z["features"], z["t_ns"], z["rc"], {c: z[c] for c in CONVENTIONS}, intervals)
+        vehicle = "vehicle_b" if "vehicle_b" in drive else "reference"
+        return cls(path, drive, area_of(Path(drive).name), vehicle, z["features"], z["t_ns"], z["rc"],
+                   {c: z[c] for c in CONVENTIONS}, intervals)
 
 
 def load_all(folders: Sequence[Path], cache: Path = CACHE) -> list[Cached]:
@@ -151,10 +159,11 @@ def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig,
     cols = [ALL_NAMES.index(n) for n in names]
     units = [ALL_UNITS[i] for i in cols]
     speed = ALL_NAMES.index("speed")
-    segs = merge_segments(*(cut_segments(d.features[:, cols], list(d.truth[convention]), config=hyper.segments,
-                                         speed=d.features[:, speed]) for d in drives))
+    segs = merge_segments(*(cut_segments(d.features[:, cols], list(d.truth[convention]),
+                                         config=hyper.segments, speed=d.features[:, speed])
+                            for d in drives))
     labels = [list(d.truth[convention]) for d in drives]
-    fsm = learn_fsm(labels, tuple(m for m in MANEUVERS if m in segs))
+    fsm = learn_fsm(labels, segment_maneuvers(segs))
     return train_metastates(segs, names, units, hyper, random_state=seed, drives=[d.drive for d in drives],
                             fsm=fsm, feature_set=FEATURE_SET_VERSION)
 
@@ -187,6 +196,13 @@ def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "car
     return report(combine(counts))
 
 
+def feature_names(spec: str) -> tuple[str, ...]:
+    """``all`` | ``set1`` | comma-separated names."""
+    from estimator.features import FEATURE_SET_1
+
+    return {"all": ALL_NAMES, "set1": FEATURE_SET_1}.get(spec) or tuple(spec.split(","))
+
+
 def summary(rep: dict[str, Any]) -> str:
     per = rep["per_maneuver"]
     present = [m for m in MANEUVERS if per.get(m, {}).get("support", 0) > 0]
@@ -194,13 +210,16 @@ def summary(rep: dict[str, Any]) -> str:
     ev = rep["events"]
     lat = ev["mean_latency_s"]
     rec = " ".join(f"{m[:5]}={per[m]['recall']:.2f}/{per[m]['precision']:.2f}" for m in present)
-    return (f"acc {rep['frame_accuracy']:.3f} F1 {rep['macro_f1']:.3f} minrec {per[low]['recall']:.2f} ({low}) "
-            f"ev {ev['detected']}/{ev['total']} false {ev['false']} lat {lat if lat is None else round(lat, 2)}"
+    return (f"acc {rep['frame_accuracy']:.3f} F1 {rep['macro_f1']:.3f} "
+            f"minrec {per[low]['recall']:.2f} ({low}) "
+            f"ev {ev['detected']}/{ev['total']} false {ev['false']} "
+            f"lat {lat if lat is None else round(lat, 2)}"
             f" | {rec}")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="cmd", required=True)
     c = sub.add_parser("cache")
     c.add_argument("folders", type=Path, nargs="+")
@@ -225,6 +244,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     lo.add_argument("--seed", type=int, default=1)
     lo.add_argument("--areas", default=",".join(AREAS))
     lo.add_argument("--json", type=Path)
+    lo.add_argument("--restarts", type=int, default=TrainingConfig().restarts,
+                    help="Baum-Welch restarts per model (default: the shipped recipe's)")
+    lo.add_argument("--no-stop-phases", action="store_true", help="Stop as one windowed metastate")
     args = parser.parse_args(argv)
     if args.cmd == "cache":
         for drive in drives_in(args.folders):
@@ -232,9 +254,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             build_cache(drive, RcsConfig())
             print(f"{drive}: {time.perf_counter() - started:.1f} s", flush=True)
     elif args.cmd == "train":
-        from estimator.features import FEATURE_SET_1
 
-        names = {"all": ALL_NAMES, "set1": FEATURE_SET_1}.get(args.features) or tuple(args.features.split(","))
+        names = feature_names(args.features)
         models = train(load_all(args.train), names, TrainingConfig(), args.seed, args.convention)
         models.save(args.o)
         print(f"wrote {args.o}")
@@ -245,16 +266,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.json:
             args.json.write_text(json.dumps(rep, indent=1))
     elif args.cmd == "loao":
-        from estimator.features import FEATURE_SET_1
 
-        names = {"all": ALL_NAMES, "set1": FEATURE_SET_1}.get(args.features) or tuple(args.features.split(","))
+        names = feature_names(args.features)
         train_drives, test_drives = load_all(args.train), load_all(args.test)
         results = {}
         for area in args.areas.split(","):
             kept = [d for d in train_drives if d.area != area]
             tested = [d for d in test_drives if d.area == area]
             started = time.perf_counter()
-            models = train(kept, names, TrainingConfig(), args.seed)
+            hyper = TrainingConfig(restarts=args.restarts,
+                                   segments=replace(TrainingConfig().segments,
+                                                    stop_phases=not args.no_stop_phases))
+            models = train(kept, names, hyper, args.seed)
             rep = evaluate(models, tested)
             results[area] = {"train_drives": len(kept), "test_drives": len(tested), **rep}
             print(f"{area}: train {len(kept)} drives, test {len(tested)} drives, {rep['frames']} frames "

@@ -51,12 +51,13 @@ class SegmentConfig:
     max_frames: int = 600  #: any longer run is also cut into windows of ``window_frames``
     #: Stop in two phases (:data:`STOP_BRAKING` whole, :data:`STOP_STANDING` windowed), split where
     #: the speed first drops below ``stop_speed``; needs the speed column (``cut_segments(speed=)``)
-    stop_phases: bool = False
+    stop_phases: bool = True
     stop_speed: float = 0.5
 
 
 #: The two phases of a Stop when ``SegmentConfig.stop_phases``: trained apart, composed into one
 #: left-to-right Stop metastate (braking states first, then standing states).
+STOP = "Stop"
 STOP_BRAKING = "Stop/braking"
 STOP_STANDING = "Stop/standing"
 
@@ -154,6 +155,12 @@ def cut_segments(
             lo = max(0, start - config.context_frames)
             out.setdefault(label, []).append(x[lo:stop].copy())
     return out
+
+
+def segment_maneuvers(segments: Mapping[str, object]) -> tuple[str, ...]:
+    """The maneuvers that segments were cut for (the Stop phases count as Stop), vocabulary order."""
+    present = {STOP if key in (STOP_BRAKING, STOP_STANDING) else key for key in segments}
+    return tuple(m for m in MANEUVERS if m in present)
 
 
 def merge_segments(*per_drive: Mapping[str, list[np.ndarray]]) -> dict[str, list[np.ndarray]]:
@@ -425,6 +432,15 @@ def train_metastates(
     rng = np.random.default_rng(random_state)
     segments: dict[str, list[np.ndarray]] = {}
     phased = STOP_BRAKING in segments_by_maneuver and STOP_STANDING in segments_by_maneuver
+    if phased and min(len(segments_by_maneuver[STOP_BRAKING]), len(segments_by_maneuver[STOP_STANDING])) \
+            < hyper.min_examples:
+        phased = False  # too few examples of a phase to train it apart: one Stop model of both
+        _log.warning("Stop: too few braking or standing examples to train the phases apart; one model")
+    if not phased and (STOP_BRAKING in segments_by_maneuver or STOP_STANDING in segments_by_maneuver):
+        # one phase only (e.g. no stop was braked into), or too few: the whole Stop model
+        merged = dict(segments_by_maneuver)
+        merged[STOP] = [*merged.pop(STOP_BRAKING, []), *merged.pop(STOP_STANDING, []), *merged.get(STOP, [])]
+        segments_by_maneuver = merged
     order = [*MANEUVERS, STOP_BRAKING, STOP_STANDING] if phased else MANEUVERS
     for maneuver in (m for m in order if m in segments_by_maneuver):
         segs = [np.asarray(s, dtype=float) for s in segments_by_maneuver[maneuver]]

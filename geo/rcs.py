@@ -285,6 +285,9 @@ class RoadwayClassifier:
         self._way_link = np.array([w.highway in cfg.link_types for w in ways])
         self._way_fenced = self._way_highway | self._way_link | np.array([w.grade_separated for w in ways])
         self._way_oneway = np.array([w.oneway for w in ways])
+        # way type / name per way index, "" at index -1 (unmatched)
+        self._way_type_obj = np.array([w.highway for w in ways] + [""], dtype=object)
+        self._way_name_obj = np.array([(w.name or w.ref) for w in ways] + [""], dtype=object)
         self._way_xy = []
         starts, ends, owner, seg_k, seg_s0 = [], [], [], [], []
         for index, way in enumerate(ways):
@@ -664,20 +667,66 @@ class RoadwayClassifier:
             first = int(self._way_code[self._way]) if self._way != _NO_INDEX else -1
             col = self._pick_sequential(match, first)
             loc = self._locate(xy, h, match, col, cfg.intersection_radius_m + cfg.hysteresis_band_m)
-        decisions: list[RcDecision | None] = []
-        states: list[str] = []
+        n = len(t)
+        state = np.empty(n, dtype=object)
+        basis = np.full(n, "", dtype=object)
+        changed = np.zeros(n, dtype=bool)
+        inter = np.full(n, -1, dtype=np.int64)
+        ramp_node = np.full(n, -1, dtype=np.int64)
+        ramp_way = np.full(n, -1, dtype=np.int64)
         j = 0
-        for i in range(len(t)):
-            if valid[i]:
-                assert loc is not None
-                decision = self._step(loc, j, int(t[i]))
-                j += 1
-                decisions.append(decision)
-                states.append(decision.state)
+        for i, ok in enumerate(valid.tolist()):  # the sequential part: band, stickiness, dwell
+            if not ok:
+                state[i] = self._state or UNKNOWN
+                continue
+            assert loc is not None
+            candidate, inter[i], ramp_node[i] = self._zone(loc, j, self._state)
+            self._way = int(loc.way[j])
+            state[i], changed[i] = self._advance(int(t[i]), candidate)
+            if state[i] == candidate:
+                basis[i] = self._basis(loc, j, state[i], int(inter[i]), int(ramp_node[i]))
             else:
-                decisions.append(None)
-                states.append(self._state or UNKNOWN)
-        return RoadBlock.from_decisions(decisions, states)
+                basis[i] = f"{state[i]}: held for the dwell time ({candidate} at this position)"
+            ramp_way[i] = self._ramp_way(loc, j, candidate, int(ramp_node[i]))
+            j += 1
+        return self._block(valid, loc, state, basis, changed, inter, ramp_node, ramp_way)
+
+    def _block(
+        self, valid: np.ndarray, loc: _Located | None, state: np.ndarray, basis: np.ndarray,
+        changed: np.ndarray, inter: np.ndarray, ramp_node: np.ndarray, ramp_way: np.ndarray,
+    ) -> RoadBlock:
+        """Assemble a RoadBlock: the per-frame results and the located quantities, as arrays."""
+        n = len(valid)
+
+        def put(values: np.ndarray | None, fill: object, dtype: object) -> np.ndarray:
+            out = np.full(n, fill, dtype=dtype)  # type: ignore[call-overload]
+            if values is not None:
+                out[valid] = values
+            return out
+
+        way = loc.way if loc is not None else None
+        found = inter >= 0
+        way_id = None if way is None else np.where(way >= 0, self._way_id[np.maximum(way, 0)], -1)
+        return RoadBlock(
+            updated=valid.copy(), state=state, changed=changed,
+            intersection_id=np.where(found, self._urban_ids[inter], -1),
+            intersection_distance_m=np.where(found, put(None if loc is None else loc.inter_distance, math.inf,
+                                                        float), math.inf),
+            way_id=put(way_id, -1, np.int64),
+            way_type=put(None if way is None else self._way_type_obj[way], "", object),
+            way_name=put(None if way is None else self._way_name_obj[way], "", object),
+            match_distance_m=put(None if loc is None else loc.match_distance, math.inf, float),
+            junction_id=np.where(found, self._urban_junction[inter], -1),
+            ramp_node_id=ramp_node, basis=basis, ramp_way_id=ramp_way,
+            road_heading_rad=put(None if loc is None else loc.road_heading, math.nan, float),
+            heading_rel_rad=put(None if loc is None else loc.heading_rel, math.nan, float),
+            lateral_offset_m=put(None if loc is None else loc.lateral, math.nan, float),
+            curvature_ahead=put(None if loc is None else loc.curvature, math.nan, float),
+            junction_ahead_m=put(None if loc is None else loc.junction_ahead, math.inf, float),
+            diverge_ahead_m=put(None if loc is None else loc.diverge_ahead, math.inf, float),
+            merge_ahead_m=put(None if loc is None else loc.merge_ahead, math.inf, float),
+            merge_behind_m=put(None if loc is None else loc.merge_behind, math.inf, float),
+        )  # fmt: skip
 
     def _step(self, loc: _Located, i: int, t_ns: int) -> RcDecision:
         """One frame of the sequential part: zone with the band of the state held, stickiness, dwell."""

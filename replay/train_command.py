@@ -19,8 +19,13 @@ import numpy as np
 
 from estimator.features import FEATURE_SET_VERSION, FeatureExtractor
 from estimator.fsm import learn_fsm
-from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates
-from estimator.vocabulary import MANEUVERS
+from estimator.training import (
+    TrainingConfig,
+    cut_segments,
+    merge_segments,
+    segment_maneuvers,
+    train_metastates,
+)
 from geo.osm_map import RoadMap
 from geo.rcs import RcsConfig, RoadwayClassifier
 from replay.can import CanDecoder
@@ -94,11 +99,11 @@ def train_command(args: argparse.Namespace) -> int:
     segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments,
                                              speed=d.features[:, speed]) for d in drives))
     if not args.quiet:
-        counts = ", ".join(f"{m} {len(segments.get(m, []))}" for m in MANEUVERS)
+        counts = ", ".join(f"{m} {len(v)}" for m, v in segments.items())
         frames = sum(len(d.labels) for d in drives)
         minutes = frames / args.rate / 60
         print(f"{len(drives)} drives, {frames} frames ({minutes:.1f} min); segments: {counts}")
-    fsm = learn_fsm([d.labels for d in drives], tuple(m for m in MANEUVERS if m in segments))
+    fsm = learn_fsm([d.labels for d in drives], segment_maneuvers(segments))
     extractor = FeatureExtractor(rate_hz=args.rate)
     models = train_metastates(
         segments, extractor.names, extractor.units, hyper, random_state=args.seed,

@@ -1,9 +1,10 @@
 """The estimator names the labelled maneuvers of drives it was never trained on (issue 5).
 
 The bundled recordings (``recordings/short_city``, ``short_highway``, ``demo_helsinki``) are made by
-``sim.corpus.RECORDINGS`` from seeds 1 + k (k < 40 attempts), and the training corpora from
-``sim.corpus.CORPUS_PLANS["train"]`` with ``--seed`` 1, 30 and 40 (Helsinki 101-104, 130-133,
-140-143; E18 201-202, 230-231, 240-241; generated motorway 301-303, 330-332, 340-342 — see
+``sim.corpus.RECORDINGS`` from seeds 1 + k (k < 40 attempts), and the shipped models' training
+corpora from ``sim.corpus.CORPUS_PLANS["fleet-train"]`` with ``--seed`` 1, 30 and 40 (Helsinki
+101-104, 130-133, 140-143; E18 201-202, 230-231, 240-241; generated motorway 301-303, 330-332,
+340-342; Braunschweig 401-402, 430-431, 440-441; A10 451-452, 480-481, 490-491 — see
 docs/ESTIMATOR.md): no recording was seen in training (checked below from the sources of truth).
 
 Each drive runs through the real replay pipeline (CSS filter, RC from the OSM map beside it, DSS
@@ -55,7 +56,7 @@ TRAINING_BASE_SEEDS = (1, 30, 40)
 
 
 def _training_seeds() -> set[tuple[str, int]]:
-    plan = CORPUS_PLANS["train"]
+    plan = CORPUS_PLANS["fleet-train"]
     return {(s.map_name, s.seed) for base in TRAINING_BASE_SEEDS for s in plan.scenarios(base)}
 
 

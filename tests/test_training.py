@@ -171,4 +171,5 @@ def test_stop_in_two_phases_is_cut_at_the_standstill_and_composed_left_to_right(
     # the braking states describe moving frames, the standing states standing ones (in z units)
     moving_z = (5.0 - models.feature_mean[0]) / models.feature_std[0]
     assert np.all(stop.means[:half, :, 0].max(axis=1) > moving_z - 1.0)
-    assert np.all(stop.means[half:, :, 0].min(axis=1) < (0.5 - models.feature_mean[0]) / models.feature_std[0])
+    standing_z = (0.5 - models.feature_mean[0]) / models.feature_std[0]
+    assert np.all(stop.means[half:, :, 0].min(axis=1) < standing_z)
