@@ -14,11 +14,11 @@ graft/prune, features, the shipped models, the default DSS mode and window). Two
 * per maneuver, the share of its labelled frames estimated right (frame accuracy = recall) is at
   least ``FRAME_ACCURACY_FLOOR``.
 
-The floors sit ~0.2 below what the shipped models reach (2026-12-12, second tuning round, carry,
-3 s: lowest maneuvers RightTurn and EnterHighway 0.83 — the first frames of EnterHighway are the
-turn onto the ramp —, Straight 0.86; every one of the 30 events detected; the first round's models
-reached EnterHighway 0.74, Straight 0.83), a margin for retraining noise, and far above chance
-(1/8 with every metastate in the DSS, 1/6 in the Intersection set). The figures are printed
+The floors sit ~0.2 below what the shipped models reach (issue 13's models: carry, 3 s: lowest
+maneuvers RightTurn 0.84, ExitHighway 0.85, Straight 0.88; every one of the 30 events detected; the
+second round's models reached RightTurn and EnterHighway 0.83), a margin for retraining noise, and
+far above chance (1/8 with every metastate in the DSS, 1/7 on a ramp, 1/6 in the Intersection set).
+The figures are printed
 (``pytest -s``) and recorded as test properties (``pytest -rA``, junit XML).
 """
 

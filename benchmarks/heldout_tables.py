@@ -1,0 +1,57 @@
+"""The held-out figures of issue 13 for one model file, from the cached drives of benchmarks/tune.py.
+
+Both DSS modes at every scored-sequence limit (0 = since reset, 2, 3, 5, 8 s), the default without a
+map, both modes in the other label convention (``standing-link``), and the default per map area and
+per car; printed and written as JSON (render it with ``--markdown``)::
+
+    python benchmarks/tune.py cache corpus/heldout
+    python benchmarks/heldout_tables.py estimator/data/models.npz heldout.json [--folder corpus/heldout]
+
+Run it once per final configuration: the held-out set is not for tuning.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from tune import AREAS, evaluate, load_all, summary
+
+from estimator.models import MetastateModels
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("models", type=Path)
+    parser.add_argument("out", type=Path)
+    parser.add_argument("--folder", type=Path, default=Path("corpus/heldout"))
+    args = parser.parse_args()
+    m = MetastateModels.load(args.models)
+    held = load_all([args.folder])
+    res = {}
+
+    def run(key: str, drives: list, *a: object, **k: object) -> None:
+        res[key] = evaluate(m, drives, *a, **k)  # type: ignore[arg-type]
+        print(key, len(drives), summary(res[key]), flush=True)
+
+    for mode in ("reset", "carry"):
+        for w in (0.0, 2.0, 3.0, 5.0, 8.0):
+            run(f"{mode} {w:g}", held, mode, w)
+    run("carry 3 no map", held, "carry", 3.0, no_map=True)
+    for mode in ("reset", "carry"):
+        run(f"{mode} 3 standing-link", held, mode, 3.0, convention="standing-link")
+    for area in AREAS:
+        run(f"area {area}", [d for d in held if d.area == area], "carry", 3.0)
+    for vehicle in ("reference", "vehicle_b"):
+        run(f"vehicle {vehicle}", [d for d in held if d.vehicle == vehicle], "carry", 3.0)
+    args.out.write_text(json.dumps(res, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
