@@ -20,7 +20,7 @@ from replay.sources import open_drive
 from sim.can_encoding import DEFAULT_DBC, load_dbc
 from sim.drive import DriveOptions, DriveSummary, clock_base_ns, write_drive
 from sim.gps_model import GpsErrorModel
-from sim.kinematics import Kinematics, kinematics_from_trace
+from sim.kinematics import Kinematics, kinematics_from_trace, steering_wheel_deg
 from sim.labels import STOP_MIN_S, STOP_SPEED, StepInterval, is_intersection, resolve
 from sim.network import Network, build_network, resolve_map
 from sim.run import EgoTrace, LaneChangeEvent, run_simulation
@@ -491,3 +491,70 @@ def test_generated_motorway_osm_matches_the_sumo_network(tmp_path: Path) -> None
             (last,) = [e for e in last.getToNode().getOutgoing() if not e.getID().startswith(":")]
         sumo_links[(edge.getFromNode().getID(), last.getToNode().getID())] = edge.getType()
     assert sumo_links == {link: f"highway.{kind}" for link, kind in osm_links.items()}
+
+
+def test_vehicle_b_decodes_with_its_own_signal_map_to_the_contracts_units_and_signs() -> None:
+    """The second car's CAN (other IDs, mph, rad/s, g, rad, signs positive right) decoded by the
+    replay's own decoder with vehicle B's DBC + signal map gives the canonical signals."""
+    from replay.can import CanDecoder
+    from replay.records import CanBatch
+    from sim.vehicle_signals import VEHICLE_B_STEERING_RATIO, VEHICLE_B_WHEELBASE_M, VEHICLES
+
+    t = np.arange(0.0, 20.0, 0.1)
+    speed = np.clip(15.0 + 5.0 * np.sin(t / 3.0), 0.0, None)
+    yaw = 12.0 * np.sin(t / 2.0)  # deg/s, positive left
+    kin = Kinematics(
+        t_s=t, x=np.cumsum(speed) * 0.1, y=np.zeros_like(t), heading_rad=np.zeros_like(t), speed=speed,
+        yaw_rate_dps=yaw, long_accel=np.gradient(speed, t), lat_accel=speed * np.radians(yaw),
+        steering_wheel_deg=np.zeros_like(t), steering_rate_dps=np.zeros_like(t),
+        left_signal=t % 5 < 2, right_signal=(t % 5 >= 3),
+    )  # fmt: skip
+    profile = VEHICLES["vehicle_b"]
+    base = 1_780_000_000_000_000_000
+    zero = SensorNoise(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    frames = can_frames(kin, base, load_dbc(profile.dbc_path), np.random.default_rng(0), zero, "vehicle_b")
+    reference_ids = {f.can_id for f in can_frames(kin, base, load_dbc(), np.random.default_rng(0), zero)}
+    assert not {f.can_id for f in frames} & reference_ids  # other IDs than the reference vehicle
+    t_all = np.concatenate([f.t_ns for f in frames])
+    order = np.argsort(t_all, kind="stable")
+    n = len(t_all)
+    ids = np.concatenate([np.full(len(f.t_ns), f.can_id, np.uint32) for f in frames])
+    batch = CanBatch(
+        "/can", t_all[order], ids[order],
+        np.zeros(n, bool), np.full(n, 8, np.uint8), np.concatenate([f.data for f in frames])[order],
+        np.zeros(n, bool), np.zeros(n, bool),
+    )  # fmt: skip
+    decoded = CanDecoder.from_files(profile.dbc_path, profile.signals_path).decode(batch)
+    t_truth = base + np.round(t * 1e9).astype(np.int64)
+    steering = steering_wheel_deg(speed, np.radians(yaw), VEHICLE_B_WHEELBASE_M, VEHICLE_B_STEERING_RATIO)
+    for name, truth, tol in (
+        ("speed", speed, 0.01 * 0.44704),  # 0.01 mph resolution
+        ("yaw_rate", yaw, np.degrees(0.0002)),  # positive LEFT after the signal map's -57.3
+        ("lat_accel", speed * np.radians(yaw), 0.0001 * 9.80665),  # positive left
+        ("long_accel", np.gradient(speed, t), 0.0001 * 9.80665),
+        ("steering_wheel_angle", steering, np.degrees(0.001)),
+    ):
+        ts, values = decoded[name]
+        np.testing.assert_allclose(values, np.interp(ts, t_truth, truth), atol=tol / 2 + 1e-6, err_msg=name)
+    ts, left = decoded["turn_left"]
+    idx = np.clip(np.searchsorted(t_truth, ts, side="right") - 1, 0, None)
+    assert np.array_equal(left, kin.left_signal[idx].astype(float))
+
+
+def test_the_other_label_convention_starts_stop_at_the_standstill_and_keeps_ramps_on_the_link() -> None:
+    from sim.labels import stop_intervals
+
+    t = np.arange(0.0, 30.0, 0.1)
+    speed = np.concatenate([np.full(100, 10.0), np.linspace(10.0, 0.0, 50), np.zeros(100), np.full(50, 5.0)])
+    accel = np.gradient(speed, t)
+    kin = Kinematics(
+        t_s=t, x=np.cumsum(speed) * 0.1, y=np.zeros_like(t), heading_rad=np.zeros_like(t), speed=speed,
+        yaw_rate_dps=np.zeros_like(t), long_accel=accel, lat_accel=np.zeros_like(t),
+        steering_wheel_deg=np.zeros_like(t), steering_rate_dps=np.zeros_like(t),
+        left_signal=np.zeros_like(t, bool), right_signal=np.zeros_like(t, bool),
+    )  # fmt: skip
+    (braking,) = stop_intervals(kin, include_braking=True)
+    (standing,) = stop_intervals(kin, include_braking=False)
+    assert braking.end == standing.end
+    assert speed[standing.start] < 0.5 and speed[standing.start - 1] >= 0.5  # from the standstill
+    assert (standing.start - braking.start) * 0.1 == pytest.approx(4.5, abs=0.3)  # the braking before it
