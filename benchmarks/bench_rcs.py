@@ -63,7 +63,8 @@ def bench(path: Path, positions: int, seed: int) -> None:
     start = time.perf_counter()
     t_ns = np.arange(n_update, dtype=np.int64) * 100_000_000
     for k in range(0, n_update, BLOCK):
-        rc.update_many(t_ns[k:k + BLOCK], xy[k:k + BLOCK, 0], xy[k:k + BLOCK, 1], heading[k:k + BLOCK])
+        end = min(k + BLOCK, n_update)
+        rc.update_many(t_ns[k:end], xy[k:end, 0], xy[k:end, 1], heading[k:end])
     block_s = time.perf_counter() - start
     states = Counter(out["state"].tolist())
     print(f"{path.name}: {len(road_map.ways)} ways, {len(road_map.intersections)} intersections")

@@ -658,6 +658,9 @@ class RoadwayClassifier:
         cfg = self.config
         t = np.asarray(t_ns, dtype=np.int64).ravel()
         xa, ya = np.asarray(x, dtype=float).ravel(), np.asarray(y, dtype=float).ravel()
+        if not len(t) == len(xa) == len(ya):
+            raise ValueError(
+                f"update_many needs arrays of one length: t_ns {len(t)}, x {len(xa)}, y {len(ya)}")
         ha = np.broadcast_to(np.asarray(heading, dtype=float), xa.shape).ravel()
         valid = np.isfinite(xa) & np.isfinite(ya)
         loc = None
