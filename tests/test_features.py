@@ -260,3 +260,31 @@ def test_map_features_are_the_road_decisions_values(highway_frames: tuple[list, 
         assert v["road_curvature"] == pytest.approx(1000.0 * d.curvature_ahead)
         assert v["junction_ahead"] == pytest.approx(min(d.junction_ahead_m, JUNCTION_CAP_M))
         assert v["merge_ahead"] == pytest.approx(min(d.merge_ahead_m, RAMP_CAP_M))
+
+
+def test_a_model_file_of_feature_set_1_still_loads_and_runs_the_replay(tmp_path: Path) -> None:
+    """A first-release model (14 features, no map-relative ones) drives the real pipeline."""
+    from estimator.dss_config import DssConfiguration
+    from estimator.features import FEATURE_SET_1
+    from estimator.models import MetastateModels
+    from estimator.training import TrainingConfig, train_metastates
+    from replay.can import CanDecoder
+    from replay.pipeline import DrivePipeline, EstimatorSettings
+    from replay.setup import map_source
+    from replay.sources import open_drive
+
+    rng = np.random.default_rng(SEED)
+    units = tuple(FeatureExtractor().units[: len(FEATURE_SET_1)])
+    f = len(FEATURE_SET_1)
+    segments = {m: [rng.normal(size=(20, f)) for _ in range(6)] for m in ("Straight", "Stop")}
+    path = tmp_path / "set1.npz"
+    train_metastates(segments, FEATURE_SET_1, units, TrainingConfig(n_mix=1, n_iter=3, restarts=1)).save(path)
+    models = MetastateModels.load(path)
+    settings = EstimatorSettings(CanDecoder.from_files(), models, DssConfiguration.load(), window_s=3.0)
+    drive_path = RECORDINGS / "short_city.mcap"
+    with open_drive(drive_path) as drive:
+        results = list(DrivePipeline(drive, settings, road_map=map_source(None, drive_path)).frames())
+    assert len(results) > 100 and all(r.features.shape == (14,) for r in results)
+    assert results[0].feature_names == FEATURE_SET_1
+    assert {r.dss.estimate for r in results} <= {"Straight", "Stop"}
+    assert any(r.rc is not None and r.rc.state == "Intersection" for r in results)
