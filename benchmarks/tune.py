@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 import time
 from collections.abc import Iterable, Sequence
@@ -37,13 +36,20 @@ from estimator.dss_config import DssConfiguration  # noqa: E402
 from estimator.features import ALL_NAMES, ALL_UNITS, FEATURE_SET_VERSION, FeatureExtractor  # noqa: E402
 from estimator.fsm import learn_fsm  # noqa: E402
 from estimator.models import MetastateModels  # noqa: E402
-from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates  # noqa: E402
+from estimator.training import (  # noqa: E402
+    TrainingConfig,
+    cut_segments,
+    merge_segments,
+    segment_maneuvers,
+    train_metastates,
+)
 from estimator.vocabulary import MANEUVERS, RC_UNKNOWN  # noqa: E402
-from geo.rcs import RcsConfig, RoadwayClassifier  # noqa: E402
+from geo.rcs import RcsConfig  # noqa: E402
 from replay.evaluation import DriveEvaluator, combine, report  # noqa: E402
 from replay.labels import load_labels  # noqa: E402
 from replay.pipeline import ContinuousFront  # noqa: E402
-from replay.setup import decoder_for, map_source  # noqa: E402
+from replay.settings import Settings  # noqa: E402
+from replay.setup import map_source, vehicle_decoder  # noqa: E402
 from replay.sources import open_drive  # noqa: E402
 
 CACHE = REPO / "corpus" / "cache"
@@ -69,8 +75,9 @@ def drives_in(folders: Iterable[Path]) -> list[Path]:
 
 
 def cache_path(drive: Path, cache: Path = CACHE) -> Path:
-    return cache / f"{drive.parent.parent.name if drive.parent.name == 'vehicle_b' else drive.parent.name}" \
-        f"{'_vb' if drive.parent.name == 'vehicle_b' else ''}" / f"{drive.stem}.npz"
+    vb = drive.parent.name == "vehicle_b"
+    folder = f"{drive.parent.parent.name}_vb" if vb else drive.parent.name
+    return cache / folder / f"{drive.stem}.npz"
 
 
 def build_cache(drive: Path, rcs: RcsConfig, cache: Path = CACHE, rate_hz: float = 10.0) -> Path:
@@ -80,40 +87,29 @@ def build_cache(drive: Path, rcs: RcsConfig, cache: Path = CACHE, rate_hz: float
         return out
     from replay.can import CanDecoder
 
-    args = argparse.Namespace(dbc=None, signals=None)
-    decoder = decoder_for(args, drive, CanDecoder.from_files())
-    source = map_source(None, drive)
+    decoder = vehicle_decoder(drive, CanDecoder.from_files())  # the vehicle beside the drive, if any
+    settings = replace(Settings(), align=replace(Settings().align, rate_hz=rate_hz),
+                       rcs=rcs)
     rows, times, rc_states = [], [], []
     with open_drive(drive) as d:
-        front = ContinuousFront(decoder, rate_hz)
-        classifier: RoadwayClassifier | None = None
-        rc = RC_UNKNOWN
-        for bundle in front.aligner.frames(d.records()):
-            obs = bundle.observation
-            css = front.estimate_css(obs)
-            proj = front.aligner.projection
-            if classifier is None and proj is not None and source is not None:
-                found = source(proj.origin_lat, proj.origin_lon) if callable(source) else source
-                source = found
-                if found is not None:
-                    classifier = RoadwayClassifier(found, proj, rcs)
-            road = None
-            if classifier is not None and css.initialised and math.isfinite(css.x) and math.isfinite(css.y):
-                road = classifier.update(css.t_ns, css.x, css.y, css.heading)
-                rc = road.state
-            rows.append(front.extract_features(obs, css, road))
-            times.append(obs.t_ns)
-            rc_states.append(rc)
+        front = ContinuousFront(decoder, settings, path=drive, road_map=map_source(None, drive))
+        for block in front.blocks(d):  # the replay's steps 1-6, every feature this version computes
+            rows.append(block.features)
+            times.append(block.aligned.observations.t_ns)
+            rc_states.append(block.road.state if block.road is not None
+                             else np.full(len(block.features), RC_UNKNOWN, dtype=object))
+    times_ns = np.concatenate(times) if times else np.zeros(0, np.int64)
     truth = {}
     for conv in CONVENTIONS:
         name = f"{drive.stem}.labels.csv" if conv == CONVENTIONS[0] else f"{drive.stem}.labels.{conv}.csv"
         labels = load_labels(drive.with_name(name))
-        truth[conv] = np.array(labels.truth_at(times), dtype="U16")
-        truth[conv + "/intervals"] = np.array([(iv.start_ns, iv.end_ns, MANEUVERS.index(iv.maneuver))
-                                               for iv in labels.intervals], dtype=np.int64).reshape(-1, 3)
+        truth[conv] = np.array(labels.truth_at(times_ns.tolist()), dtype="U16")
+        rows_iv = [(iv.start_ns, iv.end_ns, MANEUVERS.index(iv.maneuver)) for iv in labels.intervals]
+        truth[conv + "/intervals"] = np.array(rows_iv, dtype=np.int64).reshape(-1, 3)
     out.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(out, features=np.array(rows), t_ns=np.array(times, dtype=np.int64),
-                        rc=np.array(rc_states, dtype="U16"), names=np.array(ALL_NAMES),
+    np.savez_compressed(out, features=np.concatenate(rows) if rows else np.zeros((0, len(ALL_NAMES))),
+                        t_ns=times_ns, rc=np.concatenate(rc_states).astype("U16") if rc_states else
+                        np.zeros(0, "U16"), names=np.array(ALL_NAMES),
                         drive=np.array(str(drive)), **truth)
     return out
 
@@ -157,7 +153,7 @@ def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig,
                                          config=hyper.segments, speed=d.features[:, speed])
                             for d in drives))
     labels = [list(d.truth[convention]) for d in drives]
-    fsm = learn_fsm(labels, tuple(m for m in MANEUVERS if m in segs))
+    fsm = learn_fsm(labels, segment_maneuvers(segs))
     return train_metastates(segs, names, units, hyper, random_state=seed, drives=[d.drive for d in drives],
                             fsm=fsm, feature_set=FEATURE_SET_VERSION)
 
@@ -188,6 +184,13 @@ def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "car
             ev.add(int(d.t_ns[i]), i, str(truth[i]), step.estimate, rc, step.members)
         counts.append(ev.finish().counts)
     return report(combine(counts))
+
+
+def feature_names(spec: str) -> tuple[str, ...]:
+    """``all`` | ``set1`` | comma-separated names."""
+    from estimator.features import FEATURE_SET_1
+
+    return {"all": ALL_NAMES, "set1": FEATURE_SET_1}.get(spec) or tuple(spec.split(","))
 
 
 def summary(rep: dict[str, Any]) -> str:
@@ -231,6 +234,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     lo.add_argument("--seed", type=int, default=1)
     lo.add_argument("--areas", default=",".join(AREAS))
     lo.add_argument("--json", type=Path)
+    lo.add_argument("--restarts", type=int, default=TrainingConfig().restarts,
+                    help="Baum-Welch restarts per model (default: the shipped recipe's)")
+    lo.add_argument("--no-stop-phases", action="store_true", help="Stop as one windowed metastate")
     args = parser.parse_args(argv)
     if args.cmd == "cache":
         for drive in drives_in(args.folders):
@@ -238,10 +244,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             build_cache(drive, RcsConfig())
             print(f"{drive}: {time.perf_counter() - started:.1f} s", flush=True)
     elif args.cmd == "train":
-        from estimator.features import FEATURE_SET_1
-
-        named = {"all": ALL_NAMES, "set1": FEATURE_SET_1}
-        names = named.get(args.features) or tuple(args.features.split(","))
+        names = feature_names(args.features)
         models = train(load_all(args.train), names, TrainingConfig(), args.seed, args.convention)
         models.save(args.o)
         print(f"wrote {args.o}")
@@ -252,17 +255,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.json:
             args.json.write_text(json.dumps(rep, indent=1))
     elif args.cmd == "loao":
-        from estimator.features import FEATURE_SET_1
-
-        named = {"all": ALL_NAMES, "set1": FEATURE_SET_1}
-        names = named.get(args.features) or tuple(args.features.split(","))
+        names = feature_names(args.features)
         train_drives, test_drives = load_all(args.train), load_all(args.test)
         results = {}
         for area in args.areas.split(","):
             kept = [d for d in train_drives if d.area != area]
             tested = [d for d in test_drives if d.area == area]
             started = time.perf_counter()
-            models = train(kept, names, TrainingConfig(), args.seed)
+            hyper = TrainingConfig(restarts=args.restarts,
+                                   segments=replace(TrainingConfig().segments,
+                                                    stop_phases=not args.no_stop_phases))
+            models = train(kept, names, hyper, args.seed)
             rep = evaluate(models, tested)
             results[area] = {"train_drives": len(kept), "test_drives": len(tested), **rep}
             print(f"{area}: train {len(kept)} drives, test {len(tested)} drives, {rep['frames']} frames "

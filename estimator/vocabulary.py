@@ -57,8 +57,6 @@ RC_COLORS: Final[dict[str, tuple[int, int, int]]] = {
     "OnRamp": (60, 180, 90),
     "OffRamp": (170, 80, 200),
     "Unknown": (200, 200, 200),
-    # Not an RC state any more: the colour replay/sink.py gives the map's ramp merge nodes.
-    "Ramp": (60, 180, 90),
 }
 
 

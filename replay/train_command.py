@@ -26,8 +26,13 @@ import numpy as np
 from estimator.features import FEATURE_SET_VERSION
 from estimator.fsm import learn_fsm
 from estimator.models import MetastateModels
-from estimator.training import TrainingConfig, cut_segments, merge_segments, train_metastates
-from estimator.vocabulary import MANEUVERS
+from estimator.training import (
+    TrainingConfig,
+    cut_segments,
+    merge_segments,
+    segment_maneuvers,
+    train_metastates,
+)
 from geo.osm_map import RoadMap
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError
@@ -153,10 +158,10 @@ def train_command(args: argparse.Namespace) -> int:
                                              speed=d.features[:, speed]) for d in drives))
     rate = settings.align.rate_hz
     if not args.quiet:
-        counts = ", ".join(f"{m} {len(segments.get(m, []))}" for m in MANEUVERS)
+        counts = ", ".join(f"{m} {len(v)}" for m, v in segments.items())
         frames = sum(len(d.labels) for d in drives)
         print(f"{len(drives)} drives, {frames} frames ({frames / rate / 60:.1f} min); segments: {counts}")
-    fsm = learn_fsm([d.labels for d in drives], tuple(m for m in MANEUVERS if m in segments))
+    fsm = learn_fsm([d.labels for d in drives], segment_maneuvers(segments))
     models = train_metastates(
         segments, drives[0].feature_names, drives[0].feature_units, hyper, random_state=args.seed,
         drives=[str(d.path) for d in drives], fsm=fsm, feature_set=FEATURE_SET_VERSION,

@@ -1,9 +1,10 @@
 """The estimator names the labelled maneuvers of drives it was never trained on (issue 5).
 
 The bundled recordings (``recordings/short_city``, ``short_highway``, ``demo_helsinki``) are made by
-``sim.corpus.RECORDINGS`` from seeds 1 + k (k < 40 attempts), and the training corpora from
-``sim.corpus.CORPUS_PLANS["train"]`` with ``--seed`` 1, 30 and 40 (Helsinki 101-104, 130-133,
-140-143; E18 201-202, 230-231, 240-241; generated motorway 301-303, 330-332, 340-342 — see
+``sim.corpus.RECORDINGS`` from seeds 1 + k (k < 40 attempts), and the shipped models' training
+corpora from ``sim.corpus.CORPUS_PLANS["fleet-train"]`` with ``--seed`` 1, 30 and 40 (Helsinki
+101-104, 130-133, 140-143; E18 201-202, 230-231, 240-241; generated motorway 301-303, 330-332,
+340-342; Braunschweig 401-402, 430-431, 440-441; A10 451-452, 480-481, 490-491 — see
 docs/ESTIMATOR.md): no recording was seen in training (checked below from the sources of truth).
 
 Each drive runs through the real replay pipeline (CSS filter, RC from the OSM map beside it, DSS
@@ -13,11 +14,11 @@ graft/prune, features, the shipped models, the default DSS mode and window). Two
 * per maneuver, the share of its labelled frames estimated right (frame accuracy = recall) is at
   least ``FRAME_ACCURACY_FLOOR``.
 
-The floors sit ~0.2 below what the shipped models reach (2026-12-12, second tuning round, carry,
-3 s: lowest maneuvers RightTurn and EnterHighway 0.83 — the first frames of EnterHighway are the
-turn onto the ramp —, Straight 0.86; every one of the 30 events detected; the first round's models
-reached EnterHighway 0.74, Straight 0.83), a margin for retraining noise, and far above chance
-(1/8 with every metastate in the DSS, 1/6 in the Intersection set). The figures are printed
+The floors sit ~0.2 below what the shipped models reach (issue 13's models: carry, 3 s: lowest
+maneuvers RightTurn 0.84, ExitHighway 0.85, Straight 0.88; every one of the 30 events detected; the
+second round's models reached RightTurn and EnterHighway 0.83), a margin for retraining noise, and
+far above chance (1/8 with every metastate in the DSS, 1/7 on a ramp, 1/6 in the Intersection set).
+The figures are printed
 (``pytest -s``) and recorded as test properties (``pytest -rA``, junit XML).
 """
 
@@ -55,7 +56,7 @@ TRAINING_BASE_SEEDS = (1, 30, 40)
 
 
 def _training_seeds() -> set[tuple[str, int]]:
-    plan = CORPUS_PLANS["train"]
+    plan = CORPUS_PLANS["fleet-train"]
     return {(s.map_name, s.seed) for base in TRAINING_BASE_SEEDS for s in plan.scenarios(base)}
 
 
