@@ -23,7 +23,9 @@ given) the drives are evaluated from a temporary folder of links to them and to 
 user would put a map beside their drives. ``--map-dir none`` runs without maps (every metastate
 always in the DSS: the paper's original HSS+HMM).
 
-Configurations run in a pool of at most two worker processes (two cores are shared).
+Configurations run as tasks on the project's fleet engine (``replay.fleet.engine``: Ray with
+``--workers`` CPUs, in this process with ``--workers 1`` or without Ray); each runs its drives one
+after another (``replay eval --workers 1``).
 """
 
 from __future__ import annotations
@@ -32,7 +34,6 @@ import argparse
 import contextlib
 import io
 import json
-import multiprocessing
 import sys
 import tempfile
 import time
@@ -55,7 +56,6 @@ GOAL_MACRO_F1 = 0.88
 GOAL_MIN_RECALL = 0.85
 GOAL_LATENCY_S = 0.8
 VEHICLE_FILES = ("vehicle.dbc", "vehicle.signals.toml")
-MAX_WORKERS = 2
 
 
 @dataclass(frozen=True)
@@ -136,8 +136,9 @@ def evaluate(config: Config, drives: Sequence[Path], extra: Sequence[str]) -> Ro
     return Row(config, json.loads(out.getvalue()), time.perf_counter() - started)
 
 
-def _evaluate_job(job: tuple[Config, list[Path], list[str]]) -> Row:
-    return evaluate(*job)
+def _evaluate_task(config: Config, shared: tuple[list[Path], list[str]]) -> Row:
+    drives, extra = shared
+    return evaluate(config, drives, [*extra, "--workers", "1"])
 
 
 def present_maneuvers(rows: Sequence[Row]) -> list[str]:
@@ -191,14 +192,22 @@ def best(rows: Sequence[Row]) -> Row:
     return max(rows, key=lambda r: (r.report["macro_f1"], r.report["frame_accuracy"]))
 
 
-def run_configs(configs: Sequence[Config], drives: list[Path], extra: list[str], workers: int) -> list[Row]:
-    """Every configuration over all drives, in a pool of at most two processes; rows in config order."""
-    jobs = [(config, drives, extra) for config in configs]
-    workers = max(1, min(workers, MAX_WORKERS, len(jobs)))
-    if workers == 1:
-        return [_evaluate_job(job) for job in jobs]
-    with multiprocessing.get_context("spawn").Pool(workers) as pool:
-        return pool.map(_evaluate_job, jobs, chunksize=1)
+def run_configs(
+    configs: Sequence[Config], drives: list[Path], extra: list[str], workers: int | None,
+) -> list[Row]:
+    """Every configuration over all drives, as engine tasks; rows in config order."""
+    from replay.fleet.engine import TaskFailure, make_engine
+
+    engine = make_engine(workers, None, len(configs))
+    rows: dict[int, Row] = {}
+    try:
+        for index, row in engine.map(_evaluate_task, configs, (drives, extra)):
+            if isinstance(row, TaskFailure):
+                raise RuntimeError(f"configuration {configs[index]}: {row.reason}")
+            rows[index] = row
+    finally:
+        engine.close()
+    return [rows[i] for i in range(len(configs))]
 
 
 def _floats(text: str) -> list[float]:
@@ -218,7 +227,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--map-dir", default=str(BUNDLED_MAPS),
                         help="maps to put beside drives without one (default: recordings/; 'none': no map)")
     parser.add_argument("--dss-config", type=Path, help="DSS configuration (default: the shipped one)")
-    parser.add_argument("--workers", type=int, default=MAX_WORKERS, help="worker processes (at most 2)")
+    parser.add_argument("--workers", type=int, default=None, help="engine workers (default: all cores)")
     parser.add_argument("--json-out", type=Path, help="also write every configuration's full report here")
     parser.add_argument("--labels", help="score against <stem>.labels.LABELS.csv (another label convention)")
     args = parser.parse_args(argv)

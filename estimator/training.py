@@ -6,34 +6,34 @@ Choices (the reasons are in docs/ESTIMATOR.md):
   (Straight is ergodic: a window of straight driving has no beginning or end);
 * the start distribution is fixed, not learned, and leaves room to enter later states, because
   online scoring (a sliding window) starts in the middle of maneuvers;
-* variances are floored inside every M-step (hmmlearn's GMMHMM applies ``min_covar`` only at
-  initialisation): binary features such as a blinker are constant within a state and would
-  otherwise collapse to a zero variance and an infinite density;
+* variances are floored inside every M-step (:mod:`estimator.hmmlearn_adapter`, the one module
+  that uses hmmlearn's private API);
 * initialisation by uniform segmentation (the classic left-to-right "flat start") and k-means
   within each state, a few restarts with jittered boundaries, the best training likelihood kept;
 * every run's log-likelihood history must increase; a run that stopped only because it reached
-  ``n_iter`` (hmmlearn calls that converged too) is flagged and, by default, warned about.
+  ``n_iter`` (hmmlearn calls that converged too) is flagged and, by default, warned about;
+* every (maneuver, restart) run is an independent job with its own seed, derived from the run's
+  ``random_state``, the maneuver's name and the restart: the jobs can run in any order or in
+  parallel (``replay train`` runs them on the fleet engine) and give the same models.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import logging
 import time
-from collections.abc import Mapping, Sequence
+import zlib
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
-from hmmlearn import _hmmc
-from hmmlearn.base import BaseHMM
-from hmmlearn.hmm import GMMHMM
 from sklearn.cluster import KMeans
 
 from estimator.errors import TrainingError
 from estimator.fsm import MetastateFsm
 from estimator.fsm import learn_fsm as _learn_fsm
+from estimator.hmmlearn_adapter import FlooredGMMHMM
 from estimator.models import COVARIANCE_TYPE, MetastateModels, MetastateParams
 from estimator.vocabulary import MANEUVERS, STRAIGHT
 
@@ -172,94 +172,6 @@ def merge_segments(*per_drive: Mapping[str, list[np.ndarray]]) -> dict[str, list
     return merged
 
 
-# -- the HMM ----------------------------------------------------------------------------------
-class _FlooredGMMHMM(GMMHMM):
-    """GMMHMM whose M-step keeps every variance >= ``variance_floor`` and whose init is ours.
-
-    Flooring a diagonal variance is the exact constrained maximiser of the M-step (the objective
-    is unimodal in each variance), so EM stays monotone.
-    """
-
-    variance_floor = 1e-3
-    means_: np.ndarray
-    covars_: np.ndarray
-    weights_: np.ndarray
-
-    def _init(self, X: np.ndarray, lengths: Any = None) -> None:
-        # Parameters are set by _initial_params; skip GMMHMM's k-means init (it runs even when
-        # init_params is empty) and only set n_features and the (flat) priors.
-        BaseHMM._init(self, X, lengths)
-        self._init_covar_priors()
-        self._fix_priors_shape()
-
-    def _do_mstep(self, stats: dict[str, Any]) -> None:
-        previous_means, previous_covars = self.means_.copy(), self.covars_.copy()
-        with np.errstate(divide="ignore", invalid="ignore"):
-            super()._do_mstep(stats)
-        # A component no frame belongs to any more (weight 0) gets 0/0: keep its old values.
-        means: np.ndarray = np.where(np.isfinite(self.means_), self.means_, previous_means)
-        covars: np.ndarray = np.where(np.isfinite(self.covars_), self.covars_, previous_covars)
-        self.means_, self.covars_ = means, covars
-        np.maximum(self.covars_, self.variance_floor, out=self.covars_)
-
-    def _log_weighted_densities(self, x: np.ndarray) -> np.ndarray:
-        """log w_jm N(x_t; mu_jm, diag v_jm) for all t, j, m at once: shape (T, N, M)."""
-        n, m, f = self.means_.shape
-        prec = (1.0 / self.covars_).reshape(n * m, f)
-        mu = self.means_.reshape(n * m, f)
-        # sum_f (x - mu)^2 / v = x^2 . prec - 2 x . (mu prec) + mu^2 . prec
-        quad = (x * x) @ prec.T - 2.0 * x @ (mu * prec).T + np.sum(mu * mu * prec, axis=1)
-        log_norm = -0.5 * (f * np.log(2 * np.pi) + np.sum(np.log(self.covars_), axis=-1)).reshape(n * m)
-        with np.errstate(divide="ignore"):
-            log_w = np.log(self.weights_).reshape(n * m)
-        return (log_norm + log_w - 0.5 * quad).reshape(len(x), n, m)
-
-    def _do_estep(self, X: np.ndarray, lengths: Any) -> tuple[dict[str, Any], float]:
-        """hmmlearn's E-step, vectorised: emissions and mixture statistics for all frames at once.
-
-        hmmlearn loops over sequences in Python and calls scipy's logsumexp per state (~2 ms per
-        sequence); with hundreds of short segments that dominated training time. The forward and
-        backward passes are still hmmlearn's compiled ones, per sequence.
-        """
-        stats = self._initialize_sufficient_statistics()
-        log_comp = self._log_weighted_densities(X)
-        log_frame = _logsumexp(log_comp, axis=2)  # (T, N)
-        posteriors = np.empty_like(log_frame)
-        total = 0.0
-        bounds = np.concatenate([[0], np.cumsum(lengths)])
-        for lo, hi in itertools.pairwise(bounds):
-            frames = log_frame[lo:hi]
-            logprob, fwd = _hmmc.forward_log(self.startprob_, self.transmat_, frames)
-            bwd = _hmmc.backward_log(self.startprob_, self.transmat_, frames)
-            gamma = fwd + bwd
-            posteriors[lo:hi] = np.exp(gamma - _logsumexp(gamma, axis=1)[:, None])
-            stats["nobs"] += 1
-            if "s" in self.params:
-                stats["start"] += posteriors[lo]
-            if "t" in self.params and hi - lo > 1:
-                with np.errstate(under="ignore"):
-                    stats["trans"] += np.exp(_hmmc.compute_log_xi_sum(fwd, self.transmat_, bwd, frames))
-            total += logprob
-        with np.errstate(under="ignore"):
-            post_comp_mix = posteriors[:, :, None] * np.exp(log_comp - log_frame[:, :, None])
-        stats["post_mix_sum"] += post_comp_mix.sum(axis=0)
-        stats["post_sum"] += posteriors.sum(axis=0)
-        if "m" in self.params:
-            stats["m_n"] += np.einsum("ijk,il->jkl", post_comp_mix, X)
-        if "c" in self.params:
-            centered2 = np.square(X[:, None, None, :] - self.means_)
-            stats["c_n"] += np.einsum("ijk,ijkl->jkl", post_comp_mix, centered2)
-        return stats, total
-
-
-def _logsumexp(a: np.ndarray, axis: int) -> np.ndarray:
-    """log(sum(exp(a))) along *axis*; rows of -inf give -inf (numpy only: scipy's is slow here)."""
-    peak = np.max(a, axis=axis, keepdims=True)
-    peak = np.where(np.isfinite(peak), peak, 0.0)
-    with np.errstate(divide="ignore", under="ignore"):
-        return np.squeeze(np.log(np.sum(np.exp(a - peak), axis=axis, keepdims=True)) + peak, axis=axis)
-
-
 def _initial_params(
     segments: list[np.ndarray], n_states: int, n_mix: int, ergodic: bool,
     hyper: TrainingConfig, rng: np.random.Generator, restart: int,
@@ -360,41 +272,95 @@ def check_convergence(history: Sequence[float], iterations: int, n_iter: int, to
                      hit_n_iter=iterations >= n_iter and not gain_small)
 
 
-def _fit_one(
-    maneuver: str, segments: list[np.ndarray], hyper: TrainingConfig, rng: np.random.Generator,
-) -> tuple[MetastateParams, FitReport, list[float]]:
-    """Baum-Welch with restarts for one maneuver; returns the best parameters and its report."""
+@dataclass(frozen=True)
+class FitJob:
+    """One Baum-Welch run: a maneuver's normalised segments, the restart number and its seed."""
+
+    maneuver: str
+    restart: int
+    segments: list[np.ndarray]
+    hyper: TrainingConfig
+    seed: tuple[int, ...]
+
+    @property
+    def frames(self) -> int:
+        return int(sum(len(s) for s in self.segments))
+
+
+@dataclass(frozen=True)
+class FitResult:
+    """What one :class:`FitJob` gave: parameters and report, or why the run was discarded."""
+
+    maneuver: str
+    restart: int
+    params: MetastateParams | None
+    report: FitReport | None
+    seconds: float
+    error: str | None = None  # a degenerate fit (the run raised): names the numerical problem
+
+
+def job_seed(random_state: int, maneuver: str, *key: int) -> tuple[int, ...]:
+    """A seed for one maneuver's random draws: independent of the other maneuvers and their order
+    (crc32 of the name, not its position, so adding a maneuver changes no other's fit)."""
+    return (int(random_state), zlib.crc32(maneuver.encode()), *key)
+
+
+def fit_restart(job: FitJob) -> FitResult:
+    """One Baum-Welch run of :class:`FitJob` (a pure function of the job: safe on any worker)."""
+    started = time.perf_counter()
+    rng = np.random.default_rng(job.seed)
+    hyper, segments = job.hyper, job.segments
     x = np.concatenate(segments)
     lengths = [len(s) for s in segments]
-    n_states = min(hyper.states_for(maneuver), min(lengths))
-    ergodic = maneuver in hyper.ergodic
+    n_states = min(hyper.states_for(job.maneuver), min(lengths))
     tol = hyper.tol_per_frame * len(x)
-    best: tuple[float, MetastateParams, FitReport] | None = None
-    finals: list[float] = []
-    for restart in range(max(1, hyper.restarts)):
-        init = _initial_params(segments, n_states, hyper.n_mix, ergodic, hyper, rng, restart)
-        model = _FlooredGMMHMM(n_components=n_states, n_mix=hyper.n_mix, covariance_type=COVARIANCE_TYPE,
-                               n_iter=hyper.n_iter, tol=tol, init_params="", params="tmcw",
-                               random_state=int(rng.integers(2**31)))
+    try:
+        init = _initial_params(segments, n_states, hyper.n_mix, job.maneuver in hyper.ergodic, hyper, rng,
+                               job.restart)
+        model = FlooredGMMHMM(n_components=n_states, n_mix=hyper.n_mix, covariance_type=COVARIANCE_TYPE,
+                              n_iter=hyper.n_iter, tol=tol, init_params="", params="tmcw",
+                              random_state=int(rng.integers(2**31)))
         model.variance_floor = hyper.variance_floor
         model.startprob_, model.transmat_ = init.startprob, init.transmat
         model.weights_, model.means_, model.covars_ = init.weights, init.means, init.covars
         model.fit(x, lengths)
-        report = check_convergence(list(model.monitor_.history), model.monitor_.iter, hyper.n_iter, tol)
-        final = report.history[-1]
-        finals.append(final)
-        if not report.increasing:
-            _log.warning("%s restart %d: log-likelihood decreased (%s); run discarded", maneuver, restart,
-                         report.history[-3:])
+    except (ValueError, FloatingPointError, np.linalg.LinAlgError) as err:
+        return FitResult(job.maneuver, job.restart, None, None, time.perf_counter() - started, str(err))
+    report = check_convergence(list(model.monitor_.history), model.monitor_.iter, hyper.n_iter, tol)
+    return FitResult(job.maneuver, job.restart, _params_of(model), report, time.perf_counter() - started)
+
+
+#: Runs the fit jobs and returns their results in the jobs' order (default: here, one by one).
+FitMap = Callable[[Sequence[FitJob]], Sequence[FitResult]]
+
+
+def fit_here(jobs: Sequence[FitJob]) -> list[FitResult]:
+    return [fit_restart(job) for job in jobs]
+
+
+def _best_run(
+    maneuver: str, results: Sequence[FitResult], n_segments: int,
+) -> tuple[MetastateParams, FitReport]:
+    """The restart with the highest final log-likelihood among those whose history increased."""
+    best: FitResult | None = None
+    for result in sorted(results, key=lambda r: r.restart):
+        if result.error is not None:
+            raise TrainingError(f"{maneuver}: degenerate Baum-Welch fit on {n_segments} segment(s): "
+                                f"{result.error}")
+        assert result.report is not None and result.params is not None
+        if not result.report.increasing:
+            _log.warning("%s restart %d: log-likelihood decreased (%s); run discarded", maneuver,
+                         result.restart, result.report.history[-3:])
             continue
-        if best is None or final > best[0]:
-            best = (final, _params_of(model), report)
+        if best is None or result.report.history[-1] > best.report.history[-1]:  # type: ignore[union-attr]
+            best = result
     if best is None:
         raise TrainingError(f"{maneuver}: no Baum-Welch run increased the training log-likelihood")
-    return best[1], best[2], finals
+    assert best.params is not None and best.report is not None
+    return best.params, best.report
 
 
-def _params_of(model: GMMHMM) -> MetastateParams:
+def _params_of(model: FlooredGMMHMM) -> MetastateParams:
     trans = np.array(model.transmat_, dtype=float)
     dead = trans.sum(axis=1) == 0  # a state no training frame reached: make it a harmless self-loop
     trans[dead] = np.eye(len(trans))[dead]
@@ -414,6 +380,7 @@ def train_metastates(
     fsm: MetastateFsm | None = None,
     label_sequences: Sequence[Sequence[str]] | None = None,
     feature_set: str | None = None,
+    map_fits: FitMap = fit_here,
 ) -> MetastateModels:
     """Train one GMM-HMM per maneuver on its segments (raw features, normalised here).
 
@@ -423,13 +390,15 @@ def train_metastates(
 
     With *label_sequences* (per-frame labels of each drive) the metastate FSM is learned too
     (:func:`learn_fsm` over the trained maneuvers; a label without a model counts as Straight).
+
+    The Baum-Welch runs (``hyper.restarts`` per maneuver) are handed to *map_fits* all at once,
+    largest first; ``replay train`` passes one that runs them on the fleet engine.
     """
     f = len(feature_names)
     if len(feature_units) != f or f == 0:
         raise TrainingError(f"{f} feature names but {len(feature_units)} units")
     if STRAIGHT not in segments_by_maneuver:
         raise TrainingError(f"no {STRAIGHT} segments: it is in every DSS and must be trained")
-    rng = np.random.default_rng(random_state)
     # -- (debug branch) every maneuver with too few examples named at once, not only the first --
     too_few = [f"{m}: {len(segments_by_maneuver[m])} training segment(s), need at least {hyper.min_examples}"
                for m in MANEUVERS if m in segments_by_maneuver
@@ -464,6 +433,7 @@ def train_metastates(
         if not all(np.all(np.isfinite(s)) for s in segs):
             raise TrainingError(f"{maneuver}: segments hold non-finite feature values")
         if len(segs) > hyper.max_segments:  # evenly spread subsample keeps training time bounded
+            rng = np.random.default_rng(job_seed(random_state, maneuver))
             keep = np.sort(rng.choice(len(segs), size=hyper.max_segments, replace=False))
             segs = [segs[i] for i in keep]
         segments[maneuver] = segs
@@ -483,15 +453,15 @@ def train_metastates(
                                   "feature_set": feature_set,
                                   "frames": {}, "loglik_history": {}, "converged": {}, "hit_n_iter": {},
                                   "restart_final_loglik": {}, "seconds": {}}
+    jobs = [FitJob(maneuver, restart, [(s - mean) / std for s in segs], hyper,
+                   job_seed(random_state, maneuver, restart + 1))
+            for maneuver, segs in segments.items() for restart in range(max(1, hyper.restarts))]
+    by_size = sorted(range(len(jobs)), key=lambda i: -jobs[i].frames)  # the longest start first
+    results = dict(zip(by_size, map_fits([jobs[i] for i in by_size]), strict=True))
     for maneuver, segs in segments.items():
-        started = time.perf_counter()
-        normalised = [(s - mean) / std for s in segs]
+        runs = [results[i] for i, job in enumerate(jobs) if job.maneuver == maneuver]
         # -- (debug branch) a degenerate fit names its maneuver --
-        try:
-            p, report, finals = _fit_one(maneuver, normalised, hyper, rng)
-        except (ValueError, FloatingPointError, np.linalg.LinAlgError) as err:
-            raise TrainingError(f"{maneuver}: degenerate Baum-Welch fit on {len(segs)} segment(s): "
-                                f"{err}") from err
+        p, report = _best_run(maneuver, runs, len(segs))
         degenerate = p.problems(f)
         if degenerate:
             raise TrainingError(f"{maneuver}: degenerate Baum-Welch fit on {len(segs)} segment(s): "
@@ -509,8 +479,9 @@ def train_metastates(
         provenance["loglik_history"][maneuver] = list(report.history)
         provenance["converged"][maneuver] = report.converged
         provenance["hit_n_iter"][maneuver] = report.hit_n_iter
-        provenance["restart_final_loglik"][maneuver] = finals
-        provenance["seconds"][maneuver] = round(time.perf_counter() - started, 3)
+        runs.sort(key=lambda r: r.restart)
+        provenance["restart_final_loglik"][maneuver] = [r.report.history[-1] for r in runs if r.report]
+        provenance["seconds"][maneuver] = round(sum(r.seconds for r in runs), 3)  # summed over restarts
         _log.info("%s: %d segments, %d iterations, log-likelihood %.1f", maneuver, len(segs),
                   report.iterations, report.history[-1])
     if STOP_BRAKING in params and STOP_STANDING in params:

@@ -3,10 +3,11 @@
 Steps: read each drive's frames through the continuous front of the replay (alignment, Kalman
 filter, RC, features: the same code the replay uses, so training and estimation see identical
 features), take each frame's label from the ground truth, cut the labelled runs into segments,
-train one GMM-HMM per maneuver, learn the metastate FSM from the label sequences, and write the
-model file with its provenance (tool version, settings, the vehicle files' SHA-256, the drives).
-A drive that cannot be read is listed with its reason and training goes on with the others
-(exit 3; with ``--strict`` the first failure ends the run with exit 2 and no model is written).
+train one GMM-HMM per maneuver (each restart of each one an engine task, run in parallel), learn
+the metastate FSM from the label sequences, and write the model file with its provenance (tool
+version, settings, the vehicle files' SHA-256, the drives). A drive that cannot be read is listed
+with its reason and training goes on with the others (exit 3; with ``--strict`` the first failure
+ends the run with exit 2 and no model is written).
 """
 
 from __future__ import annotations
@@ -17,18 +18,22 @@ import json
 import logging
 import sys
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from estimator.errors import TrainingError
 from estimator.features import FEATURE_SET_VERSION
 from estimator.fsm import learn_fsm
 from estimator.models import MetastateModels
 from estimator.training import (
+    FitJob,
+    FitResult,
     TrainingConfig,
     cut_segments,
+    fit_restart,
     merge_segments,
     segment_maneuvers,
     train_metastates,
@@ -37,7 +42,7 @@ from geo.osm_map import RoadMap
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError
 from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED, internal_failure
-from replay.fleet.engine import TaskFailure, make_engine
+from replay.fleet.engine import Engine, TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.labels import Labels, require_overlap
 from replay.outputs import atomic_write, check_drive, guard_run
@@ -120,6 +125,23 @@ def features_task(ref: DriveRef, shared: TrainShared) -> TrainOutcome:
     return TrainOutcome(ref.uri, dataclasses.replace(drive, path=Path(ref.uri)))
 
 
+def fit_task(job: FitJob, _shared: None) -> FitResult:
+    """One Baum-Welch run (on a worker)."""
+    return fit_restart(job)
+
+
+def fits_on(engine: Engine, jobs: Sequence[FitJob]) -> list[FitResult]:
+    """The metastates' Baum-Welch runs as engine tasks, in parallel; results in the jobs' order."""
+    results: dict[int, FitResult] = {}
+    for index, result in engine.map(fit_task, jobs, None):
+        if isinstance(result, TaskFailure):
+            job = jobs[index]
+            raise TrainingError(f"{job.maneuver}: Baum-Welch run {job.restart} did not finish: "
+                                f"{result.reason}")
+        results[index] = result
+    return [results[i] for i in range(len(jobs))]
+
+
 def train_command(args: argparse.Namespace) -> int:
     storage_options = json.loads(args.storage_options) if args.storage_options else {}
     refs = expand_drives(args.drives, storage_options)
@@ -132,15 +154,23 @@ def train_command(args: argparse.Namespace) -> int:
     hyper = dataclasses.replace(hyper, **{k: v for k, v in overrides.items() if v is not None})
     shared = TrainShared(decoder, settings, dict(args.topic), args.map, storage_options,
                          explicit_vehicle=args.dbc is not None or args.signals is not None)
-    engine = make_engine(args.workers, args.address, len(refs))
-    outcomes: dict[int, TrainOutcome] = {}
+    # One engine for both phases: the drives' features, then the Baum-Welch runs. One drive trains
+    # in this process unless --workers asks for more (a Ray start costs more than a small fit).
+    engine = make_engine(args.workers, args.address, max(len(refs), args.workers or 1))
     try:
-        for index, result in engine.map(features_task, refs, shared):
-            if isinstance(result, TaskFailure):
-                result = TrainOutcome(refs[index].uri, error=f"{refs[index].uri}: {result.reason}")
-            outcomes[index] = result
+        return _train_on(engine, args, refs, shared, hyper)
     finally:
         engine.close()
+
+
+def _train_on(engine: Engine, args: argparse.Namespace, refs: list[DriveRef], shared: TrainShared,
+              hyper: TrainingConfig) -> int:
+    settings = shared.settings
+    outcomes: dict[int, TrainOutcome] = {}
+    for index, result in engine.map(features_task, refs, shared):
+        if isinstance(result, TaskFailure):
+            result = TrainOutcome(refs[index].uri, error=f"{refs[index].uri}: {result.reason}")
+        outcomes[index] = result
     ordered = [outcomes[i] for i in sorted(outcomes)]
     drives = [o.drive for o in ordered if o.drive is not None]
     failed = [str(o.error) for o in ordered if o.error is not None]
@@ -165,6 +195,7 @@ def train_command(args: argparse.Namespace) -> int:
     models = train_metastates(
         segments, drives[0].feature_names, drives[0].feature_units, hyper, random_state=args.seed,
         drives=[str(d.path) for d in drives], fsm=fsm, feature_set=FEATURE_SET_VERSION,
+        map_fits=lambda jobs: fits_on(engine, jobs),
     )
     inputs = [InputFile.of("dbc", args.dbc or DEFAULT_DBC),
               InputFile.of("signals", args.signals or DEFAULT_SIGNALS)]

@@ -173,3 +173,64 @@ def test_stop_in_two_phases_is_cut_at_the_standstill_and_composed_left_to_right(
     assert np.all(stop.means[:half, :, 0].max(axis=1) > moving_z - 1.0)
     standing_z = (0.5 - models.feature_mean[0]) / models.feature_std[0]
     assert np.all(stop.means[half:, :, 0].min(axis=1) < standing_z)
+
+
+def test_the_adapters_vectorised_e_step_equals_hmmlearns_own() -> None:
+    """estimator/hmmlearn_adapter.py overrides hmmlearn's private E-step: pinned to the stock one."""
+    from estimator.hmmlearn_adapter import FlooredGMMHMM
+
+    truth = generating_hmm(3, SEED)
+    segments = sample(truth, 6, SEED, length=30)
+    x, lengths = np.concatenate(segments), [len(s) for s in segments]
+    ours = FlooredGMMHMM(n_components=3, n_mix=2, covariance_type="diag", init_params="", params="stmcw")
+    stock = GMMHMM(n_components=3, n_mix=2, covariance_type="diag", init_params="", params="stmcw")
+    for model in (ours, stock):
+        model.n_features = len(NAMES)
+        model.startprob_, model.transmat_ = truth.startprob_, truth.transmat_
+        model.weights_, model.means_, model.covars_ = truth.weights_, truth.means_, truth.covars_
+        model._init_covar_priors()  # what fit() would set up before the first E-step
+        model._fix_priors_shape()
+    ours_stats, ours_ll = ours._do_estep(x, lengths)
+    stock_stats, stock_ll = stock._do_estep(x, lengths)
+    assert ours_ll == pytest.approx(stock_ll, rel=1e-10)
+    for key in ("start", "trans", "post_mix_sum", "post_sum", "m_n", "c_n"):
+        np.testing.assert_allclose(ours_stats[key], stock_stats[key], rtol=1e-8, atol=1e-10, err_msg=key)
+    assert ours_stats["nobs"] == stock_stats["nobs"] == len(segments)
+
+
+@pytest.mark.parametrize("version", ["0.3.1", "0.4.0", "1.0"])
+def test_an_hmmlearn_outside_the_tested_range_fails_loudly(version: str) -> None:
+    from estimator.hmmlearn_adapter import check_version
+
+    with pytest.raises(ImportError, match=rf"hmmlearn {version} is not supported.*hmmlearn>=0\.3\.2,<0\.4"):
+        check_version(version)
+    check_version("0.3.3")  # the tested one
+
+
+def test_the_fits_are_independent_jobs_any_order_gives_the_same_models() -> None:
+    """Every (maneuver, restart) run has its own seed: run backwards (as a parallel engine may
+    finish them), the models are identical, and each maneuver got its restarts."""
+    from estimator.training import FitJob, FitResult, fit_restart
+
+    train = {"Straight": sample(generating_hmm(3, SEED), 12, SEED),
+             "LeftTurn": sample(generating_hmm(3, SEED + 1), 12, SEED + 7)}
+    config = TrainingConfig(n_states=3, n_mix=2, n_iter=15, restarts=3)
+    seen: list[list[FitJob]] = []
+
+    def backwards(jobs: list[FitJob]) -> list[FitResult]:
+        seen.append(list(jobs))
+        return [fit_restart(job) for job in reversed(jobs)][::-1]
+
+    here = train_metastates(train, NAMES, UNITS, config, random_state=SEED)
+    there = train_metastates(train, NAMES, UNITS, config, random_state=SEED, map_fits=backwards)
+    jobs = seen[0]
+    assert sorted((j.maneuver, j.restart) for j in jobs) == [(m, r) for m in ("LeftTurn", "Straight")
+                                                             for r in range(3)]
+    assert len({j.seed for j in jobs}) == len(jobs)  # no two runs share a seed
+    assert [j.frames for j in jobs] == sorted((j.frames for j in jobs), reverse=True)  # longest first
+    for maneuver in train:
+        a, b = here.params[maneuver], there.params[maneuver]
+        for field in ("startprob", "transmat", "weights", "means", "covars"):
+            np.testing.assert_array_equal(getattr(a, field), getattr(b, field))
+    other = train_metastates(train, NAMES, UNITS, config, random_state=SEED + 1)
+    assert not np.array_equal(other.params["Straight"].means, here.params["Straight"].means)
