@@ -286,3 +286,26 @@ def test_mcap_out_holds_the_estimate_topics(fleet: Path, tmp_path: Path) -> None
         rows = [(t, reader.deserialize(raw, c.msgtype).data) for c, t, raw in reader.messages(estimate)]
     assert [t for t, _ in rows] == frames["t_ns"].tolist()
     assert [text for _, text in rows] == frames["estimate"].tolist()
+
+
+def test_train_on_ray_gives_the_models_of_training_in_one_process(fleet: Path, tmp_path: Path,
+                                                                   ray_cluster: None) -> None:
+    """Features per drive and every Baum-Welch restart run as Ray tasks on two workers; the seeds
+    are per job, so the model file's parameters equal those of the same training in this process."""
+    import numpy as np
+
+    from estimator.models import MetastateModels
+
+    labelled = [fleet / "city" / "short_city.mcap", fleet / "sim" / "day1" / "drive.mcap",
+                fleet / "sim" / "day2" / "drive.mcap"]
+    small = ["--min-examples", "1", "--states", "2", "--mix", "2", "-q"]
+    here, there = tmp_path / "here.npz", tmp_path / "there.npz"
+    assert main(["train", *map(str, labelled), "-o", str(here), "--workers", "1", *small]) == 0
+    assert main(["train", *map(str, labelled), "-o", str(there), "--workers", "2", *small]) == 0
+    a, b = MetastateModels.load(here), MetastateModels.load(there)
+    assert a.maneuvers == b.maneuvers and len(a.maneuvers) >= 3
+    for maneuver in a.maneuvers:
+        for field in ("startprob", "transmat", "weights", "means", "covars"):
+            np.testing.assert_array_equal(getattr(a.params[maneuver], field),
+                                          getattr(b.params[maneuver], field), err_msg=f"{maneuver} {field}")
+    assert a.provenance["restart_final_loglik"] == b.provenance["restart_final_loglik"]
