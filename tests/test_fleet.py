@@ -309,3 +309,18 @@ def test_train_on_ray_gives_the_models_of_training_in_one_process(fleet: Path, t
             np.testing.assert_array_equal(getattr(a.params[maneuver], field),
                                           getattr(b.params[maneuver], field), err_msg=f"{maneuver} {field}")
     assert a.provenance["restart_final_loglik"] == b.provenance["restart_final_loglik"]
+
+
+def test_the_engine_runs_more_tasks_than_it_keeps_in_flight(ray_cluster: None) -> None:
+    """The Ray engine submits at most ``in_flight`` tasks at a time: every one of a longer list
+    still runs exactly once and comes back with its index."""
+    import operator
+
+    from replay.fleet.engine import RayEngine
+
+    engine = RayEngine()
+    items = list(range(5 * engine.in_flight + 3))
+    seen = list(engine.map(operator.add, items, 1000))
+    engine.close()
+    assert sorted(i for i, _ in seen) == items
+    assert all(result == i + 1000 for i, result in seen)

@@ -15,6 +15,7 @@ Ray client to a remote one (every node needs this package installed, same versio
 from __future__ import annotations
 
 import importlib.util
+import itertools
 import logging
 import os
 import traceback
@@ -112,21 +113,42 @@ class RayEngine:
     def map(
         self, fn: Callable[[Any, Any], Any], items: Sequence[Any], shared: Any
     ) -> Iterator[tuple[int, Any]]:
+        """Ray's "limit pending tasks" pattern: at most :attr:`in_flight` tasks are submitted at a
+        time, and a new one goes in as each finishes. Ray still does all the scheduling; the bound
+        keeps ``ray.wait`` short (it scans every ref it is given, once per completion: with all of a
+        500-drive fleet pending that was a few ms per drive) and the object store small."""
         ray = self._ray
         boxed = [ray.put(shared)]  # in a list: handed to the task unresolved, resolved once per worker
-        index = {self._remote.remote(fn, item, boxed): i for i, item in enumerate(items)}
-        pending = list(index)
+        index: dict[Any, int] = {}
+        upcoming = iter(enumerate(items))
+
+        def submit(count: int) -> list[Any]:
+            refs = []
+            for i, item in itertools.islice(upcoming, count):
+                refs.append(self._remote.remote(fn, item, boxed))
+                index[refs[-1]] = i
+            return refs
+
+        pending = submit(self.in_flight)
         try:
             while pending:
                 done, pending = ray.wait(pending, num_returns=1)
+                pending += submit(len(done))
                 for ref in done:
+                    i = index.pop(ref)
                     try:
-                        yield index[ref], ray.get(ref)
+                        result = ray.get(ref)
                     except ray.exceptions.RayError as err:  # the worker died twice, or the task raised
-                        yield index[ref], TaskFailure(_reason(err))
+                        result = TaskFailure(_reason(err))
+                    yield i, result
         finally:
             for ref in pending:  # interrupted: stop what has not finished (it cleans up after itself)
                 ray.cancel(ref)
+
+    @property
+    def in_flight(self) -> int:
+        """Tasks submitted at once: enough to keep every CPU busy while results are collected."""
+        return max(8, 4 * self.workers)
 
     def close(self) -> None:
         if self._owned:
