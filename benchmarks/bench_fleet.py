@@ -8,7 +8,9 @@ Four measurements, each with its baseline in the same run:
 1. **Throughput**: ``replay batch`` over ``--drives`` drives of ``--minutes`` each (GPS 10 Hz, CAN
    100 Hz on six IDs, camera 10 Hz: ``make_hour_drive.write_drive``), recordings and tables, as a
    child process: ``--workers 1`` (in-process, no Ray) against ``--workers 2`` (a local Ray
-   cluster, its ~4 s start included). Drive-hours per wall-clock hour, and the ratio.
+   cluster, its ~4 s start included). Drive-hours per wall-clock hour, and the ratio. Then the
+   same per-drive function over the same drives with the engine already started and its workers
+   warm (what a long fleet run sees): in this process against a two-worker Ray engine.
 2. **Peak memory per worker**: the largest resident set of any Ray worker process during (1),
    sampled every 50 ms.
 3. **Engine overhead per drive** on ``--short`` drives of ``--short-seconds`` (tables only): the
@@ -129,6 +131,28 @@ def main() -> None:
           f"2 workers (Ray, start included) {two:.1f} s = {hours / two * 3600:.0f} drive-hours/hour; "
           f"ratio {one / two:.2f}x")
     print(f"peak resident memory of a Ray worker: {memory.peak_bytes / 2**20:.0f} MiB")
+    from replay.fleet.engine import RayEngine
+
+    refs = expand_drives([work / "fleet"])
+    setup = build_setup()
+    options = BatchOptions(out_dir=str(work / "out_warm"), recordings=True)
+    shared = BatchShared(setup, options, run_digest(setup, options))
+    shutil.rmtree(work / "out_warm", ignore_errors=True)
+    batch_drive(refs[0], shared)  # this process warm, as a worker keeps its caches
+    start = time.perf_counter()
+    for ref in refs:
+        batch_drive(ref, shared)
+    warm_one = time.perf_counter() - start
+    shutil.rmtree(work / "out_warm", ignore_errors=True)
+    engine = RayEngine(workers=2)
+    list(engine.map(batch_drive, refs[:4], shared))  # both workers started and warm
+    start = time.perf_counter()
+    list(engine.map(batch_drive, refs, shared))
+    warm_two = time.perf_counter() - start
+    engine.close()
+    print(f"throughput, engine started and warm: in-process {warm_one:.1f} s = "
+          f"{hours / warm_one * 3600:.0f} drive-hours/hour; 2 Ray workers {warm_two:.1f} s = "
+          f"{hours / warm_two * 3600:.0f} drive-hours/hour; ratio {warm_one / warm_two:.2f}x")
 
     # 3: overhead per drive
     import ray
@@ -144,7 +168,6 @@ def main() -> None:
     for ref in refs:
         batch_drive(ref, shared)
     local = time.perf_counter() - start
-    from replay.fleet.engine import RayEngine
 
     shutil.rmtree(work / "out_short", ignore_errors=True)
     engine = RayEngine(workers=1)

@@ -199,26 +199,32 @@ def test_a_killed_worker_retries_its_drive_once(fleet: Path, tmp_path: Path, ray
 
 
 def test_ctrl_c_keeps_what_finished_and_no_partial_file(fleet: Path, tmp_path: Path) -> None:
+    # ten drives, so that several are still to do when the first manifest appears (with four short
+    # ones all could finish between that and the signal)
+    drives = tmp_path / "drives"
+    drives.mkdir()
+    names = {f"drive_{k:02d}" for k in range(10)}
+    for k, name in enumerate(sorted(names)):
+        source = fleet / "sim" / ("day1" if k % 2 else "day2") / "drive.mcap"
+        shutil.copy(source, drives / f"{name}.mcap")
+        shutil.copy(source.with_suffix(".labels.csv"), drives / f"{name}.labels.csv")
     out = tmp_path / "out"
-    drives = [fleet / "sim" / "day1", fleet / "sim" / "day2" / "drive.mcap", fleet / "city",
-              fleet / "sim" / "unlabelled.mcap"]
     env = {**os.environ, "RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}
-    command = [sys.executable, "-m", "replay.cli", "batch", *map(str, drives), "--out-dir", str(out),
+    command = [sys.executable, "-m", "replay.cli", "batch", str(drives), "--out-dir", str(out),
                "--workers", "1"]
     proc = subprocess.Popen(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     deadline = time.time() + 120
     while time.time() < deadline and not list((out / "manifests").glob("*.json")):
-        time.sleep(0.1)
+        time.sleep(0.05)
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130, err.decode()
     done = {p.stem for p in (out / "manifests").glob("*.json")}
-    assert 1 <= len(done) < 4
+    assert 1 <= len(done) < len(names)
     assert not list(out.rglob(".replay-partial-*"))
     again = subprocess.run([*command, "-q"], env=env, capture_output=True, timeout=300)
     assert again.returncode == 0, again.stderr.decode()
-    assert {p.stem for p in (out / "manifests").glob("*.json")} == {"day1__drive", "day2__drive",
-                                                                     "short_city", "unlabelled"}
+    assert {p.stem for p in (out / "manifests").glob("*.json")} == names
 
 
 # ---- object storage: a real S3-compatible server on loopback -------------------------------------------
@@ -291,7 +297,7 @@ def test_mcap_out_holds_the_estimate_topics(fleet: Path, tmp_path: Path) -> None
 def test_train_on_ray_gives_the_models_of_training_in_one_process(fleet: Path, tmp_path: Path,
                                                                    ray_cluster: None) -> None:
     """Features per drive and every Baum-Welch restart run as Ray tasks on two workers; the seeds
-    are per job, so the model file's parameters equal those of the same training in this process."""
+    are per job, so the model file's parameters equal (to round-off) those of the same training here."""
     import numpy as np
 
     from estimator.models import MetastateModels
@@ -306,9 +312,15 @@ def test_train_on_ray_gives_the_models_of_training_in_one_process(fleet: Path, t
     assert a.maneuvers == b.maneuvers and len(a.maneuvers) >= 3
     for maneuver in a.maneuvers:
         for field in ("startprob", "transmat", "weights", "means", "covars"):
-            np.testing.assert_array_equal(getattr(a.params[maneuver], field),
-                                          getattr(b.params[maneuver], field), err_msg=f"{maneuver} {field}")
-    assert a.provenance["restart_final_loglik"] == b.provenance["restart_final_loglik"]
+            # Equal to round-off: a Ray worker runs BLAS on one thread, this process on all cores,
+            # and a threaded sum may add in another order (seen: 2e-13 relative on a CI machine).
+            np.testing.assert_allclose(getattr(a.params[maneuver], field),
+                                       getattr(b.params[maneuver], field), rtol=1e-9, atol=1e-300,
+                                       err_msg=f"{maneuver} {field}")
+    here_ll, there_ll = a.provenance["restart_final_loglik"], b.provenance["restart_final_loglik"]
+    assert here_ll.keys() == there_ll.keys()
+    for maneuver in here_ll:
+        np.testing.assert_allclose(here_ll[maneuver], there_ll[maneuver], rtol=1e-9)
 
 
 def test_the_engine_runs_more_tasks_than_it_keeps_in_flight(ray_cluster: None) -> None:

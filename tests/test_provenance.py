@@ -120,17 +120,19 @@ def test_train_names_every_maneuver_with_too_few_examples_at_once(rng: np.random
 def test_a_degenerate_fit_names_its_maneuver(
     rng: np.random.Generator, monkeypatch: pytest.MonkeyPatch
 ) -> None:
+    """A Baum-Welch run that raises (hmmlearn's own check failing) comes back as the run's error and
+    the training error names the maneuver; the LeftTurn segments are told apart by their length."""
     import estimator.training as training
 
-    real = training._fit_one
+    class Failing(training.FlooredGMMHMM):  # type: ignore[misc, name-defined]
+        def fit(self, X: np.ndarray, lengths: object = None) -> object:
+            if len(X) == 6 * 13:
+                raise ValueError("rows of transmat_ must sum to 1.0")
+            return super().fit(X, lengths)
 
-    def failing(maneuver: str, *args: object, **kwargs: object) -> object:
-        if maneuver == "LeftTurn":
-            raise ValueError("rows of transmat_ must sum to 1.0")
-        return real(maneuver, *args, **kwargs)  # type: ignore[arg-type]
-
-    monkeypatch.setattr(training, "_fit_one", failing)
+    monkeypatch.setattr(training, "FlooredGMMHMM", Failing)
     segments = _segments(rng, {"Straight": 6, "LeftTurn": 6})
+    segments["LeftTurn"] = [rng.normal(size=(13, 2)) for _ in range(6)]
     with pytest.raises(TrainingError, match=r"^LeftTurn: degenerate Baum-Welch fit on 6 segment\(s\): rows"):
         train_metastates(segments, ("a", "b"), ("1", "1"), TrainingConfig(n_mix=1, restarts=1, n_iter=3))
 

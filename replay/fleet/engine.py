@@ -113,20 +113,21 @@ class RayEngine:
     def map(
         self, fn: Callable[[Any, Any], Any], items: Sequence[Any], shared: Any
     ) -> Iterator[tuple[int, Any]]:
-        """Ray's "limit pending tasks" pattern: at most :attr:`in_flight` tasks are submitted at a
-        time, and a new one goes in as each finishes. Ray still does all the scheduling; the bound
-        keeps ``ray.wait`` short (it scans every ref it is given, once per completion: with all of a
-        500-drive fleet pending that was a few ms per drive) and the object store small."""
+        """Items go to Ray in tasks of :meth:`chunk_size` items, at most :attr:`in_flight` tasks at a
+        time (Ray's "limit pending tasks" pattern: a new task goes in as each finishes). Ray does
+        all the scheduling. The chunks amortise Ray's cost per task (~5 ms here from one task's end
+        to the next one's start on the same worker: 15 % of a 30 ms drive) over several small
+        items; the bound keeps ``ray.wait`` short and the object store small."""
         ray = self._ray
         boxed = [ray.put(shared)]  # in a list: handed to the task unresolved, resolved once per worker
-        index: dict[Any, int] = {}
-        upcoming = iter(enumerate(items))
+        upcoming = iter(_strided_chunks(len(items), self.chunk_size(len(items))))
+        chunk_of: dict[Any, list[int]] = {}
 
         def submit(count: int) -> list[Any]:
             refs = []
-            for i, item in itertools.islice(upcoming, count):
-                refs.append(self._remote.remote(fn, item, boxed))
-                index[refs[-1]] = i
+            for chunk in itertools.islice(upcoming, count):
+                refs.append(self._remote.remote(fn, [(i, items[i]) for i in chunk], boxed))
+                chunk_of[refs[-1]] = chunk
             return refs
 
         pending = submit(self.in_flight)
@@ -135,12 +136,13 @@ class RayEngine:
                 done, pending = ray.wait(pending, num_returns=1)
                 pending += submit(len(done))
                 for ref in done:
-                    i = index.pop(ref)
+                    chunk = chunk_of.pop(ref)
                     try:
-                        result = ray.get(ref)
+                        results = ray.get(ref)
                     except ray.exceptions.RayError as err:  # the worker died twice, or the task raised
-                        result = TaskFailure(_reason(err))
-                    yield i, result
+                        failure = TaskFailure(_reason(err))
+                        results = [(i, failure) for i in chunk]
+                    yield from results
         finally:
             for ref in pending:  # interrupted: stop what has not finished (it cleans up after itself)
                 ray.cancel(ref)
@@ -149,6 +151,11 @@ class RayEngine:
     def in_flight(self) -> int:
         """Tasks submitted at once: enough to keep every CPU busy while results are collected."""
         return max(8, 4 * self.workers)
+
+    def chunk_size(self, items: int) -> int:
+        """Items per task: 1 unless there are many items per worker (then up to :data:`MAX_CHUNK`),
+        so a small fleet, or a few long Baum-Welch runs, still spread over every worker."""
+        return max(1, min(MAX_CHUNK, items // (8 * self.workers)))
 
     def close(self) -> None:
         if self._owned:
@@ -170,11 +177,23 @@ def make_engine(workers: int | None, address: str | None, drives: int) -> Engine
     return RayEngine(workers, address)
 
 
+#: At most this many items per Ray task (a dead worker's task is retried whole: keep it short).
+MAX_CHUNK = 8
+
 #: Per worker process: the run's shared inputs, unpickled once (keyed by their object id).
 _SHARED_CACHE: dict[str, Any] = {}
 
 
-def _run_task(fn: Callable[[Any, Any], Any], item: Any, boxed: list[Any]) -> Any:
+def _strided_chunks(count: int, size: int) -> list[list[int]]:
+    """Indices 0..count-1 in chunks of about *size*, strided (chunk k holds k, k + n, k + 2n ...)
+    so items given largest first, like the Baum-Welch runs, spread over the chunks."""
+    n = max(1, -(-count // size))
+    return [list(range(k, count, n)) for k in range(min(n, count))]
+
+
+def _run_task(fn: Callable[[Any, Any], Any], chunk: list[tuple[int, Any]], boxed: list[Any]) -> list[Any]:
+    """One Ray task: *fn* over a chunk of ``(index, item)``; an item that raises (a bug: *fn*
+    turns bad inputs into results) becomes its TaskFailure and the chunk goes on."""
     import ray
 
     (ref,) = boxed
@@ -184,7 +203,15 @@ def _run_task(fn: Callable[[Any, Any], Any], item: Any, boxed: list[Any]) -> Any
         shared = ray.get(ref)
         _SHARED_CACHE.clear()  # one run at a time per worker
         _SHARED_CACHE[key] = shared
-    return fn(item, shared)
+    results: list[tuple[int, Any]] = []
+    for index, item in chunk:
+        try:
+            results.append((index, fn(item, shared)))
+        except Exception as err:  # reported as this item's failure; the chunk's others still run
+            detail = "".join(traceback.format_exception_only(type(err), err)).strip()
+            log.error("internal error on item %d:\n%s", index, traceback.format_exc())
+            results.append((index, TaskFailure(f"internal error: {detail}")))
+    return results
 
 
 def _reason(err: BaseException) -> str:
