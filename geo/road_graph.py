@@ -28,7 +28,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -47,6 +47,10 @@ class _Part:
     x: np.ndarray  # (n,) local metres in travel order
     y: np.ndarray
     cum: np.ndarray  # (n,) distance from the entry node
+    node_list: list[int] = field(init=False)  # the node ids as Python ints, for set lookups
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "node_list", self.nodes.tolist())
 
     @property
     def length(self) -> float:
@@ -241,12 +245,12 @@ class RoadGraph:
             if index < 0 or index == part:
                 return none
             p = self.parts[index]
-            nodes = p.nodes[1:] if ahead else p.nodes[-2::-1]
-            hits = np.flatnonzero(np.isin(nodes, list(events))) if events else np.empty(0, int)
-            if len(hits):
-                j = int(hits[0])
+            nodes = p.node_list[1:] if ahead else p.node_list[-2::-1]
+            # a set lookup per node: np.isin on these few-node arrays cost 0.4 s of a map's start-up
+            j = next((k for k, node in enumerate(nodes) if node in events), -1)
+            if j >= 0:
                 step = p.cum[j + 1] if ahead else p.length - p.cum[len(p.nodes) - 2 - j]
-                return (dist + float(step), int(nodes[j])) if dist + step <= self.cap_m else none
+                return (dist + float(step), nodes[j]) if dist + step <= self.cap_m else none
             dist += p.length
             if dist > self.cap_m:
                 return none
@@ -257,7 +261,7 @@ class RoadGraph:
         fwd = self.parts[self.part_of[(way, 1)]]
         cum = fwd.cum
         n = len(cum)
-        is_event = np.isin(w.node_ids, list(events)) if events else np.zeros(n, bool)
+        is_event = [node in events for node in fwd.node_list]
         length = float(cum[-1])
         none = (math.inf, -1)
         tail_fwd = self._tail(self.part_of[(way, 1)], events, ahead=True)
