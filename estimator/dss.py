@@ -22,6 +22,7 @@ vocabulary order: the order of the paper's Example 1); every operation is record
 
 from __future__ import annotations
 
+import itertools
 import logging
 import math
 from collections import deque
@@ -325,11 +326,9 @@ class Dss:
         estimate: list[str] = [self._estimate] * n
         scored = np.isfinite(np.add.reduce(x, axis=1))
         frames_scored = np.empty((n, len(self._all)), dtype=np.int64)
-        t = 0
-        while t < n:
-            end = t
-            while end < n and scored[end] == scored[t]:
-                end += 1
+        # runs of frames that are all scored or all held (usually the whole block is one run)
+        bounds = [0, *(np.flatnonzero(scored[1:] != scored[:-1]) + 1).tolist(), n] if n else [0]
+        for t, end in itertools.pairwise(bounds):
             if not scored[t]:
                 self._hold(x[t])  # warns once
                 held_ll = self._bank.loglik[self._member_idx] if m else np.empty(0)
@@ -344,7 +343,6 @@ class Dss:
                 grown = before[None, :] + np.arange(1, end - t + 1)[:, None]
                 window = self._bank.window_frames
                 frames_scored[t:end] = np.minimum(grown, window) if window else grown
-            t = end
         predicted = [self._next_of[e] for e in estimate]
         return DssBlock(members, loglik, posterior, estimate, predicted, scored, frames_scored)
 
