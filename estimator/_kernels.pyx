@@ -220,9 +220,12 @@ def attribution_block(
     cdef double log_pred[64]
     cdef double scaled[64]
     cdef double joint[64]
+    cdef double frame_parts[512]
     cdef bint fresh, slow, reachable
     if n > 64:
         raise ValueError(f"at most 64 hidden states per metastate, got {n}")
+    if n_feat > 512:
+        raise ValueError(f"at most 512 features, got {n_feat}")
     # the posterior, linear, from the log posterior (exact where a double holds it)
     for k in range(k_count):
         for s in range(slots):
@@ -333,11 +336,16 @@ def attribution_block(
                         log_post[k, s, j] = value
                         if value > -INFINITY and g[k, s, j] < EXACT_BELOW:
                             exact[k, s] = 1
+                # e(f) = sum_j g(j) E_j(f): states outer and features inner (contiguous, so the
+                # compiler vectorises it), each e(f) still summed over j in order: the same bits
                 for f in range(n_feat):
-                    acc = 0.0
-                    for j in range(n):
-                        acc = acc + g[k, s, j] * expected[r, k, j, f]
-                    cum[k, s, f] = cum[k, s, f] + acc
+                    frame_parts[f] = 0.0
+                for j in range(n):
+                    value = g[k, s, j]
+                    for f in range(n_feat):
+                        frame_parts[f] = frame_parts[f] + value * expected[r, k, j, f]
+                for f in range(n_feat):
+                    cum[k, s, f] = cum[k, s, f] + frame_parts[f]
                 cum[k, s, n_feat] = cum[k, s, n_feat] + kl
         t += 1
         oldest = t % slots
