@@ -1,7 +1,7 @@
 """Benchmark of the fleet engine: throughput with 1 and 2 workers, overhead per drive, two nodes.
 
     python benchmarks/bench_fleet.py [--drives 24 --minutes 2] [--short 500 --short-seconds 6]
-                                     [--work-dir /tmp/bench_fleet] [--skip-two-node]
+                                     [--work-dir /tmp/bench_fleet] [--rounds 3] [--skip-two-node]
 
 Four measurements, each with its baseline in the same run:
 
@@ -14,9 +14,9 @@ Four measurements, each with its baseline in the same run:
 2. **Peak memory per worker**: the largest resident set of any Ray worker process during (1),
    sampled every 50 ms.
 3. **Engine overhead per drive** on ``--short`` drives of ``--short-seconds`` (tables only): the
-   same per-drive function over the same drives, once in this process and once as Ray tasks on a
-   one-worker Ray cluster (started before the clock runs); overhead = (Ray - in-process) /
-   in-process, and per drive in ms.
+   same per-drive function over the same drives, in this process and as Ray tasks on a one-worker
+   Ray cluster (started before the clock runs), ``--rounds`` times alternated; overhead = (Ray -
+   in-process) / in-process per round, the median and the range, and per drive in ms.
 4. **Two nodes**: a ``ray.cluster_utils.Cluster`` of two nodes on this machine (one CPU each);
    the drives' tasks report the node they ran on.
 """
@@ -115,6 +115,7 @@ def main() -> None:
     parser.add_argument("--short", type=int, default=500)
     parser.add_argument("--short-seconds", type=float, default=6.0)
     parser.add_argument("--work-dir", type=Path, default=Path("/tmp/bench_fleet"))
+    parser.add_argument("--rounds", type=int, default=3, help="alternated in-process / Ray rounds of the overhead measurement")
     parser.add_argument("--skip-two-node", action="store_true")
     args = parser.parse_args()
     work = args.work_dir
@@ -162,25 +163,36 @@ def main() -> None:
     setup = build_setup()
     options = BatchOptions(out_dir=str(work / "out_short"), recordings=False)
     shared = BatchShared(setup, options, run_digest(setup, options))
-    shutil.rmtree(work / "out_short", ignore_errors=True)
     batch_drive(refs[0], shared)  # warm the caches of this process (map, decoder), as a worker keeps them
-    start = time.perf_counter()
-    for ref in refs:
-        batch_drive(ref, shared)
-    local = time.perf_counter() - start
-
-    shutil.rmtree(work / "out_short", ignore_errors=True)
     engine = RayEngine(workers=1)
     list(engine.map(batch_drive, refs[:1], shared))  # the worker started and warm
-    start = time.perf_counter()
-    results = list(engine.map(batch_drive, refs, shared))
-    on_ray = time.perf_counter() - start
+
+    def in_process() -> float:
+        shutil.rmtree(work / "out_short", ignore_errors=True)
+        start = time.perf_counter()
+        for ref in refs:
+            batch_drive(ref, shared)
+        return time.perf_counter() - start
+
+    def on_ray() -> float:
+        shutil.rmtree(work / "out_short", ignore_errors=True)
+        start = time.perf_counter()
+        results = list(engine.map(batch_drive, refs, shared))
+        assert len(results) == len(refs)
+        return time.perf_counter() - start
+
+    # Alternated rounds: the machine's load drifts by more than the overhead over a minute, so
+    # each Ray round is compared with the in-process round just before it.
+    rounds = [(in_process(), on_ray()) for _ in range(args.rounds)]
     engine.close()
-    assert len(results) == len(refs)
-    print(f"engine overhead, {len(refs)} drives of {args.short_seconds:g} s (tables only), one worker: "
-          f"in-process "
-          f"{local:.1f} s, Ray {on_ray:.1f} s: {(on_ray - local) / local * 100:+.1f} % of the work, "
-          f"{(on_ray - local) / len(refs) * 1e3:+.1f} ms per drive")
+    overheads = sorted((ray_s - local_s) / local_s for local_s, ray_s in rounds)
+    median = overheads[len(overheads) // 2]
+    local = sorted(local_s for local_s, _ in rounds)[len(rounds) // 2]
+    print(f"engine overhead, {len(refs)} drives of {args.short_seconds:g} s (tables only), one worker, "
+          f"{args.rounds} alternated rounds: in-process "
+          + ", ".join(f"{a:.1f}" for a, _ in rounds) + " s; Ray " + ", ".join(f"{b:.1f}" for _, b in rounds)
+          + f" s; median {median * 100:+.1f} % of the work ({median * local / len(refs) * 1e3:+.1f} ms per "
+          f"drive), range {overheads[0] * 100:+.1f} .. {overheads[-1] * 100:+.1f} %")
 
     # 4: two nodes
     if not args.skip_two_node:
