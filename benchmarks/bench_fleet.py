@@ -115,7 +115,8 @@ def main() -> None:
     parser.add_argument("--short", type=int, default=500)
     parser.add_argument("--short-seconds", type=float, default=6.0)
     parser.add_argument("--work-dir", type=Path, default=Path("/tmp/bench_fleet"))
-    parser.add_argument("--rounds", type=int, default=3, help="alternated in-process / Ray rounds of the overhead measurement")
+    parser.add_argument("--rounds", type=int, default=3,
+                        help="alternated in-process / Ray rounds of the overhead measurement")
     parser.add_argument("--skip-two-node", action="store_true")
     args = parser.parse_args()
     work = args.work_dir

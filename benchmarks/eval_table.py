@@ -46,9 +46,9 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 from estimator.vocabulary import MANEUVERS  # noqa: E402
+from replay.beside import maps_in  # noqa: E402
 
 DRIVE_SUFFIXES = (".mcap", ".bag")
-MAP_SUFFIXES = (".osm.pbf", ".osm", ".osm.xml")
 BUNDLED_MAPS = REPO / "recordings"
 #: The goals of issue 13 on held-out drives with a map.
 GOAL_FRAME_ACCURACY = 0.93
@@ -90,10 +90,6 @@ def labelled_drives(folder: Path) -> list[Path]:
             if is_drive and (sub / f"{stem}.labels.csv").is_file():
                 found.append(path)
     return found
-
-
-def maps_in(folder: Path) -> list[Path]:
-    return sorted(p for p in folder.iterdir() if p.is_file() and p.name.endswith(MAP_SUFFIXES))
 
 
 def stage_with_maps(drives: Sequence[Path], maps: Sequence[Path] | None, staging: Path,

@@ -37,6 +37,7 @@ from collections.abc import Callable, Iterable, Iterator, Mapping
 from pathlib import Path
 from types import FrameType
 
+from replay.beside import is_map_name
 from replay.errors import DriveError, OutputError, UsageError
 
 log = logging.getLogger(__name__)
@@ -150,9 +151,7 @@ VEHICLE_SUFFIXES = (".dbc", ".signals.toml")
 
 def _beside_role(name: str, *, map_given: bool) -> str | None:
     """The role of a file found beside a drive that the run may read (maps, vehicle files)."""
-    from replay.setup import MAP_SUFFIXES
-
-    if not map_given and name.endswith(MAP_SUFFIXES):
+    if not map_given and is_map_name(name):
         return "map"
     if name.endswith(VEHICLE_SUFFIXES):
         return "vehicle description"

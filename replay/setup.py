@@ -19,6 +19,7 @@ from typing import Any
 from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
 from geo.osm_map import RoadMap
+from replay.beside import maps_in
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError, UsageError
 from replay.labels import Labels, load_labels
@@ -27,7 +28,6 @@ from replay.settings import Settings
 
 log = logging.getLogger(__name__)
 
-MAP_SUFFIXES = (".osm.pbf", ".osm", ".pbf", ".osm.xml")
 
 #: Finds the map for a drive once its first GPS fix is known: (lat, lon) -> map or None.
 MapResolver = Callable[[float, float], RoadMap | None]
@@ -174,10 +174,6 @@ def labels_beside(drive_path: Path) -> Path | None:
     return candidate if candidate.is_file() else None
 
 
-def _is_map_file(path: Path) -> bool:
-    return path.is_file() and any(path.name.endswith(suffix) for suffix in MAP_SUFFIXES)
-
-
 @functools.lru_cache(maxsize=8)
 def _load_map(path: Path, mtime_ns: int) -> RoadMap:
     """A map file read once per run (``replay eval`` resolves one per drive, mostly the same files);
@@ -197,7 +193,7 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
             raise UsageError(f"{map_arg}: map file not found")
         return _load_map(map_arg.resolve(), map_arg.stat().st_mtime_ns)
     folder = drive_path.parent  # a bag file's folder, or the folder holding a rosbag2 directory
-    candidates = sorted(p for p in folder.iterdir() if _is_map_file(p)) if folder.is_dir() else []
+    candidates = maps_in(folder)
     if not candidates:
         return None
 

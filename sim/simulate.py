@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from replay.beside import is_map_name
 from sim.can_encoding import load_dbc
 from sim.drive import DriveOptions, DriveSummary, clock_base_ns, write_drive
 from sim.errors import SimError
@@ -34,8 +35,6 @@ WARMUP_S = 60.0  # background traffic fills the network before the first ego dep
 EGO_SPACING_S = 15.0
 CAMERA_RANGE_M = 80.0  # other vehicles within this distance of an ego are recorded for its camera
 MIN_SPEED_FOR_BUDGET = 4.0  # m/s: the slowest plausible average, to size the simulation end
-#: File names replay.setup.map_source looks for beside a drive (its MAP_SUFFIXES).
-REPLAY_MAP_SUFFIXES = (".osm.pbf", ".osm", ".pbf", ".osm.xml")
 
 #: Background vehicles: cars with the usual spread of desired speeds, and slow trucks to overtake.
 BACKGROUND_TYPES = """<additional>
@@ -165,7 +164,7 @@ def copy_map_beside(map_name: str, out_dir: Path) -> Path:
     partial = target.with_name(f".{target.name}.partial")
     partial.write_bytes(content)
     partial.replace(target)
-    if not target.name.endswith(REPLAY_MAP_SUFFIXES):
+    if not is_map_name(target.name):  # a name replay.setup.map_source looks for
         logger.warning("%s: replay only finds maps named *.osm.pbf / *.osm beside a drive; pass it "
                        "with --map", target)  # fmt: skip
     logger.info("map %s beside the drives", target)

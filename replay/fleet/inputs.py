@@ -29,12 +29,12 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 from typing import Any
 
+from replay.beside import is_map_name, maps_in
 from replay.errors import DriveError, UsageError
 
 DRIVE_SUFFIXES = (".mcap", ".bag")
 ROSBAG2_MARKER = "metadata.yaml"
 LABELS_SUFFIX = ".labels.csv"
-MAP_SUFFIXES = (".osm.pbf", ".osm", ".pbf", ".osm.xml")
 _GLOB_CHARS = set("*?[")
 
 
@@ -162,9 +162,8 @@ def _local_ref(path: Path, kind: str) -> DriveRef:
     labels = folder / f"{ref.stem}{LABELS_SUFFIX}"
     if labels.is_file():
         beside[str(labels)] = str(labels.stat().st_mtime_ns)
-    for candidate in folder.iterdir() if folder.is_dir() else ():
-        if candidate.is_file() and candidate.name.endswith(MAP_SUFFIXES):
-            beside[str(candidate)] = str(candidate.stat().st_mtime_ns)
+    for candidate in maps_in(folder):
+        beside[str(candidate)] = str(candidate.stat().st_mtime_ns)
     return DriveRef(ref.uri, kind, size=size, stamp=stamp, beside=beside)
 
 
@@ -200,7 +199,7 @@ def _remote(spec: str, storage_options: Mapping[str, Any]) -> Iterable[DriveRef]
         found = {}
         for key in by_folder.get(folder, []):
             name = key.rsplit("/", 1)[-1]
-            if name == f"{stem}{LABELS_SUFFIX}" or name.endswith(MAP_SUFFIXES):
+            if name == f"{stem}{LABELS_SUFFIX}" or is_map_name(name):
                 found[f"{protocol}://{key}"] = _stamp(infos[key])
         return found
 
