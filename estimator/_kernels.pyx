@@ -257,11 +257,16 @@ def attribution_block(
                 elif exact[k, s]:
                     slow = True
                 else:
+                    if n == 4:  # the usual size, unrolled by the compiler
+                        matvec4(&g[k, s, 0], &trans[k, 0, 0], pred)
+                    else:
+                        for j in range(n):
+                            value = 0.0
+                            for i in range(n):
+                                value = value + g[k, s, i] * trans[k, i, j]
+                            pred[j] = value
                     for j in range(n):
-                        value = 0.0
-                        for i in range(n):
-                            value = value + g[k, s, i] * trans[k, i, j]
-                        pred[j] = value
+                        value = pred[j]
                         if value < tiny:
                             reachable = False
                             for i in range(n):
