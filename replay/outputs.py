@@ -520,16 +520,35 @@ class Interrupted(KeyboardInterrupt):
 INTERRUPT_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 
 
+#: Signals received inside :func:`interrupt_on_signals` (the last one counts).
+_received: list[int] = []
+
+
+def check_interrupted() -> None:
+    """Raise :class:`Interrupted` again for a signal already received.
+
+    The handler's own raise is lost when the signal lands while Python runs a finalizer (a
+    ``__del__``, such as a Rerun stream's flush on garbage collection) or a callback whose errors
+    it prints and ignores: the run would then go on to the end (seen: a Ctrl-C during a batch
+    finished every drive). The loops call this at every block and every drive.
+    """
+    if _received:
+        raise Interrupted(_received[-1])
+
+
 @contextlib.contextmanager
 def interrupt_on_signals() -> Iterator[None]:
-    """While inside, SIGINT, SIGTERM and SIGHUP raise :class:`Interrupted` in the main thread.
+    """While inside, SIGINT, SIGTERM and SIGHUP raise :class:`Interrupted` in the main thread, and
+    :func:`check_interrupted` raises it again until the block is left.
 
     Outside the main thread (no signal handlers can be set there) this does nothing.
     """
 
     def handler(signum: int, _frame: FrameType | None) -> None:
+        _received.append(signum)
         raise Interrupted(signum)
 
+    _received.clear()
     previous: dict[int, object] = {}
     try:
         for signum in INTERRUPT_SIGNALS:
@@ -541,6 +560,7 @@ def interrupt_on_signals() -> Iterator[None]:
     finally:
         for number, old in previous.items():
             signal.signal(number, old)  # type: ignore[arg-type]
+        _received.clear()
 
 
 def interrupt_exit_code(err: KeyboardInterrupt) -> int:

@@ -25,7 +25,7 @@ from replay.errors import DriveError, UsageError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.explain import StretchExplainer
 from replay.labels import require_overlap
-from replay.outputs import atomic_write, check_drive, guard_run, verify_rrd
+from replay.outputs import atomic_write, check_drive, check_interrupted, guard_run, verify_rrd
 from replay.pipeline import DrivePipeline, ResultBlock
 from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink, default_views
@@ -108,6 +108,7 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     first_t = drive.start_ns
     with collect_warnings() as logged:  # what modules log as it happens (replay.terminal)
         for block in pipeline.blocks():
+            check_interrupted()  # a signal whose first raise a finalizer swallowed
             if frames == 0:
                 started = seconds_since_process_start()
                 log.debug("first frame after %.3f s (since the process started)", started)

@@ -42,8 +42,10 @@ from estimator.models import MetastateModels
 from replay.errors import OutputError, UsageError
 from replay.outputs import (
     PARTIAL_PREFIX,
+    Interrupted,
     OutputGuard,
     atomic_write,
+    check_interrupted,
     drive_files,
     interrupt_exit_code,
     interrupt_on_signals,
@@ -434,3 +436,37 @@ def _interrupt(signum: int) -> KeyboardInterrupt:
     except KeyboardInterrupt as err:
         return err
     raise AssertionError("no KeyboardInterrupt")
+
+
+class _SignalsItselfWhenCollected:
+    """A finalizer that receives a signal: Python prints and ignores what a ``__del__`` raises."""
+
+    def __init__(self, signum: int) -> None:
+        self.signum = signum
+
+    def __del__(self) -> None:
+        signal.raise_signal(self.signum)
+
+
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")  # the ignored raise
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT], ids=lambda s: s.name)
+def test_a_signal_swallowed_by_a_finalizer_still_stops_the_run(signum: int) -> None:
+    """Seen in the Ctrl-C test of a batch: the signal landed in a Rerun stream's ``__del__``, its
+    KeyboardInterrupt was ignored and every drive was finished. The loops' next check raises it."""
+    from replay.fleet.engine import InProcessEngine
+
+    done: list[int] = []
+
+    def drive(item: int, _shared: None) -> int:
+        if item == 2:
+            _SignalsItselfWhenCollected(signum)  # collected at once: the handler runs in __del__
+        done.append(item)
+        return item
+
+    with interrupt_on_signals():
+        check_interrupted()  # nothing received yet
+        with pytest.raises(Interrupted) as caught:
+            list(InProcessEngine().map(drive, list(range(6)), None))
+    assert caught.value.signum == signum and interrupt_exit_code(caught.value) == 128 + signum
+    assert done == [0, 1, 2]  # the drive in hand finishes; no other starts
+    check_interrupted()  # left the block: forgotten

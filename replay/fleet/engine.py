@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from typing import Any, Protocol, TypeVar
 
 from replay.errors import UsageError
+from replay.outputs import check_interrupted
 
 log = logging.getLogger(__name__)
 
@@ -69,6 +70,7 @@ class InProcessEngine:
         self, fn: Callable[[Any, Any], Any], items: Sequence[Any], shared: Any
     ) -> Iterator[tuple[int, Any]]:
         for i, item in enumerate(items):
+            check_interrupted()  # a signal whose first raise a finalizer swallowed
             yield i, fn(item, shared)
 
     def close(self) -> None:
@@ -133,6 +135,7 @@ class RayEngine:
         pending = submit(self.in_flight)
         try:
             while pending:
+                check_interrupted()
                 done, pending = ray.wait(pending, num_returns=1)
                 pending += submit(len(done))
                 for ref in done:
