@@ -4,8 +4,9 @@ Every command that takes drives expands its arguments with :func:`expand_drives`
 
 * a drive itself: an ``.mcap`` file, a ROS 1 ``.bag`` file, a rosbag2 directory (it holds
   ``metadata.yaml``);
-* a folder: searched recursively (hidden folders skipped) for those three kinds; a rosbag2
-  directory is one drive, never searched inside;
+* a folder: searched recursively (hidden folders skipped, symbolic links to folders not
+  followed) for those three kinds; a rosbag2 directory is one drive, never searched inside; a
+  drive name that is not a regular file (a broken link, a FIFO) is skipped with a warning;
 * a glob pattern (quoted, so the tool expands it; ``**`` recurses): each match as above;
 * ``@drives.txt``: a text file with one of the above per line (``#`` comments; relative paths are
   relative to the list file's folder);
@@ -23,6 +24,7 @@ from __future__ import annotations
 import glob
 import hashlib
 import importlib.util
+import logging
 import os
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -36,6 +38,8 @@ DRIVE_SUFFIXES = (".mcap", ".bag")
 ROSBAG2_MARKER = "metadata.yaml"
 LABELS_SUFFIX = ".labels.csv"
 _GLOB_CHARS = set("*?[")
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -79,7 +83,11 @@ def expand_drives(
         if not refs:
             raise DriveError(f"{spec}: no drive found (no .mcap, .bag or rosbag2 directory)")
         for ref in refs:
-            found.setdefault(ref.uri, ref)
+            # One drive reached by several paths (symbolic links; a `**` pattern follows a link
+            # back up the tree to depth 40) is one drive, under its shortest path.
+            key = ref.uri if ref.remote else os.path.realpath(ref.uri)
+            if key not in found or (len(ref.uri), ref.uri) < (len(found[key].uri), found[key].uri):
+                found[key] = ref
     return _named(sorted(found.values(), key=lambda r: r.uri))
 
 
@@ -91,8 +99,14 @@ def _expand(spec: str, storage_options: Mapping[str, Any], depth: int) -> Iterab
     elif "://" in spec:
         yield from _remote(spec, storage_options)
     elif _GLOB_CHARS & set(spec):
-        for match in sorted(glob.glob(spec, recursive=True)):
-            yield from _local(Path(match), explicit=False)
+        # `**` follows symbolic links to folders, so a link back up the tree repeats it down to the
+        # system's limit: each real file once, under its shortest path
+        seen: set[str] = set()
+        for match in sorted(glob.glob(spec, recursive=True), key=lambda m: (len(m), m)):
+            real = os.path.realpath(match)
+            if real not in seen:
+                seen.add(real)
+                yield from _local(Path(match), explicit=False)
     else:
         path = Path(spec)
         if not path.exists():
@@ -140,10 +154,28 @@ def _local(path: Path, explicit: bool) -> Iterable[DriveRef]:
             dirs[:] = keep
             for name in sorted(files):
                 if name.endswith(DRIVE_SUFFIXES) and not name.startswith("."):
-                    yield _local_ref(here / name, "mcap" if name.endswith(".mcap") else "bag")
+                    yield from _found(here / name)
     elif path.is_file() and (path.name.endswith(DRIVE_SUFFIXES) or explicit):
         # an explicit file is tried whatever its name (the reader says if it is not a drive)
         yield _local_ref(path, "bag" if path.name.endswith(".bag") else "mcap")
+    elif path.name.endswith(DRIVE_SUFFIXES):  # a glob's match that is not a regular file
+        yield from _found(path)
+
+
+def _found(path: Path) -> Iterable[DriveRef]:
+    """A drive file met in a folder or by a glob pattern; what is not a regular file (a broken
+    link, a FIFO, a device) or vanished meanwhile is skipped with a warning, so that one such
+    entry does not cost the fleet its other drives (it is never opened: a FIFO would hang)."""
+    if not path.is_file():
+        kind = "a broken symbolic link" if path.is_symlink() and not path.exists() else "not a regular file"
+        log.warning("%s: %s, skipped", path, kind)
+        return
+    try:
+        ref = _local_ref(path, "mcap" if path.name.endswith(".mcap") else "bag")
+    except OSError as err:
+        log.warning("%s: cannot be read (%s), skipped", path, err.strerror or err)
+        return
+    yield ref
 
 
 def _local_ref(path: Path, kind: str) -> DriveRef:
