@@ -100,6 +100,21 @@ def test_broken_links_fifos_and_link_loops_in_a_tree(fleet: Path, tmp_path: Path
     assert main(["eval", str(tree), str(tree / "**" / "*.mcap"), "-q"]) == 0
 
 
+def test_an_out_dir_inside_the_input_tree_is_not_read_as_drives(fleet: Path, tmp_path: Path) -> None:
+    """The second run found the first one's recordings/*.replay.mcap as drives and failed on them."""
+    tree = tmp_path / "tree"
+    tree.mkdir()
+    for name in ("drive.mcap", "drive.labels.csv"):
+        shutil.copy(fleet / "sim" / "day1" / name, tree / name)
+    out = tree / "results"
+    assert batch(tree, "--out-dir", out, "--workers", "1", "--mcap-out") == 0
+    assert (out / "recordings" / "drive.replay.mcap").is_file()
+    for spec in (tree, str(tree / "**" / "*.mcap")):
+        assert [r.uri for r in expand_drives([spec])] == [str(tree / "drive.mcap")]
+    assert batch(tree, "--out-dir", out, "--workers", "1", "--mcap-out") == 0  # all skipped, none failed
+    assert {p.stem for p in (out / "manifests").glob("*.json")} == {"drive"}
+
+
 @pytest.fixture(scope="module")
 def batch_run(fleet: Path, tmp_path_factory: pytest.TempPathFactory, ray_cluster: None) -> Path:
     out = tmp_path_factory.mktemp("batch") / "out"

@@ -6,7 +6,8 @@ Every command that takes drives expands its arguments with :func:`expand_drives`
   ``metadata.yaml``);
 * a folder: searched recursively (hidden folders skipped, symbolic links to folders not
   followed) for those three kinds; a rosbag2 directory is one drive, never searched inside; a
-  drive name that is not a regular file (a broken link, a FIFO) is skipped with a warning;
+  drive name that is not a regular file (a broken link, a FIFO) is skipped with a warning, and
+  the output folder of a ``replay batch`` is not searched;
 * a glob pattern (quoted, so the tool expands it; ``**`` recurses): each match as above;
 * ``@drives.txt``: a text file with one of the above per line (``#`` comments; relative paths are
   relative to the list file's folder);
@@ -102,11 +103,22 @@ def _expand(spec: str, storage_options: Mapping[str, Any], depth: int) -> Iterab
         # `**` follows symbolic links to folders, so a link back up the tree repeats it down to the
         # system's limit: each real file once, under its shortest path
         seen: set[str] = set()
+        output: dict[Path, bool] = {}  # folder -> is a batch output (matches share their folders)
+
+        def in_output(match: Path) -> bool:
+            for folder in match.parents:
+                if folder not in output:
+                    output[folder] = is_batch_output(folder)
+                if output[folder]:
+                    return True
+            return False
+
         for match in sorted(glob.glob(spec, recursive=True), key=lambda m: (len(m), m)):
             real = os.path.realpath(match)
-            if real not in seen:
-                seen.add(real)
-                yield from _local(Path(match), explicit=False)
+            if real in seen or in_output(Path(match)):
+                continue
+            seen.add(real)
+            yield from _local(Path(match), explicit=False)
     else:
         path = Path(spec)
         if not path.exists():
@@ -135,10 +147,20 @@ def _from_list(path: Path, storage_options: Mapping[str, Any], depth: int) -> It
         yield from refs
 
 
+def is_batch_output(folder: Path) -> bool:
+    """A ``replay batch --out-dir`` (its manifests and recordings or tables): never searched for
+    drives, since its ``recordings/*.replay.mcap`` are outputs (an out-dir inside the input tree
+    made the next run fail on them)."""
+    return (folder / "manifests").is_dir() and any((folder / d).is_dir() for d in ("recordings", "frames"))
+
+
 def _local(path: Path, explicit: bool) -> Iterable[DriveRef]:
     if path.is_dir():
         if (path / ROSBAG2_MARKER).is_file():
             yield _local_ref(path, "rosbag2")
+            return
+        if is_batch_output(path):
+            log.info("%s: the output folder of a batch run, not searched for drives", path)
             return
         for root, dirs, files in os.walk(path):
             dirs.sort()
@@ -146,6 +168,9 @@ def _local(path: Path, explicit: bool) -> Iterable[DriveRef]:
             keep = []
             for d in dirs:
                 if d.startswith("."):
+                    continue
+                if is_batch_output(here / d):
+                    log.info("%s: the output folder of a batch run, not searched for drives", here / d)
                     continue
                 if (here / d / ROSBAG2_MARKER).is_file():
                     yield _local_ref(here / d, "rosbag2")
