@@ -182,7 +182,8 @@ class McapFile:
             self._scan(size)
         kept = {cid: c for cid, c in self.channels.items() if c.ros_version is not None}
         if not kept and not self.channels and self.stats.cut_at is not None:
-            raise ContainerError(f"cut at byte {self.stats.cut_at:,} before any complete channel")
+            raise ContainerError(f"cut at byte {self.stats.cut_at:,} before any complete channel (the file "
+                                 f"ends at byte {size:,}, inside the record that starts there)")
         times = [(c.start_ns, c.end_ns) for c in self._chunks if c.start_ns or c.end_ns]
         for logs, _, _ in self._unchunked.values():
             if logs:

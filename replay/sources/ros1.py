@@ -173,7 +173,8 @@ class Ros1Bag:
             self.start_ns = min(times)
             self.end_ns = max(self._last_ns, self.start_ns)
         if not self.connections and self.stats.cut_at is not None:
-            raise ContainerError(f"cut at byte {self.stats.cut_at:,} before any complete connection")
+            raise ContainerError(f"cut at byte {self.stats.cut_at:,} before any complete connection (the "
+                                 f"file ends at byte {self._size:,}, inside the record that starts there)")
 
     def _read_index(self, index_pos: int, conn_count: int, chunk_count: int) -> str:
         """Connections and ChunkInfos at ``index_pos``; returns why they cannot be used ("" if they can)."""
