@@ -82,22 +82,25 @@ def test_broken_links_fifos_and_link_loops_in_a_tree(fleet: Path, tmp_path: Path
                                                      caplog: pytest.LogCaptureFixture) -> None:
     """A dangling ``.mcap`` link (it crashed the listing with a traceback), a FIFO (never opened)
     and a link back up the tree (``**`` followed it 40 levels deep: 41 copies of one drive)."""
-    tree = tmp_path / "tree"
-    (tree / "sub").mkdir(parents=True)
-    shutil.copy(fleet / "sim" / "day1" / "drive.mcap", tree / "sub" / "drive.mcap")
-    shutil.copy(fleet / "sim" / "day1" / "drive.labels.csv", tree / "sub" / "drive.labels.csv")
-    (tree / "dangling.mcap").symlink_to(tmp_path / "gone.mcap")
-    os.mkfifo(tree / "fifo.mcap")
-    (tree / "sub" / "loop").symlink_to(tree)
-    for spec in (tree, str(tree / "**" / "*.mcap")):
+
+    def tree_at(tree: Path) -> Path:
+        (tree / "sub").mkdir(parents=True)
+        shutil.copy(fleet / "sim" / "day1" / "drive.mcap", tree / "sub" / "drive.mcap")
+        shutil.copy(fleet / "sim" / "day1" / "drive.labels.csv", tree / "sub" / "drive.labels.csv")
+        (tree / "dangling.mcap").symlink_to(tmp_path / "gone.mcap")
+        os.mkfifo(tree / "fifo.mcap")
+        (tree / "sub" / "loop").symlink_to(tree)
+        return tree
+
+    # two trees: the CLI's logging prints each warning once per process (replay.terminal)
+    for tree, spec in ((tree_at(tmp_path / "a"), "{tree}"), (tree_at(tmp_path / "b"), "{tree}/**/*.mcap")):
         caplog.clear()
-        refs = expand_drives([spec])
+        refs = expand_drives([spec.format(tree=tree)])
         assert [r.uri for r in refs] == [str(tree / "sub" / "drive.mcap")]
         warned = [r.getMessage() for r in caplog.records if r.levelname == "WARNING"]
-        assert f"{tree / 'dangling.mcap'}: a broken symbolic link, skipped" in warned
-        assert f"{tree / 'fifo.mcap'}: not a regular file, skipped" in warned
-        assert len(warned) == 2
-    assert main(["eval", str(tree), str(tree / "**" / "*.mcap"), "-q"]) == 0
+        assert sorted(warned) == [f"{tree / 'dangling.mcap'}: a broken symbolic link, skipped",
+                                  f"{tree / 'fifo.mcap'}: not a regular file, skipped"]
+        assert main(["eval", str(tree), str(tree / "**" / "*.mcap"), "-q"]) == 0
 
 
 def test_an_out_dir_inside_the_input_tree_is_not_read_as_drives(fleet: Path, tmp_path: Path) -> None:
