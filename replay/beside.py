@@ -1,4 +1,5 @@
-"""Map files that travel with drives: the OpenStreetMap files in a drive's folder.
+"""Files that travel with drives: the OpenStreetMap files in a drive's folder, and a lookup of
+the files named after a drive (``<stem>.labels.csv``) that never fails.
 
 A fleet keeps thousands of drives in one folder, and every drive asks which maps lie beside it (its
 fingerprint for resuming, the map it is estimated with). Listing the folder once per drive made that
@@ -40,3 +41,13 @@ def _maps_in(folder: Path, mtime_ns: int) -> tuple[Path, ...]:
     except OSError:  # not a folder, or not readable
         return ()
     return tuple(path for path in (folder / name for name in names) if path.is_file())
+
+
+def is_file(path: Path) -> bool:
+    """``path.is_file()``, False where the file system cannot even hold the name: a drive named
+    with 245 characters or more has no ``<stem>.labels.csv`` (256 or more), and ``Path.is_file``
+    raises on such a name (ENAMETOOLONG) instead of answering."""
+    try:
+        return path.is_file()
+    except OSError:
+        return False

@@ -19,7 +19,7 @@ from typing import Any
 from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
 from geo.osm_map import RoadMap
-from replay.beside import maps_in
+from replay.beside import is_file, maps_in
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError, UsageError
 from replay.labels import Labels, load_labels
@@ -171,7 +171,7 @@ def labels_beside(drive_path: Path) -> Path | None:
     """``<drive stem>.labels.csv`` next to the drive, if present (contract: ground truth)."""
     stem = drive_path.name[: -len(drive_path.suffix)] if drive_path.suffix else drive_path.name
     candidate = drive_path.with_name(f"{stem}.labels.csv")
-    return candidate if candidate.is_file() else None
+    return candidate if is_file(candidate) else None
 
 
 @functools.lru_cache(maxsize=8)

@@ -103,6 +103,27 @@ def test_broken_links_fifos_and_link_loops_in_a_tree(fleet: Path, tmp_path: Path
         assert main(["eval", str(tree), str(tree / "**" / "*.mcap"), "-q"]) == 0
 
 
+def test_names_the_file_system_cannot_hold(fleet: Path, tmp_path: Path,
+                                           capsys: pytest.CaptureFixture[str]) -> None:
+    """A drive named with 248 characters has no room for ``<stem>.labels.csv`` beside it: looking
+    for it raised ENAMETOOLONG (a traceback; in a folder the drive was skipped). A name of 256 or
+    more, and a link to itself, are one line and exit 2."""
+    folder = tmp_path / "drives"
+    folder.mkdir()
+    long_drive = folder / f"{'d' * 248}.mcap"
+    shutil.copy(fleet / "sim" / "day1" / "drive.mcap", long_drive)
+    assert [r.uri for r in expand_drives([folder])] == [str(long_drive)]
+    assert main([str(long_drive), "-o", str(tmp_path / "long.rrd"), "-q"]) == 0
+    assert (tmp_path / "long.rrd").is_file()
+    (tmp_path / "self.mcap").symlink_to(tmp_path / "self.mcap")
+    for spec, reason in ((folder / f"{'e' * 256}.mcap", "File name too long"),
+                         (tmp_path / "self.mcap", "Too many levels of symbolic links")):
+        capsys.readouterr()
+        assert main([str(spec), "-q"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert err == [f"replay: error: {spec}: {reason}"]
+
+
 def test_an_out_dir_inside_the_input_tree_is_not_read_as_drives(fleet: Path, tmp_path: Path) -> None:
     """The second run found the first one's recordings/*.replay.mcap as drives and failed on them."""
     tree = tmp_path / "tree"

@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from replay.beside import is_map_name, maps_in
+from replay.beside import is_file, is_map_name, maps_in
 from replay.errors import DriveError, UsageError
 
 DRIVE_SUFFIXES = (".mcap", ".bag")
@@ -121,8 +121,12 @@ def _expand(spec: str, storage_options: Mapping[str, Any], depth: int) -> Iterab
             yield from _local(Path(match), explicit=False)
     else:
         path = Path(spec)
-        if not path.exists():
-            raise DriveError(f"{path}: no such file or directory")
+        try:
+            path.stat()
+        except FileNotFoundError:
+            raise DriveError(f"{path}: no such file or directory") from None
+        except OSError as err:  # a name too long for the file system, a loop of links ...
+            raise DriveError(f"{path}: {err.strerror or err}") from None
         if not (path.is_file() or path.is_dir()):  # a FIFO or a device: refused, never opened
             from replay.outputs import check_drive
 
@@ -217,7 +221,7 @@ def _local_ref(path: Path, kind: str) -> DriveRef:
     ref = DriveRef(str(path), kind, size=size, stamp=stamp)
     beside = {}
     labels = folder / f"{ref.stem}{LABELS_SUFFIX}"
-    if labels.is_file():
+    if is_file(labels):
         beside[str(labels)] = str(labels.stat().st_mtime_ns)
     for candidate in maps_in(folder):
         beside[str(candidate)] = str(candidate.stat().st_mtime_ns)
