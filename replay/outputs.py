@@ -334,7 +334,9 @@ class _Drain:
     CHUNK = 1 << 20
 
     def __init__(self, target: Path) -> None:
-        self.fifo = target.with_name(target.name + ".pipe")
+        # a short fixed name in the write's own scratch folder: "<name>.pipe" did not fit the file
+        # system for a name of 251+ characters, which the output itself still fits
+        self.fifo = target.with_name("writer.pipe")
         self.error: OSError | None = None
         self._abandoned = False
         os.mkfifo(self.fifo, 0o600)

@@ -106,8 +106,9 @@ def test_broken_links_fifos_and_link_loops_in_a_tree(fleet: Path, tmp_path: Path
 def test_names_the_file_system_cannot_hold(fleet: Path, tmp_path: Path,
                                            capsys: pytest.CaptureFixture[str]) -> None:
     """A drive named with 248 characters has no room for ``<stem>.labels.csv`` beside it: looking
-    for it raised ENAMETOOLONG (a traceback; in a folder the drive was skipped). A name of 256 or
-    more, and a link to itself, are one line and exit 2."""
+    for it raised ENAMETOOLONG (a traceback; in a folder the drive was skipped), and the recording
+    beside it was refused (the writer's pipe, ``<name>.pipe``, did not fit). A name of 256 or more,
+    and a link to itself, are one line and exit 2."""
     folder = tmp_path / "drives"
     folder.mkdir()
     long_drive = folder / f"{'d' * 248}.mcap"
@@ -115,6 +116,8 @@ def test_names_the_file_system_cannot_hold(fleet: Path, tmp_path: Path,
     assert [r.uri for r in expand_drives([folder])] == [str(long_drive)]
     assert main([str(long_drive), "-o", str(tmp_path / "long.rrd"), "-q"]) == 0
     assert (tmp_path / "long.rrd").is_file()
+    assert main([str(long_drive), "-q"]) == 0  # beside it: 252 characters (its pipe was 257)
+    assert long_drive.with_suffix(".rrd").is_file()
     (tmp_path / "self.mcap").symlink_to(tmp_path / "self.mcap")
     for spec, reason in ((folder / f"{'e' * 256}.mcap", "File name too long"),
                          (tmp_path / "self.mcap", "Too many levels of symbolic links")):
