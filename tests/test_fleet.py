@@ -335,6 +335,13 @@ def test_batch_from_and_to_s3(fleet: Path, s3_server: str, ray_cluster: None, tm
     # a second run finds everything done in the bucket
     assert batch("s3://drives/", "--out-dir", "s3://results/run1", "--workers", "2",
                  "--storage-options", json.dumps(options)) == 0
+    # an out-dir under the input prefix: its recordings/*.replay.mcap are not drives the next time
+    inside = ["s3://drives/", "--out-dir", "s3://drives/out", "--workers", "1", "--mcap-out",
+              "--storage-options", json.dumps(options)]
+    assert batch(*inside) == 0 and fs.exists("drives/out/recordings/drive.replay.mcap")
+    assert batch(*inside) == 0
+    assert sorted(fs.ls("drives/out/manifests")) == ["drives/out/manifests/drive.json",
+                                                     "drives/out/manifests/short_city.json"]
 
 
 def test_mcap_out_holds_the_estimate_topics(fleet: Path, tmp_path: Path) -> None:

@@ -242,6 +242,18 @@ def filesystem(uri: str, storage_options: Mapping[str, Any] | None = None) -> An
         raise UsageError(f"{uri}: unknown storage protocol {protocol!r}") from err
 
 
+def _outside_batch_outputs(keys: list[str]) -> list[str]:
+    """*keys* without those under a ``replay batch --out-dir`` (:func:`is_batch_output`, by its keys)."""
+    folders = {k.rsplit("/", 1)[0] for k in keys if "/" in k}
+    roots = [f[: -len("/manifests")] for f in folders if f.endswith("/manifests")]
+    roots = [r for r in roots if f"{r}/recordings" in folders or f"{r}/frames" in folders]
+    if not roots:
+        return keys
+    for root in roots:
+        log.info("%s: the output folder of a batch run, not searched for drives", root)
+    return [k for k in keys if not any(k.startswith(root + "/") for root in roots)]
+
+
 def _remote(spec: str, storage_options: Mapping[str, Any]) -> Iterable[DriveRef]:
     fs = filesystem(spec, storage_options)
     protocol = spec.split("://", 1)[0]
@@ -250,7 +262,7 @@ def _remote(spec: str, storage_options: Mapping[str, Any]) -> Iterable[DriveRef]
         infos = {root: fs.info(root)} if fs.isfile(root) else fs.find(root, detail=True)
     except storage_errors() as err:
         raise DriveError(f"{spec}: cannot list: {err}") from err
-    keys = sorted(infos)
+    keys = _outside_batch_outputs(sorted(infos))
     rosbag2 = sorted({k.rsplit("/", 1)[0] for k in keys if k.endswith("/" + ROSBAG2_MARKER)})
     by_folder: dict[str, list[str]] = {}
     for key in keys:
