@@ -127,6 +127,19 @@ def test_names_the_file_system_cannot_hold(fleet: Path, tmp_path: Path,
         assert err == [f"replay: error: {spec}: {reason}"]
 
 
+def test_an_object_store_listing_groups_rosbag2_directories(tmp_path: Path) -> None:
+    """The listing of a URL (here ``file://``, the same code as ``s3://``): a rosbag2 directory is
+    one drive with its files' total size, the files inside it are not drives of their own."""
+    (tmp_path / "bag").mkdir()
+    (tmp_path / "bag" / "metadata.yaml").write_text("rosbag2_bagfile_information: {}\n")
+    (tmp_path / "bag" / "bag_0.mcap").write_bytes(b"12345")
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "drive.mcap").write_bytes(b"123")
+    refs = {r.uri.removeprefix(f"file://{tmp_path}/"): (r.kind, r.size) for r in expand_drives([f"file://{tmp_path}"])}
+    metadata_size = (tmp_path / "bag" / "metadata.yaml").stat().st_size
+    assert refs == {"bag": ("rosbag2", 5 + metadata_size), "sub/drive.mcap": ("mcap", 3)}
+
+
 def test_an_out_dir_inside_the_input_tree_is_not_read_as_drives(fleet: Path, tmp_path: Path) -> None:
     """The second run found the first one's recordings/*.replay.mcap as drives and failed on them."""
     tree = tmp_path / "tree"

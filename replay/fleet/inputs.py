@@ -276,15 +276,29 @@ def _remote(spec: str, storage_options: Mapping[str, Any]) -> Iterable[DriveRef]
                 found[f"{protocol}://{key}"] = _stamp(infos[key])
         return found
 
+    # each key's rosbag2 directory, if it lies in one: its nearest ancestor folder that is a bag
+    # (a set lookup per folder level, not a scan of every bag per key)
+    bags = set(rosbag2)
+    bag_of: dict[str, str] = {}
+    for key in keys:
+        folder = key
+        while "/" in folder:
+            folder = folder.rsplit("/", 1)[0]
+            if folder in bags:
+                bag_of[key] = folder
+                break
+    members_of: dict[str, list[str]] = {bag: [] for bag in rosbag2}
+    for key, bag in bag_of.items():
+        members_of[bag].append(key)
     for bag in rosbag2:
-        members = [k for k in keys if k.startswith(bag + "/")]
+        members = members_of[bag]
         size = sum(int(infos[k].get("size", 0)) for k in members)
         stamp = ";".join(_stamp(infos[k]) for k in members)
         ref = DriveRef(f"{protocol}://{bag}", "rosbag2", size=size, stamp=stamp)
         parent = bag.rsplit("/", 1)[0] if "/" in bag else ""
         yield DriveRef(ref.uri, ref.kind, size=size, stamp=stamp, beside=beside(parent, ref.stem))
     for key in keys:
-        if any(key.startswith(b + "/") for b in rosbag2) or not key.endswith(DRIVE_SUFFIXES):
+        if key in bag_of or not key.endswith(DRIVE_SUFFIXES):
             continue
         info = infos[key]
         ref = DriveRef(f"{protocol}://{key}", "mcap" if key.endswith(".mcap") else "bag",
