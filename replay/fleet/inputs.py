@@ -151,11 +151,17 @@ def _from_list(path: Path, storage_options: Mapping[str, Any], depth: int) -> It
         yield from refs
 
 
+#: What marks a ``replay batch --out-dir`` (replay/fleet/batch.py): its manifests folder, beside
+#: one of its recordings or per-frame tables folders.
+BATCH_MANIFESTS = "manifests"
+BATCH_OUTPUT_FOLDERS = ("recordings", "frames")
+
+
 def is_batch_output(folder: Path) -> bool:
     """A ``replay batch --out-dir`` (its manifests and recordings or tables): never searched for
     drives, since its ``recordings/*.replay.mcap`` are outputs (an out-dir inside the input tree
     made the next run fail on them)."""
-    return (folder / "manifests").is_dir() and any((folder / d).is_dir() for d in ("recordings", "frames"))
+    return (folder / BATCH_MANIFESTS).is_dir() and any((folder / d).is_dir() for d in BATCH_OUTPUT_FOLDERS)
 
 
 def _local(path: Path, explicit: bool) -> Iterable[DriveRef]:
@@ -245,8 +251,9 @@ def filesystem(uri: str, storage_options: Mapping[str, Any] | None = None) -> An
 def _outside_batch_outputs(keys: list[str]) -> list[str]:
     """*keys* without those under a ``replay batch --out-dir`` (:func:`is_batch_output`, by its keys)."""
     folders = {k.rsplit("/", 1)[0] for k in keys if "/" in k}
-    roots = [f[: -len("/manifests")] for f in folders if f.endswith("/manifests")]
-    roots = [r for r in roots if f"{r}/recordings" in folders or f"{r}/frames" in folders]
+    marker = "/" + BATCH_MANIFESTS
+    roots = [f[: -len(marker)] for f in folders if f.endswith(marker)]
+    roots = [r for r in roots if any(f"{r}/{d}" in folders for d in BATCH_OUTPUT_FOLDERS)]
     if not roots:
         return keys
     for root in roots:
