@@ -100,25 +100,7 @@ def _expand(spec: str, storage_options: Mapping[str, Any], depth: int) -> Iterab
     elif "://" in spec:
         yield from _remote(spec, storage_options)
     elif _GLOB_CHARS & set(spec):
-        # `**` follows symbolic links to folders, so a link back up the tree repeats it down to the
-        # system's limit: each real file once, under its shortest path
-        seen: set[str] = set()
-        output: dict[Path, bool] = {}  # folder -> is a batch output (matches share their folders)
-
-        def in_output(match: Path) -> bool:
-            for folder in match.parents:
-                if folder not in output:
-                    output[folder] = is_batch_output(folder)
-                if output[folder]:
-                    return True
-            return False
-
-        for match in sorted(glob.glob(spec, recursive=True), key=lambda m: (len(m), m)):
-            real = os.path.realpath(match)
-            if real in seen or in_output(Path(match)):
-                continue
-            seen.add(real)
-            yield from _local(Path(match), explicit=False)
+        yield from _from_glob(spec)
     else:
         path = Path(spec)
         try:
@@ -132,6 +114,29 @@ def _expand(spec: str, storage_options: Mapping[str, Any], depth: int) -> Iterab
 
             check_drive(path)
         yield from _local(path, explicit=True)
+
+
+def _from_glob(spec: str) -> Iterable[DriveRef]:
+    """The drives a glob pattern matches (``**`` recursing), each real file once."""
+    # `**` follows symbolic links to folders, so a link back up the tree repeats it down to the
+    # system's limit: each real file once, under its shortest path
+    seen: set[str] = set()
+    output: dict[Path, bool] = {}  # folder -> is a batch output (matches share their folders)
+
+    def in_output(match: Path) -> bool:
+        for folder in match.parents:
+            if folder not in output:
+                output[folder] = is_batch_output(folder)
+            if output[folder]:
+                return True
+        return False
+
+    for match in sorted(glob.glob(spec, recursive=True), key=lambda m: (len(m), m)):
+        real = os.path.realpath(match)
+        if real in seen or in_output(Path(match)):
+            continue
+        seen.add(real)
+        yield from _local(Path(match), explicit=False)
 
 
 def _from_list(path: Path, storage_options: Mapping[str, Any], depth: int) -> Iterable[DriveRef]:
