@@ -143,6 +143,14 @@ class Aligner:
         """The drive's projection once a valid fix was seen (the blocks carry it forward too)."""
         return self._projection
 
+    def reading_state(self) -> tuple[AlignStats, CanStats, LocalProjection | None]:
+        """What aligning a drive found, for the aligner of a process that did not read it."""
+        return self.stats, self.can_stats, self._projection
+
+    def adopt_reading(self, state: tuple[AlignStats, CanStats, LocalProjection | None]) -> None:
+        """Take over another aligner's :meth:`reading_state` (:mod:`replay.read_ahead`)."""
+        self.stats, self.can_stats, self._projection = state
+
     # --- the two ways out: blocks (the pipeline) and frames (notebooks, tests) ---
 
     def blocks(self, records: Iterable[DriveRecord]) -> Iterator[AlignedBlock]:

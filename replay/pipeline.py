@@ -44,6 +44,7 @@ from geo.rcs import RcDecision, RcsConfig, RoadBlock, RoadwayClassifier
 from replay.align import AlignedBlock, Aligner, FrameBundle
 from replay.can import CanDecoder
 from replay.labels import Labels
+from replay.read_ahead import ReadAhead
 from replay.records import Gap
 from replay.settings import Settings
 from replay.setup import EstimatorSetup, MapResolver
@@ -483,7 +484,9 @@ class DrivePipeline:
         block_frames: int | None = None,
         decoder: CanDecoder | None = None,
         explain: bool = False,
+        read_ahead: bool = False,
     ) -> None:
+        """*read_ahead*: read the drive in a child process, started now (:mod:`replay.read_ahead`)."""
         self.drive = drive
         self.setup = setup
         self.truth = truth
@@ -494,6 +497,7 @@ class DrivePipeline:
         self.features = self.front.features
         self.dss = DssStage(setup, self.front.external.states)
         self.explain = ExplainStage(setup) if explain else None
+        self._reader = ReadAhead(drive, self.front.aligner) if read_ahead else None
 
     @property
     def context(self) -> GeoContext | None:
@@ -506,8 +510,19 @@ class DrivePipeline:
 
     def blocks(self) -> Iterator[ResultBlock]:
         """One :class:`ResultBlock` per block of frames of the drive, in time order."""
-        for aligned in self.front.aligner.blocks(self.drive.records()):
+        for aligned in self._aligned():
             yield self.process(aligned)
+
+    def _aligned(self) -> Iterator[AlignedBlock]:
+        """Step 1: the drive's aligned blocks, from the reading process or read here."""
+        if self._reader is not None:
+            return self._reader.blocks()
+        return self.front.aligner.blocks(self.drive.records())
+
+    def close(self) -> None:
+        """Stop the reading process, if there is one and it has not finished."""
+        if self._reader is not None:
+            self._reader.close()
 
     def frames(self) -> Iterator[FrameResult]:
         """The same frame by frame."""

@@ -27,6 +27,7 @@ from replay.explain import StretchExplainer
 from replay.labels import require_overlap
 from replay.outputs import atomic_write, check_drive, check_interrupted, guard_run, verify_rrd
 from replay.pipeline import DrivePipeline, ResultBlock
+from replay.read_ahead import worth_reading_ahead
 from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink, default_views
 from replay.sources import Drive, camera_name, open_drive
@@ -224,9 +225,12 @@ def replay_one(
         truth = truth_for(args.labels, drive_path)
         require_overlap(truth, drive)
         road_map = map_source(args.map, drive_path)
+        # the reading process is forked here, before the recording's threads start (replay.read_ahead)
         pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs,
-                                 decoder=decoder_for(drive_path, setup), explain=True)
-        with atomic_write(out, verify=verify_rrd, what="recording", pipe=True) as partial:
+                                 decoder=decoder_for(drive_path, setup), explain=True,
+                                 read_ahead=worth_reading_ahead())
+        with contextlib.closing(pipeline), \
+                atomic_write(out, verify=verify_rrd, what="recording", pipe=True) as partial:
             tiles = not getattr(args, "no_tiles", False)
             stream = open_recording(partial, drive, setup, have_truth=truth is not None,
                                     spawn=args.spawn, serve=args.serve, bind=args.bind, tiles=tiles)

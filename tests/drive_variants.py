@@ -249,3 +249,16 @@ def expected_stream(drive: RichDrive) -> Stream:
             "lat_accel": np.array([m[2][1] for m in drive.imu]),
         }
     return Stream(list(drive.gps), list(drive.images), list(drive.texts), [], rows, imu, [], False, "")
+
+
+def mcap_chunk_bounds(path: Path) -> list[int]:
+    """The start and end offsets of every chunk of an MCAP file, sorted (from its summary)."""
+    from mcap.reader import make_reader
+
+    with path.open("rb") as f:
+        summary = make_reader(f).get_summary()
+    assert summary is not None
+    bounds = []
+    for chunk in summary.chunk_indexes:
+        bounds += [chunk.chunk_start_offset, chunk.chunk_start_offset + chunk.chunk_length]
+    return sorted(set(bounds))

@@ -27,6 +27,7 @@ from drive_variants import (
     RichDrive,
     Stream,
     expected_stream,
+    mcap_chunk_bounds,
     normal_form,
     rewrite_mcap,
     rich_drive,
@@ -118,18 +119,6 @@ def sources(drive: RichDrive, tmp_path_factory: pytest.TempPathFactory) -> dict[
 
 #: Files whose chunks carry CRCs: a flip inside them is detected, never read as data.
 WITH_CRCS = {"mcap-zstd", "mcap-lz4", "mcap-none"}
-
-
-def mcap_chunk_bounds(path: Path) -> list[int]:
-    from mcap.reader import make_reader
-
-    with path.open("rb") as f:
-        summary = make_reader(f).get_summary()
-    assert summary is not None
-    bounds = []
-    for chunk in summary.chunk_indexes:
-        bounds += [chunk.chunk_start_offset, chunk.chunk_start_offset + chunk.chunk_length]
-    return sorted(set(bounds))
 
 
 def mcap_summary_start(path: Path) -> int:

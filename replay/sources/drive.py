@@ -156,6 +156,7 @@ class Drive:
         self.path = path
         self.kind = kind
         self.config = config
+        self.overrides: dict[str, str] = dict(overrides)  # role -> topic, as asked (replay.read_ahead)
         self._container: Container | None = container
         self.files: tuple[Path, ...] = container.files
         self.start_ns = container.start_ns
@@ -296,6 +297,19 @@ class Drive:
             self._warn(f"{what} only in part: {self.read_report}")
         if first is not None:
             self.start_ns, self.end_ns = first, max(first, last)
+
+    #: What :meth:`records` finds and leaves on the drive once it is exhausted.
+    _READING = ("warnings", "_cut_warning", "undecodable", "undecodable_can", "late_records", "read_report",
+                "timeline", "partial", "start_ns", "end_ns")
+
+    def reading_state(self) -> dict[str, object]:
+        """What reading found (warnings, report, span ...), for another Drive of the same file."""
+        return {name: getattr(self, name) for name in self._READING}
+
+    def adopt_reading(self, state: Mapping[str, object]) -> None:
+        """Take over what another Drive of this file found reading it (:mod:`replay.read_ahead`)."""
+        for name in self._READING:
+            setattr(self, name, state[name])
 
     # --- lifecycle ----------------------------------------------------------------------------
 

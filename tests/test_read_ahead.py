@@ -1,0 +1,147 @@
+"""Reading ahead in a child process gives the very blocks, warnings and report of reading here.
+
+The bundled drives and damaged copies of one (cut in the middle, a corrupt chunk), each read both
+ways through the whole pipeline; an error in the child reaches the parent as the same exception;
+a run that stops early leaves no reading process behind; and ``replay DRIVE`` writes the same
+recording either way.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from drive_variants import mcap_chunk_bounds
+from rrd_helpers import read_recording
+
+from estimator.dss_config import DssConfiguration
+from estimator.models import MetastateModels
+from replay.can import CanDecoder
+from replay.errors import DriveError
+from replay.pipeline import DrivePipeline, ResultBlock
+from replay.read_ahead import worth_reading_ahead
+from replay.settings import Settings
+from replay.setup import EstimatorSetup, map_source, shipped_models_path, truth_for
+from replay.sources import open_drive
+
+RECORDINGS = Path(__file__).resolve().parents[1] / "recordings"
+
+pytestmark = pytest.mark.skipif("fork" not in __import__("multiprocessing").get_all_start_methods(),
+                                reason="reading ahead forks")
+
+
+@functools.cache
+def setup() -> EstimatorSetup:
+    return EstimatorSetup(CanDecoder.from_files(), MetastateModels.load(shipped_models_path()),
+                          DssConfiguration.load(), Settings())
+
+
+def replay_blocks(path: Path, *, read_ahead: bool) -> tuple[list[ResultBlock], dict[str, object], list[str]]:
+    """Every result block of *path*, what the drive says once read, and the pipeline's warnings."""
+    with open_drive(path) as drive:
+        pipeline = DrivePipeline(drive, setup(), road_map=map_source(None, path), truth=truth_for(None, path),
+                                 explain=True, read_ahead=read_ahead)
+        try:
+            blocks = list(pipeline.blocks())
+        finally:
+            pipeline.close()
+        return blocks, drive.reading_state(), pipeline.warnings()
+
+
+def assert_same_run(here: tuple[list[ResultBlock], dict[str, object], list[str]],
+                    ahead: tuple[list[ResultBlock], dict[str, object], list[str]]) -> None:
+    blocks, state, warnings = here
+    blocks_ahead, state_ahead, warnings_ahead = ahead
+    assert len(blocks_ahead) == len(blocks)
+    for a, b in zip(blocks, blocks_ahead, strict=True):
+        for name in ("t_ns", "index", "signals", "ages_s"):
+            np.testing.assert_array_equal(getattr(a.observations, name), getattr(b.observations, name))
+        assert a.aligned.fixes == b.aligned.fixes
+        assert a.aligned.images == b.aligned.images
+        assert a.aligned.texts == b.aligned.texts
+        assert a.aligned.projection == b.aligned.projection
+        assert a.gap == b.gap
+        assert a.dss.estimate == b.dss.estimate
+        np.testing.assert_array_equal(a.dss.loglik, b.dss.loglik)
+        assert a.explain is not None and b.explain is not None
+        np.testing.assert_array_equal(a.explain.parts, b.explain.parts)
+        assert [(e.frame, e.kind) for e in a.events] == [(e.frame, e.kind) for e in b.events]
+    assert state_ahead == state
+    assert warnings_ahead == warnings
+
+
+@pytest.mark.parametrize("stem", ["short_city", "demo_helsinki"])
+def test_a_bundled_drive_read_ahead_is_the_same_run(stem: str) -> None:
+    path = RECORDINGS / f"{stem}.mcap"
+    here = replay_blocks(path, read_ahead=False)
+    assert len(here[0]) > 3 and here[0][0].aligned.projection is not None
+    assert_same_run(here, replay_blocks(path, read_ahead=True))
+
+
+def test_a_damaged_drive_read_ahead_says_what_reading_here_says(tmp_path: Path) -> None:
+    source = (RECORDINGS / "short_city.mcap").read_bytes()
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(source[: len(source) * 2 // 3])  # summary and footer lost, the rest read by a scan
+    corrupt = tmp_path / "corrupt.mcap"
+    bounds = mcap_chunk_bounds(RECORDINGS / "short_city.mcap")
+    middle = (bounds[len(bounds) // 2] + bounds[len(bounds) // 2 + 1]) // 2
+    data = bytearray(source)
+    data[middle : middle + 16] = bytes(16)  # a corrupt chunk: its data is lost, the rest is read
+    corrupt.write_bytes(bytes(data))
+    for path in (cut, corrupt):
+        here = replay_blocks(path, read_ahead=False)
+        assert here[1]["partial"], path
+        assert_same_run(here, replay_blocks(path, read_ahead=True))
+
+
+def test_an_error_in_the_reading_process_is_raised_here(tmp_path: Path) -> None:
+    path = tmp_path / "drive.mcap"
+    shutil.copy(RECORDINGS / "short_city.mcap", path)
+    with open_drive(path) as drive:
+        # the child opens the drive again: by then the file is no longer a drive
+        path.write_bytes(b"not a drive at all")
+        pipeline = DrivePipeline(drive, setup(), read_ahead=True)
+        with pytest.raises(DriveError, match=r"drive\.mcap: not a drive"):
+            list(pipeline.blocks())
+        pipeline.close()
+
+
+def test_a_run_that_stops_early_leaves_no_reading_process() -> None:
+    path = RECORDINGS / "demo_helsinki.mcap"
+    with open_drive(path) as drive:
+        pipeline = DrivePipeline(drive, setup(), read_ahead=True)
+        blocks = pipeline.blocks()
+        next(blocks)
+        process = pipeline._reader._process  # type: ignore[union-attr]
+        assert process.is_alive()
+        blocks.close()  # the consumer gave up (an error in the sink, Ctrl-C)
+        assert not process.is_alive()
+        pipeline.close()  # and closing again is harmless
+
+
+def test_replay_writes_the_same_recording_read_ahead_or_not(tmp_path: Path) -> None:
+    """The CLI end to end (the child's fork included): every entity's rows, read back from the files."""
+    recordings = {}
+    for flag in ("0", "1"):
+        out = tmp_path / f"ahead{flag}.rrd"
+        env = {**os.environ, "REPLAY_READ_AHEAD": flag, "RERUN_ANALYTICS": "0"}
+        drive = RECORDINGS / "short_city.mcap"
+        subprocess.run([sys.executable, "-m", "replay.cli", str(drive), "-o", str(out), "-q"],
+                       check=True, env=env, timeout=120)
+        recordings[flag] = {
+            path: [{k: v for k, v in row.items() if not k.startswith("log_")}
+                   for row in entity.static + entity.rows]
+            for path, entity in read_recording(out).items()
+            if path != "/__properties"  # the recording's own metadata: the wall clock at its start
+        }
+    assert worth_reading_ahead() or len(os.sched_getaffinity(0)) < 2
+    assert {"/dss/estimate", "/explain/hidden_state", "/vehicle/gps", "/css/speed"} <= recordings["1"].keys()
+    assert recordings["1"].keys() == recordings["0"].keys()
+    for path, rows in recordings["0"].items():
+        assert recordings["1"][path] == rows, path
