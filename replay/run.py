@@ -154,6 +154,9 @@ def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_trut
     import rerun as rr
 
     from replay.blueprint import default_blueprint
+    from replay.sink.columns import spare_pandas_import
+
+    spare_pandas_import()
 
     recording_id = (setup.provenance.recording_id(drive.path) if setup.provenance is not None
                     else f"replay-{drive.path.name}")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import math
+import os
 import shutil
 import subprocess
 import sys
@@ -274,3 +275,28 @@ def test_null_sink_is_the_protocol(rng: np.random.Generator) -> None:
     public = {n for n in dir(Sink) if not n.startswith("_")}
     assert public <= {n for n in dir(NullSink) if not n.startswith("_")}
     assert public <= {n for n in dir(RerunSink) if not n.startswith("_")}
+
+
+def test_a_recording_spares_the_pandas_import_and_pandas_still_works_after(tmp_path: Path) -> None:
+    """``replay DRIVE`` never imports pandas (0.3 s of start-up): pyarrow's first probe for pandas
+    objects is answered "no pandas" (replay.sink.columns.spare_pandas_import). A pyarrow that did not
+    import pandas later, when a table is converted, would break the tables: this pins that it does."""
+    out = tmp_path / "short_city.rrd"
+    drive = Path(__file__).resolve().parents[1] / "recordings" / "short_city.mcap"
+    script = f"""
+import sys
+from replay.cli import main
+main([{str(drive)!r}, "-o", {str(out)!r}, "-q"])
+assert "pandas" not in sys.modules, "the replay imported pandas"
+import pandas as pd
+import pyarrow as pa
+frame = pa.table({{"speed": [1.5, 2.5], "maneuver": ["Stop", "Straight"]}}).to_pandas()
+assert list(frame["maneuver"]) == ["Stop", "Straight"]
+back = pa.Table.from_pandas(pd.DataFrame({{"c": pd.Categorical(["a", "b"])}}))
+assert str(back.schema.field("c").type).startswith("dictionary"), back.schema
+series = pa.array(pd.Series([1, None], dtype="Int64"))  # an extension array: pandas-aware again
+assert series.null_count == 1 and str(series.type) == "int64", series.type
+"""
+    env = {**os.environ, "RERUN_ANALYTICS": "0"}
+    subprocess.run([sys.executable, "-c", script], check=True, env=env, timeout=120)
+    assert out.stat().st_size > 10_000

@@ -7,16 +7,47 @@ stream has written the chunk, and the buffers are reused.
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Sequence
+from importlib.machinery import ModuleSpec
 from typing import Any
 
 import numpy as np
+import pyarrow as pa
 import rerun as rr
 
 from replay import entities as ep
 
 #: Cells of :class:`GappedSeries`: no row, a row with a value, an empty row (a break in the plot).
 NO_ROW, VALUE, GAP = 0, 1, 2
+
+
+class _WithheldPandas:
+    """An import finder that says pandas is not installed (for :func:`spare_pandas_import`)."""
+
+    def find_spec(self, name: str, path: object = None, target: object = None) -> ModuleSpec | None:
+        if name == "pandas" or name.startswith("pandas."):
+            raise ModuleNotFoundError("pandas withheld from pyarrow's first probe", name=name)
+        return None
+
+
+def spare_pandas_import() -> None:
+    """Spare a recording's process the 0.3 s import of pandas.
+
+    The first time pyarrow is given a Python list (Rerun does it for every archetype) it imports
+    pandas, only to ask whether the list is a pandas object. A recording never holds one, so that
+    first probe is answered "no pandas" here (pandas is withheld while it runs). pyarrow still
+    imports pandas as soon as something asks for it (``to_pandas``, ``Table.from_pandas``: it
+    retries the import then; ``tests/test_sink.py`` pins that). Does nothing once pandas is loaded.
+    """
+    if "pandas" in sys.modules:
+        return
+    finder = _WithheldPandas()
+    sys.meta_path.insert(0, finder)
+    try:
+        pa.array([0])  # the probe: pyarrow remembers its answer for the process
+    finally:
+        sys.meta_path.remove(finder)
 
 
 def time_columns(frames: np.ndarray, times: np.ndarray) -> list[rr.TimeColumn]:
