@@ -177,9 +177,10 @@ def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_trut
 
 #: The gRPC port of ``--serve`` (Rerun's default).
 SERVE_PORT = 9876
-#: Frames the recording's views buffer before they send: 5 minutes at 10 Hz into a file (fewer,
-#: larger chunks); 1 minute when a viewer watches it live (--spawn, --serve).
-FLUSH_FRAMES = 3000
+#: Frames the recording's views buffer before they send: 20 minutes at 10 Hz into a file (each send
+#: costs ~0.5 ms of Rerun's Python per entity: 5 minutes cost 0.3 s more an hour; the buffers hold
+#: ~15 MB); 1 minute when a viewer watches it live (--spawn, --serve).
+FLUSH_FRAMES = 12000
 LIVE_FLUSH_FRAMES = 600
 
 

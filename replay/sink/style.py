@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from typing import Literal
 
@@ -76,6 +77,7 @@ def rc_color(name: str) -> Rgb:
     return RC_COLORS.get(name, UNKNOWN_COLOR)
 
 
+@functools.lru_cache(maxsize=256)  # called per image, with the one or two formats a drive has
 def compressed_media_type(encoding: str) -> str | None:
     """The media type of a ``CompressedImage.format`` such as ``jpeg`` or ``rgb8; jpeg compressed``."""
     encoding = encoding.strip().lower()

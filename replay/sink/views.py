@@ -543,10 +543,9 @@ class CameraView:
         self.skipped: dict[tuple[str, str], int] = {}
 
     def add(self, block: ResultBlock) -> None:
-        frames = block.observations.index
-        for i, images in enumerate(block.aligned.images):
+        for frame, images in zip(block.observations.index.tolist(), block.aligned.images, strict=True):
             for image in images:
-                self._add(int(frames[i]), image)
+                self._add(frame, image)
 
     def _add(self, frame: int, image: CameraImage) -> None:
         path = ep.camera_path(image.camera)
