@@ -135,27 +135,45 @@ class RoadMap:
     @classmethod
     def load(cls, path: str | Path) -> RoadMap:
         """Read an OSM PBF or XML file; raises :class:`MapError` naming the file."""
-        path = Path(path)
-        if not path.is_file():
-            raise MapError(f"{path}: map file not found")
-        node_locations, raw_ways = _read_osm(path)
-        ways = tuple(w for raw in raw_ways for w in _build_ways(raw, node_locations))
-        if not ways:
-            raise MapError(f"{path}: no drivable roads (highway=motorway..service) in the map file")
-        intersections = _find_intersections(ways)
-        all_lat = np.concatenate([w.lat for w in ways])
-        all_lon = np.concatenate([w.lon for w in ways])
-        bounds = Bounds(
-            float(all_lat.min()), float(all_lon.min()), float(all_lat.max()), float(all_lon.max())
-        )
-        logger.info("%s: %d ways, %d intersections", path, len(ways), len(intersections))
-        return cls(path=path, ways=ways, intersections=intersections, bounds=bounds)
+        return cls.from_ways(read_ways(path))
+
+    @classmethod
+    def from_ways(cls, read: MapWays) -> RoadMap:
+        """The map of ways already read (:func:`read_ways`): its intersections found."""
+        intersections = _find_intersections(read.ways)
+        logger.info("%s: %d ways, %d intersections", read.path, len(read.ways), len(intersections))
+        return cls(path=read.path, ways=read.ways, intersections=intersections, bounds=read.bounds)
 
     def intersection_by_id(self, node_id: int) -> Intersection:
         for inter in self.intersections:
             if inter.id == node_id:
                 return inter
         raise KeyError(node_id)
+
+
+@dataclass(frozen=True, eq=False)
+class MapWays:
+    """The drivable ways of one OSM file and their bounds: enough to tell whether the map covers a
+    drive, before its intersections are found (which costs more than reading it)."""
+
+    path: Path
+    ways: tuple[Way, ...]
+    bounds: Bounds
+
+
+def read_ways(path: str | Path) -> MapWays:
+    """The drivable ways of an OSM PBF or XML file; raises :class:`MapError` naming the file."""
+    path = Path(path)
+    if not path.is_file():
+        raise MapError(f"{path}: map file not found")
+    node_locations, raw_ways = _read_osm(path)
+    ways = tuple(w for raw in raw_ways for w in _build_ways(raw, node_locations))
+    if not ways:
+        raise MapError(f"{path}: no drivable roads (highway=motorway..service) in the map file")
+    all_lat = np.concatenate([w.lat for w in ways])
+    all_lon = np.concatenate([w.lon for w in ways])
+    bounds = Bounds(float(all_lat.min()), float(all_lon.min()), float(all_lat.max()), float(all_lon.max()))
+    return MapWays(path, ways, bounds)
 
 
 @dataclass(frozen=True)

@@ -18,7 +18,7 @@ from typing import Any
 
 from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
-from geo.osm_map import RoadMap
+from geo.osm_map import MapWays, RoadMap, read_ways
 from replay.beside import is_file, maps_in
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError, UsageError
@@ -175,10 +175,16 @@ def labels_beside(drive_path: Path) -> Path | None:
 
 
 @functools.lru_cache(maxsize=8)
+def _read_ways(path: Path, mtime_ns: int) -> MapWays:
+    """A map file's ways read once per run (``replay eval`` resolves one per drive, mostly the
+    same files); the modification time in the key reloads a file that changed."""
+    return read_ways(path)
+
+
+@functools.lru_cache(maxsize=8)
 def _load_map(path: Path, mtime_ns: int) -> RoadMap:
-    """A map file read once per run (``replay eval`` resolves one per drive, mostly the same files);
-    the modification time in the key reloads a file that changed."""
-    return RoadMap.load(path)
+    """The map of a file (its intersections found), once per run."""
+    return RoadMap.from_ways(_read_ways(path, mtime_ns))
 
 
 def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver | None:
@@ -199,10 +205,11 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
 
     def resolve(lat: float, lon: float) -> RoadMap | None:
         for path in candidates:
-            road_map = _load_map(path.resolve(), path.stat().st_mtime_ns)
-            if road_map.bounds.contains(lat, lon, margin_deg=0.002):
+            key = path.resolve(), path.stat().st_mtime_ns
+            # the bounds first: the intersections only of the map that is used
+            if _read_ways(*key).bounds.contains(lat, lon, margin_deg=0.002):
                 log.info("using map %s (contains the first fix %.5f, %.5f)", path, lat, lon)
-                return road_map
+                return _load_map(*key)
         return None  # LocateStage says so, as one of the drive's warnings
 
     return resolve

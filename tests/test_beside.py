@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 from pathlib import Path
 
 from replay.beside import maps_in
@@ -43,3 +44,23 @@ def test_the_listing_of_an_unchanged_folder_is_kept(tmp_path: Path) -> None:
     (tmp_path / "b.osm").write_bytes(b"")
     os.utime(tmp_path, ns=(stamp, stamp))
     assert maps_in(tmp_path) is first
+
+
+def test_only_the_map_that_covers_the_drive_is_built(tmp_path: Path) -> None:
+    """Every map beside a drive is read for its bounds; only the one containing the first fix has
+    its intersections found (the costly part), and it is the one the resolver gives."""
+    from replay import setup as setup_module
+
+    recordings = Path(__file__).resolve().parents[1] / "recordings"
+    for name in ("braunschweig.osm", "e18_motorway.osm", "helsinki_centre.osm.pbf"):
+        shutil.copy(recordings / name, tmp_path / name)
+    drive = tmp_path / "drive.mcap"
+    resolve = setup_module.map_source(None, drive)
+    assert callable(resolve)
+    setup_module._load_map.cache_clear()
+    road_map = resolve(60.1699, 24.9384)  # central Helsinki
+    assert road_map is not None and road_map.path.name == "helsinki_centre.osm.pbf"
+    assert road_map.intersections
+    assert setup_module._load_map.cache_info().currsize == 1  # the other two: bounds only
+    assert resolve(0.5, 0.5) is None  # nowhere near any of them
+    assert setup_module._load_map.cache_info().currsize == 1
