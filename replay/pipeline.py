@@ -25,8 +25,8 @@ pipeline keeps no history, so memory stays flat in the drive's length.
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
+from collections.abc import Generator, Iterator, Mapping
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -41,14 +41,14 @@ from geo.external import ExternalStates
 from geo.osm_map import RoadMap
 from geo.projection import LocalProjection
 from geo.rcs import RcDecision, RcsConfig, RoadBlock, RoadwayClassifier
-from replay.align import AlignedBlock, Aligner, FrameBundle
-from replay.can import CanDecoder
+from replay.ahead import Ahead
+from replay.align import AlignedBlock, Aligner, AlignStats, FrameBundle
+from replay.can import CanDecoder, CanStats
 from replay.labels import Labels
-from replay.read_ahead import ReadAhead
 from replay.records import Gap
 from replay.settings import Settings
 from replay.setup import EstimatorSetup, MapResolver
-from replay.sources import Drive
+from replay.sources import Drive, open_drive
 
 log = logging.getLogger(__name__)
 
@@ -260,6 +260,7 @@ class ExternalStage:
     def __init__(self, ecs: str | None, tcs: str | None) -> None:
         self.states = ExternalStates.create(ecs=ecs, tcs=tcs)
         self._rc = RC_UNKNOWN
+        self._found: list[str] | None = None
 
     def run(self, block: AlignedBlock, road: RoadBlock | None) -> ExternalBlock:
         rcs, ecs, tcs = [], [], []
@@ -281,7 +282,11 @@ class ExternalStage:
 
     @property
     def warnings(self) -> list[str]:
-        return self.states.warnings
+        return self._found if self._found is not None else self.states.warnings
+
+    def adopt_warnings(self, lines: list[str]) -> None:
+        """What another process's stage found in this drive (:mod:`replay.ahead`)."""
+        self._found = list(lines)
 
 
 class FeatureStage:
@@ -408,6 +413,36 @@ class FrontBlock:
     features: np.ndarray
 
 
+@dataclass(frozen=True, slots=True, eq=False)
+class EstimatedBlock:
+    """Steps 1-7 of one block: the continuous front and the DSS (what the child process sends)."""
+
+    front: FrontBlock
+    dss: DssFrames
+    events: tuple[DssEvent, ...]  # grafts, prunes and resets, in order, with their frames
+
+    def without_context(self) -> EstimatedBlock:
+        """The block without the drive's context (sent once, not with every block)."""
+        aligned = replace(self.front.aligned, projection=None)
+        return replace(self, front=replace(self.front, aligned=aligned, context=None))
+
+    def with_context(self, context: GeoContext | None) -> EstimatedBlock:
+        """:meth:`without_context` undone (the projection is the context's from the first fix on)."""
+        projection = context.projection if context is not None else None
+        aligned = replace(self.front.aligned, projection=projection)
+        return replace(self, front=replace(self.front, aligned=aligned, context=context))
+
+
+@dataclass(frozen=True, slots=True)
+class FrontFound:
+    """What steps 1-7 found in a drive, for the process that did not run them."""
+
+    drive: dict[str, object]  #: Drive.reading_state()
+    aligner: tuple[AlignStats, CanStats, LocalProjection | None]  #: Aligner.reading_state()
+    locate_warnings: list[str]
+    external_warnings: list[str]
+
+
 class ContinuousFront:
     """Steps 1-6: alignment, location, CSS, RC, external states and features.
 
@@ -484,9 +519,9 @@ class DrivePipeline:
         block_frames: int | None = None,
         decoder: CanDecoder | None = None,
         explain: bool = False,
-        read_ahead: bool = False,
+        ahead: bool = False,
     ) -> None:
-        """*read_ahead*: read the drive in a child process, started now (:mod:`replay.read_ahead`)."""
+        """*ahead*: steps 1-7 run in a child process, started now (:mod:`replay.ahead`)."""
         self.drive = drive
         self.setup = setup
         self.truth = truth
@@ -497,7 +532,9 @@ class DrivePipeline:
         self.features = self.front.features
         self.dss = DssStage(setup, self.front.external.states)
         self.explain = ExplainStage(setup) if explain else None
-        self._reader = ReadAhead(drive, self.front.aligner) if read_ahead else None
+        # last: the child starts from the pipeline as it is now
+        self._ahead = (Ahead(self._estimate_in_child, path=drive.path, name=f"replay {drive.path.name}")
+                       if ahead else None)
 
     @property
     def context(self) -> GeoContext | None:
@@ -510,19 +547,14 @@ class DrivePipeline:
 
     def blocks(self) -> Iterator[ResultBlock]:
         """One :class:`ResultBlock` per block of frames of the drive, in time order."""
-        for aligned in self._aligned():
-            yield self.process(aligned)
-
-    def _aligned(self) -> Iterator[AlignedBlock]:
-        """Step 1: the drive's aligned blocks, from the reading process or read here."""
-        if self._reader is not None:
-            return self._reader.blocks()
-        return self.front.aligner.blocks(self.drive.records())
+        estimated = self._from_child(self._ahead) if self._ahead is not None else self._estimated_here()
+        for block in estimated:
+            yield self._finish(block)
 
     def close(self) -> None:
-        """Stop the reading process, if there is one and it has not finished."""
-        if self._reader is not None:
-            self._reader.close()
+        """Stop the child process, if there is one and it has not finished."""
+        if self._ahead is not None:
+            self._ahead.close()
 
     def frames(self) -> Iterator[FrameResult]:
         """The same frame by frame."""
@@ -532,16 +564,72 @@ class DrivePipeline:
     def process(self, aligned: AlignedBlock) -> ResultBlock:
         """The named steps for one block: the continuous front (1-6), the DSS (7), the truth (8),
         the attribution (9, when asked for)."""
+        return self._finish(self.estimate(aligned))
+
+    def estimate(self, aligned: AlignedBlock) -> EstimatedBlock:
+        """Steps 1-7 for one block: the continuous front and the DSS."""
         front = self.front.process(aligned)
         obs = aligned.observations
         events: list[DssEvent] = []
         if aligned.gap is not None:
             events.append(self.dss.restart(int(obs.t_ns[0]), int(obs.index[0]), aligned.gap))
         dss = self.dss.run(obs, front.features, front.external, events)
+        return EstimatedBlock(front, dss, tuple(events))
+
+    def _finish(self, block: EstimatedBlock) -> ResultBlock:
+        """Steps 8-9: the truth and the attribution."""
+        front, dss = block.front, block.dss
+        obs = front.aligned.observations
         truth = self.truth.truth_at(obs.t_ns) if self.truth is not None else None
         explain = self.explain.run(front.features, dss) if self.explain is not None else None
-        return ResultBlock(aligned, front.context, front.css, front.road, front.external, self.features.names,
-                           front.features, dss, tuple(events), truth, explain)
+        return ResultBlock(front.aligned, front.context, front.css, front.road, front.external,
+                           self.features.names, front.features, dss, block.events, truth, explain)
+
+    # -- steps 1-7 here, or in the child process (replay.ahead) ------------------------------
+    def _estimated_here(self) -> Iterator[EstimatedBlock]:
+        for aligned in self.front.aligner.blocks(self.drive.records()):
+            yield self.estimate(aligned)
+
+    def _estimate_in_child(self) -> Generator[tuple[EstimatedBlock, GeoContext | None], None, FrontFound]:
+        """In the child: the drive opened again (its own files), steps 1-7 on each block. The
+        context crosses once, without its classifier (it stays with the roadway stage, here)."""
+        drive = self.drive
+        with open_drive(drive.path, drive.overrides, timeline=drive.config) as own:
+            sent: GeoContext | None = None
+            for aligned in self.front.aligner.blocks(own.records()):
+                block = self.estimate(aligned)
+                context = block.front.context
+                new = None
+                if context is not None and context is not sent:
+                    new, sent = GeoContext(context.projection, context.road_map, None), context
+                yield block.without_context(), new
+            front = self.front
+            return FrontFound(own.reading_state(), front.aligner.reading_state(), list(front.locate.warnings),
+                              list(front.external.warnings))
+
+    def _from_child(self, ahead: Ahead[tuple[EstimatedBlock, GeoContext | None], FrontFound]
+                    ) -> Iterator[EstimatedBlock]:
+        """The child's blocks with their context again; then what it found, taken over here."""
+        context: GeoContext | None = None
+        items = ahead.items()
+        try:
+            while True:
+                try:
+                    block, new = next(items)
+                except StopIteration as stop:
+                    found: FrontFound = stop.value
+                    break
+                if new is not None:
+                    context = new
+                yield block.with_context(context)
+        finally:
+            items.close()  # an early stop (an error in the sink, Ctrl-C) ends the child now
+        front = self.front
+        self.drive.adopt_reading(found.drive)
+        front.aligner.adopt_reading(found.aligner)
+        front.locate.warnings[:] = found.locate_warnings
+        front.external.adopt_warnings(found.external_warnings)
+        front.locate.context = context
 
     def warnings(self) -> list[str]:
         """What the drive's data lacked or held that could not be used, one line each (no repeats)."""

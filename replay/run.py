@@ -21,13 +21,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from replay.ahead import worth_running_ahead
 from replay.errors import DriveError, UsageError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.explain import StretchExplainer
 from replay.labels import require_overlap
 from replay.outputs import atomic_write, check_drive, check_interrupted, guard_run, verify_rrd
 from replay.pipeline import DrivePipeline, ResultBlock
-from replay.read_ahead import worth_reading_ahead
 from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, output_path, truth_for
 from replay.sink import RerunSink, Sink, default_views
 from replay.sources import Drive, camera_name, open_drive
@@ -229,10 +229,10 @@ def replay_one(
         truth = truth_for(args.labels, drive_path)
         require_overlap(truth, drive)
         road_map = map_source(args.map, drive_path)
-        # the reading process is forked here, before the recording's threads start (replay.read_ahead)
+        # steps 1-7 are forked off here, before the recording's threads start (replay.ahead)
         pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs,
                                  decoder=decoder_for(drive_path, setup), explain=True,
-                                 read_ahead=worth_reading_ahead())
+                                 ahead=worth_running_ahead())
         with contextlib.closing(pipeline), \
                 atomic_write(out, verify=verify_rrd, what="recording", pipe=True) as partial:
             tiles = not getattr(args, "no_tiles", False)

@@ -1,4 +1,5 @@
-"""Reading ahead in a child process gives the very blocks, warnings and report of reading here.
+"""Running steps 1-7 ahead in a child process gives the very blocks, warnings and report of
+running them here.
 
 The bundled drives and damaged copies of one (cut in the middle, a corrupt chunk), each read both
 ways through the whole pipeline; an error in the child reaches the parent as the same exception;
@@ -9,10 +10,12 @@ recording either way.
 from __future__ import annotations
 
 import functools
+import logging
 import os
 import shutil
 import subprocess
 import sys
+from collections.abc import Generator
 from pathlib import Path
 
 import numpy as np
@@ -22,18 +25,19 @@ from rrd_helpers import read_recording
 
 from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
+from replay.ahead import Ahead, worth_running_ahead
 from replay.can import CanDecoder
 from replay.errors import DriveError
 from replay.pipeline import DrivePipeline, ResultBlock
-from replay.read_ahead import worth_reading_ahead
 from replay.settings import Settings
 from replay.setup import EstimatorSetup, map_source, shipped_models_path, truth_for
 from replay.sources import open_drive
+from replay.terminal import collect_warnings
 
 RECORDINGS = Path(__file__).resolve().parents[1] / "recordings"
 
 pytestmark = pytest.mark.skipif("fork" not in __import__("multiprocessing").get_all_start_methods(),
-                                reason="reading ahead forks")
+                                reason="running ahead forks")
 
 
 @functools.cache
@@ -42,11 +46,11 @@ def setup() -> EstimatorSetup:
                           DssConfiguration.load(), Settings())
 
 
-def replay_blocks(path: Path, *, read_ahead: bool) -> tuple[list[ResultBlock], dict[str, object], list[str]]:
+def replay_blocks(path: Path, *, ahead: bool) -> tuple[list[ResultBlock], dict[str, object], list[str]]:
     """Every result block of *path*, what the drive says once read, and the pipeline's warnings."""
     with open_drive(path) as drive:
         pipeline = DrivePipeline(drive, setup(), road_map=map_source(None, path), truth=truth_for(None, path),
-                                 explain=True, read_ahead=read_ahead)
+                                 explain=True, ahead=ahead)
         try:
             blocks = list(pipeline.blocks())
         finally:
@@ -67,8 +71,27 @@ def assert_same_run(here: tuple[list[ResultBlock], dict[str, object], list[str]]
         assert a.aligned.texts == b.aligned.texts
         assert a.aligned.projection == b.aligned.projection
         assert a.gap == b.gap
+        np.testing.assert_array_equal(a.css.x, b.css.x)
+        np.testing.assert_array_equal(a.css.variances, b.css.variances)
+        np.testing.assert_array_equal(a.features, b.features)
+        assert (a.road is None) == (b.road is None)
+        if a.road is not None and b.road is not None:
+            assert a.road.state.tolist() == b.road.state.tolist()
+            assert a.road.basis.tolist() == b.road.basis.tolist()
+        for name in ("rc", "ecs", "tcs"):
+            assert getattr(a.external, name) == getattr(b.external, name)
+        assert (a.context is None) == (b.context is None)
+        if a.context is not None and b.context is not None:
+            assert a.context.projection == b.context.projection
+            assert (a.context.road_map is None) == (b.context.road_map is None)
+            if a.context.road_map is not None and b.context.road_map is not None:
+                assert a.context.road_map.path == b.context.road_map.path
+                assert len(a.context.road_map.ways) == len(b.context.road_map.ways)
         assert a.dss.estimate == b.dss.estimate
+        assert a.dss.members == b.dss.members and a.dss.predicted_next == b.dss.predicted_next
         np.testing.assert_array_equal(a.dss.loglik, b.dss.loglik)
+        np.testing.assert_array_equal(a.dss.posterior, b.dss.posterior)
+        assert a.truth == b.truth
         assert a.explain is not None and b.explain is not None
         np.testing.assert_array_equal(a.explain.parts, b.explain.parts)
         assert [(e.frame, e.kind) for e in a.events] == [(e.frame, e.kind) for e in b.events]
@@ -79,9 +102,9 @@ def assert_same_run(here: tuple[list[ResultBlock], dict[str, object], list[str]]
 @pytest.mark.parametrize("stem", ["short_city", "demo_helsinki"])
 def test_a_bundled_drive_read_ahead_is_the_same_run(stem: str) -> None:
     path = RECORDINGS / f"{stem}.mcap"
-    here = replay_blocks(path, read_ahead=False)
+    here = replay_blocks(path, ahead=False)
     assert len(here[0]) > 3 and here[0][0].aligned.projection is not None
-    assert_same_run(here, replay_blocks(path, read_ahead=True))
+    assert_same_run(here, replay_blocks(path, ahead=True))
 
 
 def test_a_damaged_drive_read_ahead_says_what_reading_here_says(tmp_path: Path) -> None:
@@ -95,9 +118,9 @@ def test_a_damaged_drive_read_ahead_says_what_reading_here_says(tmp_path: Path) 
     data[middle : middle + 16] = bytes(16)  # a corrupt chunk: its data is lost, the rest is read
     corrupt.write_bytes(bytes(data))
     for path in (cut, corrupt):
-        here = replay_blocks(path, read_ahead=False)
+        here = replay_blocks(path, ahead=False)
         assert here[1]["partial"], path
-        assert_same_run(here, replay_blocks(path, read_ahead=True))
+        assert_same_run(here, replay_blocks(path, ahead=True))
 
 
 def test_an_error_in_the_reading_process_is_raised_here(tmp_path: Path) -> None:
@@ -106,7 +129,7 @@ def test_an_error_in_the_reading_process_is_raised_here(tmp_path: Path) -> None:
     with open_drive(path) as drive:
         # the child opens the drive again: by then the file is no longer a drive
         path.write_bytes(b"not a drive at all")
-        pipeline = DrivePipeline(drive, setup(), read_ahead=True)
+        pipeline = DrivePipeline(drive, setup(), ahead=True)
         with pytest.raises(DriveError, match=r"drive\.mcap: not a drive"):
             list(pipeline.blocks())
         pipeline.close()
@@ -115,10 +138,10 @@ def test_an_error_in_the_reading_process_is_raised_here(tmp_path: Path) -> None:
 def test_a_run_that_stops_early_leaves_no_reading_process() -> None:
     path = RECORDINGS / "demo_helsinki.mcap"
     with open_drive(path) as drive:
-        pipeline = DrivePipeline(drive, setup(), read_ahead=True)
+        pipeline = DrivePipeline(drive, setup(), ahead=True)
         blocks = pipeline.blocks()
         next(blocks)
-        process = pipeline._reader._process  # type: ignore[union-attr]
+        process = pipeline._ahead._process  # type: ignore[union-attr]
         assert process.is_alive()
         blocks.close()  # the consumer gave up (an error in the sink, Ctrl-C)
         assert not process.is_alive()
@@ -130,7 +153,7 @@ def test_replay_writes_the_same_recording_read_ahead_or_not(tmp_path: Path) -> N
     recordings = {}
     for flag in ("0", "1"):
         out = tmp_path / f"ahead{flag}.rrd"
-        env = {**os.environ, "REPLAY_READ_AHEAD": flag, "RERUN_ANALYTICS": "0"}
+        env = {**os.environ, "REPLAY_AHEAD": flag, "RERUN_ANALYTICS": "0"}
         drive = RECORDINGS / "short_city.mcap"
         subprocess.run([sys.executable, "-m", "replay.cli", str(drive), "-o", str(out), "-q"],
                        check=True, env=env, timeout=120)
@@ -140,8 +163,64 @@ def test_replay_writes_the_same_recording_read_ahead_or_not(tmp_path: Path) -> N
             for path, entity in read_recording(out).items()
             if path != "/__properties"  # the recording's own metadata: the wall clock at its start
         }
-    assert worth_reading_ahead() or len(os.sched_getaffinity(0)) < 2
+    assert worth_running_ahead() or len(os.sched_getaffinity(0)) < 2
     assert {"/dss/estimate", "/explain/hidden_state", "/vehicle/gps", "/css/speed"} <= recordings["1"].keys()
     assert recordings["1"].keys() == recordings["0"].keys()
     for path, rows in recordings["0"].items():
         assert recordings["1"][path] == rows, path
+
+
+# ---- the mechanism alone (replay.ahead.Ahead) ------------------------------------------------------
+
+
+def _counting(n: int) -> Generator[int, None, str]:
+    logging.getLogger("estimator.dss").warning("a warning logged in the child")
+    yield from range(n)
+    return f"counted {n}"
+
+
+def _failing() -> Generator[int, None, None]:
+    yield 1
+    raise DriveError("drive.mcap: read error: Input/output error")
+
+
+class _Unpicklable(Exception):
+    def __init__(self, a: int, b: int) -> None:  # pickles as (message,): cannot be rebuilt
+        super().__init__(f"{a}/{b}")
+
+
+def _failing_oddly() -> Generator[int, None, None]:
+    yield 1
+    raise _Unpicklable(1, 2)
+
+
+def _dying() -> Generator[int, None, None]:
+    yield 1
+    os._exit(9)
+
+
+def _drain(ahead: Ahead[int, object]) -> tuple[list[int], object]:
+    got: list[int] = []
+    items = ahead.items()
+    while True:
+        try:
+            got.append(next(items))
+        except StopIteration as stop:
+            return got, stop.value
+
+
+def test_items_their_result_and_what_the_child_logged_arrive_here() -> None:
+    with collect_warnings() as logged:
+        ahead = Ahead(functools.partial(_counting, 2000), path=Path("drive.mcap"), name="test")
+        got, result = _drain(ahead)
+    assert got == list(range(2000)) and result == "counted 2000"
+    assert "a warning logged in the child" in logged  # as if logged here: the recording gets it
+
+
+def test_errors_in_the_child_are_raised_here() -> None:
+    with pytest.raises(DriveError, match="Input/output error"):
+        _drain(Ahead(_failing, path=Path("drive.mcap"), name="test"))
+    with pytest.raises(DriveError, match=r"drive\.mcap: .*cannot be read back"):
+        _drain(Ahead(_failing_oddly, path=Path("drive.mcap"), name="test"))
+    with pytest.raises(DriveError, match=r"drive\.mcap: the process .* ended unexpectedly \(exit code 9\)"):
+        _drain(Ahead(_dying, path=Path("drive.mcap"), name="test"))
