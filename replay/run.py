@@ -19,7 +19,7 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from replay.ahead import worth_running_ahead
 from replay.errors import DriveError, UsageError
@@ -29,9 +29,11 @@ from replay.labels import require_overlap
 from replay.outputs import atomic_write, check_drive, check_interrupted, guard_run, verify_rrd
 from replay.pipeline import DrivePipeline, ResultBlock
 from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, output_path, truth_for
-from replay.sink import RerunSink, Sink, default_views
 from replay.sources import Drive, camera_name, open_drive
 from replay.terminal import collect_warnings
+
+if TYPE_CHECKING:  # rerun (0.3 s) is imported once the drive's first steps are forked off (replay_one)
+    from replay.sink import Sink
 
 log = logging.getLogger(__name__)
 
@@ -126,6 +128,8 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     if frames == 0:
         raise DriveError(f"{drive.path}: no observation frame could be formed (no GPS fix or CAN frame)")
     # What the reader, the stages, the views and the modules found, each line once, at the end.
+    from replay.sink import RerunSink
+
     sink_warnings = sink.warnings(drive.path) if isinstance(sink, RerunSink) else []
     warnings = tuple(dict.fromkeys([*drive.warnings, *pipeline.warnings(), *sink_warnings, *logged]))
     for warning in warnings:
@@ -235,6 +239,8 @@ def replay_one(
                                  ahead=worth_running_ahead())
         with contextlib.closing(pipeline), \
                 atomic_write(out, verify=verify_rrd, what="recording", pipe=True) as partial:
+            from replay.sink import RerunSink, default_views
+
             tiles = not getattr(args, "no_tiles", False)
             stream = open_recording(partial, drive, setup, have_truth=truth is not None,
                                     spawn=args.spawn, serve=args.serve, bind=args.bind, tiles=tiles)
