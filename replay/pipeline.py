@@ -20,6 +20,10 @@ causal inside the block; the estimate does not depend on the block size (tests p
 600 to each other). Context such as the projection and the map is a value created once and passed
 on; every stage keeps its own statistics and warnings (:meth:`DrivePipeline.warnings`). The
 pipeline keeps no history, so memory stays flat in the drive's length.
+
+Steps 1-7 are :meth:`DrivePipeline.estimate` (an :class:`EstimatedBlock`), steps 8-9 its
+``_finish``; with ``ahead=True`` the first run in a forked child process (:mod:`replay.ahead`) and
+the second here, each on its own core, with the same results.
 """
 
 from __future__ import annotations
