@@ -27,6 +27,7 @@ import logging
 import multiprocessing
 import os
 import signal
+import sys
 import warnings
 from collections.abc import Callable, Generator
 from multiprocessing.connection import Connection
@@ -44,15 +45,14 @@ PIPE_BYTES = 1 << 20
 
 
 def worth_running_ahead() -> bool:
-    """A second core, and fork to start the child cheaply (Linux, macOS);
-    ``REPLAY_AHEAD=0`` keeps every step in this process."""
-    if os.environ.get("REPLAY_AHEAD", "1") == "0":
+    """A second core on Linux; ``REPLAY_AHEAD=0`` keeps every step in this process.
+
+    Linux only: a forked child is safe there with numpy's OpenBLAS (it re-initialises its threads
+    after a fork), while macOS's Accelerate and system frameworks are not fork-safe without exec.
+    """
+    if os.environ.get("REPLAY_AHEAD", "1") == "0" or not sys.platform.startswith("linux"):
         return False
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # not Linux
-        cores = os.cpu_count() or 1
-    return cores >= 2 and "fork" in multiprocessing.get_all_start_methods()
+    return len(os.sched_getaffinity(0)) >= 2
 
 
 class Ahead(Generic[T, R]):

@@ -163,7 +163,8 @@ def test_replay_writes_the_same_recording_read_ahead_or_not(tmp_path: Path) -> N
             for path, entity in read_recording(out).items()
             if path != "/__properties"  # the recording's own metadata: the wall clock at its start
         }
-    assert worth_running_ahead() or len(os.sched_getaffinity(0)) < 2
+    wanted = os.environ.get("REPLAY_AHEAD", "1") != "0" and sys.platform.startswith("linux")
+    assert worth_running_ahead() == (wanted and len(os.sched_getaffinity(0)) >= 2)  # what replay uses
     assert {"/dss/estimate", "/explain/hidden_state", "/vehicle/gps", "/css/speed"} <= recordings["1"].keys()
     assert recordings["1"].keys() == recordings["0"].keys()
     for path, rows in recordings["0"].items():
