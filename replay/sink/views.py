@@ -112,10 +112,10 @@ class GpsView:
 
     def add(self, block: ResultBlock) -> None:
         frames, times = _frames_times(block)
-        for i, fixes in enumerate(block.aligned.fixes):
+        for frame, t_ns, fixes in zip(frames.tolist(), times.tolist(), block.aligned.fixes, strict=True):
             for fix in fixes:
                 if valid_fix(fix):
-                    self.rows.add(int(frames[i]), int(times[i]), (fix.lat, fix.lon))
+                    self.rows.add(frame, t_ns, (fix.lat, fix.lon))
 
     def flush(self, stream: rr.RecordingStream) -> None:
         if len(self.rows):
@@ -551,7 +551,9 @@ class CameraView:
         path = ep.camera_path(image.camera)
         media = compressed_media_type(image.format)
         if media is not None:
-            column = self._encoded.setdefault(path, _ImageColumn())
+            column = self._encoded.get(path)
+            if column is None:
+                column = self._encoded[path] = _ImageColumn()
             column.add(frame, image.t_ns, image.data, media)
             if column.nbytes >= IMAGE_BLOCK_BYTES and self._stream is not None:
                 column.send(self._stream, path)
