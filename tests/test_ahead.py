@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from drive_variants import mcap_chunk_bounds
+from drive_variants import T0_NS, RichDrive, mcap_chunk_bounds, rich_drive, write_drive
 from rrd_helpers import read_recording
 
 from estimator.dss_config import DssConfiguration
@@ -121,6 +121,26 @@ def test_a_damaged_drive_read_ahead_says_what_reading_here_says(tmp_path: Path) 
         here = replay_blocks(path, ahead=False)
         assert here[1]["partial"], path
         assert_same_run(here, replay_blocks(path, ahead=True))
+
+
+@pytest.mark.parametrize(("fmt", "options"), [("mcap", {}), ("rosbag2", {"storage": "sqlite3"}),
+                                               ("rosbag2", {}), ("ros1", {})])
+def test_every_container_with_a_gap_and_every_stream_is_the_same_run(
+        tmp_path: Path, fmt: str, options: dict[str, str]) -> None:
+    """GPS (some without a fix), CAN (with RTR and error frames), camera, IMU and ECS/TCS strings,
+    two parts 20 s apart (a gap: the estimator restarts), in each container the child reopens
+    (an sqlite3 rosbag2 is opened anew, never shared across the fork)."""
+    rng = np.random.default_rng(7)
+    first, second = rich_drive(rng, 12.0), rich_drive(rng, 12.0, T0_NS + 32_000_000_000)
+    both = RichDrive(first.gps + second.gps, first.can + second.can, first.images + second.images,
+                     first.texts + second.texts, first.imu + second.imu)
+    path = write_drive(both, tmp_path / ("drive.bag" if fmt == "ros1" else "drive"), fmt, **options)
+    if fmt == "mcap":
+        path = path.rename(tmp_path / "drive.mcap")
+    here = replay_blocks(path, ahead=False)
+    assert any(e.kind == "reset" for b in here[0] for e in b.events), "the gap should restart the DSS"
+    assert any(b.gap is not None for b in here[0])
+    assert_same_run(here, replay_blocks(path, ahead=True))
 
 
 def test_an_error_in_the_reading_process_is_raised_here(tmp_path: Path) -> None:
