@@ -69,12 +69,17 @@ class Ahead(Generic[T, R]):
         _widen(child_end)
         self._process = context.Process(target=_run_child, args=(produce, child_end), daemon=True,
                                         name=name)
-        with warnings.catch_warnings():
-            # Python 3.12+: forking a process with threads may deadlock the child; this child uses
-            # none of them (see the module's docstring).
-            warnings.simplefilter("ignore", DeprecationWarning)
-            self._process.start()
-        child_end.close()
+        try:
+            with warnings.catch_warnings():
+                # Python 3.12+: forking a process with threads may deadlock the child; this child
+                # uses none of them (see the module's docstring).
+                warnings.simplefilter("ignore", DeprecationWarning)
+                self._process.start()
+        except BaseException:  # no child (EAGAIN, ENOMEM): no pipe left open either
+            self._conn.close()
+            raise
+        finally:
+            child_end.close()
 
     def items(self) -> Generator[T, None, R]:
         if self._conn.closed:

@@ -537,8 +537,13 @@ class DrivePipeline:
         self.dss = DssStage(setup, self.front.external.states)
         self.explain = ExplainStage(setup) if explain else None
         # last: the child starts from the pipeline as it is now
-        self._ahead = (Ahead(self._estimate_in_child, path=drive.path, name=f"replay {drive.path.name}")
-                       if ahead else None)
+        self._ahead: Ahead[tuple[EstimatedBlock, GeoContext | None], FrontFound] | None = None
+        if ahead:
+            try:
+                self._ahead = Ahead(self._estimate_in_child, path=drive.path,
+                                    name=f"replay {drive.path.name}")
+            except OSError as err:  # no process to spare (a process limit, no memory to fork)
+                log.info("%s: steps 1-7 run in this process (no child process: %s)", drive.path, err)
 
     @property
     def context(self) -> GeoContext | None:

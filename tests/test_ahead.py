@@ -245,3 +245,22 @@ def test_errors_in_the_child_are_raised_here() -> None:
         _drain(Ahead(_failing_oddly, path=Path("drive.mcap"), name="test"))
     with pytest.raises(DriveError, match=r"drive\.mcap: the process .* ended unexpectedly \(exit code 9\)"):
         _drain(Ahead(_dying, path=Path("drive.mcap"), name="test"))
+
+
+def test_without_a_process_to_spare_the_run_stays_in_this_process(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A fork that fails (a process limit; as root here one cannot be set, so the start is made to
+    fail) costs nothing but the speed: the same run, in one process."""
+    import multiprocessing.process
+
+    def refuse(self: object) -> None:
+        raise BlockingIOError(11, "Resource temporarily unavailable")
+
+    path = RECORDINGS / "short_city.mcap"
+    here = replay_blocks(path, ahead=False)
+    monkeypatch.setattr(multiprocessing.process.BaseProcess, "start", refuse)
+    with open_drive(path) as drive:
+        pipeline = DrivePipeline(drive, setup(), road_map=map_source(None, path), truth=truth_for(None, path),
+                                 explain=True, ahead=True)
+        assert pipeline._ahead is None
+        blocks = list(pipeline.blocks())
+        assert_same_run(here, (blocks, drive.reading_state(), pipeline.warnings()))
