@@ -226,144 +226,143 @@ def attribution_block(
         raise ValueError(f"at most 64 hidden states per metastate, got {n}")
     if n_feat > 512:
         raise ValueError(f"at most 512 features, got {n_feat}")
-    with nogil:  # the caller may run this beside other Python threads
-        # the posterior, linear, from the log posterior (exact where a double holds it)
+    # the posterior, linear, from the log posterior (exact where a double holds it)
+    for k in range(k_count):
+        for s in range(slots):
+            exact[k, s] = 0
+            for i in range(n):
+                g[k, s, i] = exp(log_post[k, s, i])
+                if log_post[k, s, i] > -INFINITY and g[k, s, i] < EXACT_BELOW:
+                    exact[k, s] = 1
+    for r in range(n_rows):
+        restart_slot = t % slots if windowed else -1
         for k in range(k_count):
+            bshift = -INFINITY
+            for j in range(n):
+                if log_b[r, k, j] > bshift:
+                    bshift = log_b[r, k, j]
+            if bshift == -INFINITY or bshift == INFINITY or bshift != bshift:
+                bshift = 0.0
+            for j in range(n):
+                scaled[j] = exp(log_b[r, k, j] - bshift)
             for s in range(slots):
-                exact[k, s] = 0
-                for i in range(n):
-                    g[k, s, i] = exp(log_post[k, s, i])
-                    if log_post[k, s, i] > -INFINITY and g[k, s, i] < EXACT_BELOW:
-                        exact[k, s] = 1
-        for r in range(n_rows):
-            restart_slot = t % slots if windowed else -1
-            for k in range(k_count):
-                bshift = -INFINITY
-                for j in range(n):
-                    if log_b[r, k, j] > bshift:
-                        bshift = log_b[r, k, j]
-                if bshift == -INFINITY or bshift == INFINITY or bshift != bshift:
-                    bshift = 0.0
-                for j in range(n):
-                    scaled[j] = exp(log_b[r, k, j] - bshift)
-                for s in range(slots):
-                    fresh = s == restart_slot or restart[r, k]
-                    slow = False
-                    if fresh:
-                        for j in range(n):
-                            log_pred[j] = log_start[k, j]
-                            pred[j] = exp(log_start[k, j])
-                        for f in range(n_feat + 1):
-                            cum[k, s, f] = 0.0
-                    elif exact[k, s]:
-                        slow = True
+                fresh = s == restart_slot or restart[r, k]
+                slow = False
+                if fresh:
+                    for j in range(n):
+                        log_pred[j] = log_start[k, j]
+                        pred[j] = exp(log_start[k, j])
+                    for f in range(n_feat + 1):
+                        cum[k, s, f] = 0.0
+                elif exact[k, s]:
+                    slow = True
+                else:
+                    if n == 4:  # the usual size, unrolled by the compiler
+                        matvec4(&g[k, s, 0], &trans[k, 0, 0], pred)
                     else:
-                        if n == 4:  # the usual size, unrolled by the compiler
-                            matvec4(&g[k, s, 0], &trans[k, 0, 0], pred)
-                        else:
-                            for j in range(n):
-                                value = 0.0
-                                for i in range(n):
-                                    value = value + g[k, s, i] * trans[k, i, j]
-                                pred[j] = value
                         for j in range(n):
-                            value = pred[j]
-                            if value < tiny:
-                                reachable = False
-                                for i in range(n):
-                                    if g[k, s, i] > 0.0 and trans[k, i, j] > 0.0:
-                                        reachable = True
-                                if reachable:  # a double cannot hold it: this slot runs in log space
-                                    slow = True
-                        if slow:
+                            value = 0.0
+                            for i in range(n):
+                                value = value + g[k, s, i] * trans[k, i, j]
+                            pred[j] = value
+                    for j in range(n):
+                        value = pred[j]
+                        if value < tiny:
+                            reachable = False
+                            for i in range(n):
+                                if g[k, s, i] > 0.0 and trans[k, i, j] > 0.0:
+                                    reachable = True
+                            if reachable:  # a double cannot hold it: this slot runs in log space
+                                slow = True
+                    if slow:
+                        for i in range(n):
+                            log_post[k, s, i] = log(g[k, s, i]) if g[k, s, i] > 0.0 else -INFINITY
+                if not slow:
+                    total = 0.0
+                    for j in range(n):
+                        joint[j] = pred[j] * scaled[j]
+                        total = total + joint[j]
+                    if total < EXACT_BELOW:
+                        slow = True
+                        if not fresh:
                             for i in range(n):
                                 log_post[k, s, i] = log(g[k, s, i]) if g[k, s, i] > 0.0 else -INFINITY
-                    if not slow:
-                        total = 0.0
-                        for j in range(n):
-                            joint[j] = pred[j] * scaled[j]
-                            total = total + joint[j]
-                        if total < EXACT_BELOW:
-                            slow = True
-                            if not fresh:
-                                for i in range(n):
-                                    log_post[k, s, i] = log(g[k, s, i]) if g[k, s, i] > 0.0 else -INFINITY
-                    if not slow:
-                        log_c = log(total) + bshift  # log P(o_t | scored past)
-                        kl = 0.0
-                        exact[k, s] = 0
-                        for j in range(n):
-                            value = joint[j] / total
-                            g[k, s, j] = value
-                            if value > 0.0:
-                                kl = kl + value * (log_c - log_b[r, k, j] + h[r, k, j])
-                            # a posterior a double cannot hold (or that underflowed to 0 in the product)
-                            if value < EXACT_BELOW and pred[j] > 0.0 and log_b[r, k, j] > -INFINITY:
-                                exact[k, s] = 1
-                        if exact[k, s]:  # keep the log posterior too: exact where the linear one fades
-                            for j in range(n):
-                                if pred[j] > 0.0 and log_b[r, k, j] > -INFINITY:
-                                    log_post[k, s, j] = log(pred[j]) + log_b[r, k, j] - log_c
-                                else:
-                                    log_post[k, s, j] = -INFINITY
-                    else:
-                        if not fresh:  # log pred(j) = logsumexp_i (log P(i | past) + log A_ij)
-                            for j in range(n):
-                                peak = -INFINITY
-                                for i in range(n):
-                                    if log_post[k, s, i] + log_trans[k, i, j] > peak:
-                                        peak = log_post[k, s, i] + log_trans[k, i, j]
-                                if peak > -INFINITY:
-                                    acc = 0.0
-                                    for i in range(n):
-                                        acc = acc + exp(log_post[k, s, i] + log_trans[k, i, j] - peak)
-                                    log_pred[j] = log(acc) + peak
-                                else:
-                                    log_pred[j] = -INFINITY
-                        peak = -INFINITY
-                        for j in range(n):
-                            joint[j] = log_pred[j] + log_b[r, k, j]
-                            if joint[j] > peak:
-                                peak = joint[j]
-                        if peak == -INFINITY or peak == INFINITY or peak != peak:
-                            peak = 0.0
-                        total = 0.0
-                        for j in range(n):
-                            joint[j] = exp(joint[j] - peak)
-                            total = total + joint[j]
-                        log_c = log(total) + peak
-                        kl = 0.0
-                        exact[k, s] = 0
-                        for j in range(n):
-                            value = log_pred[j] + log_b[r, k, j] - log_c  # log g(j)
-                            g[k, s, j] = joint[j] / total
-                            if g[k, s, j] > 0.0:
-                                kl = kl + g[k, s, j] * (log_pred[j] - value + h[r, k, j])
-                            log_post[k, s, j] = value
-                            if value > -INFINITY and g[k, s, j] < EXACT_BELOW:
-                                exact[k, s] = 1
-                    # e(f) = sum_j g(j) E_j(f): states outer and features inner (contiguous, so the
-                    # compiler vectorises it), each e(f) still summed over j in order: the same bits
-                    for f in range(n_feat):
-                        frame_parts[f] = 0.0
+                if not slow:
+                    log_c = log(total) + bshift  # log P(o_t | scored past)
+                    kl = 0.0
+                    exact[k, s] = 0
                     for j in range(n):
-                        value = g[k, s, j]
-                        for f in range(n_feat):
-                            frame_parts[f] = frame_parts[f] + value * expected[r, k, j, f]
+                        value = joint[j] / total
+                        g[k, s, j] = value
+                        if value > 0.0:
+                            kl = kl + value * (log_c - log_b[r, k, j] + h[r, k, j])
+                        # a posterior a double cannot hold (or that underflowed to 0 in the product)
+                        if value < EXACT_BELOW and pred[j] > 0.0 and log_b[r, k, j] > -INFINITY:
+                            exact[k, s] = 1
+                    if exact[k, s]:  # keep the log posterior too: exact where the linear one fades
+                        for j in range(n):
+                            if pred[j] > 0.0 and log_b[r, k, j] > -INFINITY:
+                                log_post[k, s, j] = log(pred[j]) + log_b[r, k, j] - log_c
+                            else:
+                                log_post[k, s, j] = -INFINITY
+                else:
+                    if not fresh:  # log pred(j) = logsumexp_i (log P(i | past) + log A_ij)
+                        for j in range(n):
+                            peak = -INFINITY
+                            for i in range(n):
+                                if log_post[k, s, i] + log_trans[k, i, j] > peak:
+                                    peak = log_post[k, s, i] + log_trans[k, i, j]
+                            if peak > -INFINITY:
+                                acc = 0.0
+                                for i in range(n):
+                                    acc = acc + exp(log_post[k, s, i] + log_trans[k, i, j] - peak)
+                                log_pred[j] = log(acc) + peak
+                            else:
+                                log_pred[j] = -INFINITY
+                    peak = -INFINITY
+                    for j in range(n):
+                        joint[j] = log_pred[j] + log_b[r, k, j]
+                        if joint[j] > peak:
+                            peak = joint[j]
+                    if peak == -INFINITY or peak == INFINITY or peak != peak:
+                        peak = 0.0
+                    total = 0.0
+                    for j in range(n):
+                        joint[j] = exp(joint[j] - peak)
+                        total = total + joint[j]
+                    log_c = log(total) + peak
+                    kl = 0.0
+                    exact[k, s] = 0
+                    for j in range(n):
+                        value = log_pred[j] + log_b[r, k, j] - log_c  # log g(j)
+                        g[k, s, j] = joint[j] / total
+                        if g[k, s, j] > 0.0:
+                            kl = kl + g[k, s, j] * (log_pred[j] - value + h[r, k, j])
+                        log_post[k, s, j] = value
+                        if value > -INFINITY and g[k, s, j] < EXACT_BELOW:
+                            exact[k, s] = 1
+                # e(f) = sum_j g(j) E_j(f): states outer and features inner (contiguous, so the
+                # compiler vectorises it), each e(f) still summed over j in order: the same bits
+                for f in range(n_feat):
+                    frame_parts[f] = 0.0
+                for j in range(n):
+                    value = g[k, s, j]
                     for f in range(n_feat):
-                        cum[k, s, f] = cum[k, s, f] + frame_parts[f]
-                    cum[k, s, n_feat] = cum[k, s, n_feat] + kl
-            t += 1
-            oldest = t % slots
-            for k in range(k_count):
-                for f in range(n_feat + 1):
-                    parts[r, k, f] = cum[k, oldest, f]
-        # back to the log posterior the reference keeps (exact entries already are)
+                        frame_parts[f] = frame_parts[f] + value * expected[r, k, j, f]
+                for f in range(n_feat):
+                    cum[k, s, f] = cum[k, s, f] + frame_parts[f]
+                cum[k, s, n_feat] = cum[k, s, n_feat] + kl
+        t += 1
+        oldest = t % slots
         for k in range(k_count):
-            for s in range(slots):
-                if not exact[k, s]:
-                    for i in range(n):
-                        log_post[k, s, i] = log(g[k, s, i]) if g[k, s, i] > 0.0 else -INFINITY
+            for f in range(n_feat + 1):
+                parts[r, k, f] = cum[k, oldest, f]
+    # back to the log posterior the reference keeps (exact entries already are)
+    for k in range(k_count):
+        for s in range(slots):
+            if not exact[k, s]:
+                for i in range(n):
+                    log_post[k, s, i] = log(g[k, s, i]) if g[k, s, i] > 0.0 else -INFINITY
     return t
 
 
@@ -387,46 +386,45 @@ def attribution_emissions(
     cdef double resp[64]
     if m_count > 64 or n_feat > 64:
         raise ValueError("at most 64 mixture components and 64 features")
-    with nogil:
-        for r in range(n_rows):
-            for k in range(k_count):
-                for j in range(n):
-                    peak = -INFINITY
-                    for c in range(m_count):
-                        if log_w[k, j, c] == -INFINITY:
-                            comp[c] = -INFINITY
-                            for f in range(n_feat):
-                                dens[c * n_feat + f] = 0.0
-                            continue
-                        total = 0.0
+    for r in range(n_rows):
+        for k in range(k_count):
+            for j in range(n):
+                peak = -INFINITY
+                for c in range(m_count):
+                    if log_w[k, j, c] == -INFINITY:
+                        comp[c] = -INFINITY
                         for f in range(n_feat):
-                            diff = z[r, f] - mu[k, j, c, f]
-                            value = norm_const[k, j, c, f] - diff * diff * half_prec[k, j, c, f]
-                            dens[c * n_feat + f] = value
-                            total = total + value
-                        comp[c] = log_w[k, j, c] + total  # log w_jm N_jm(o)
-                        if comp[c] > peak:
-                            peak = comp[c]
-                    if peak == -INFINITY:  # a padded state: never entered
-                        log_b[r, k, j] = -INFINITY
-                        h[r, k, j] = 0.0
-                        for f in range(n_feat):
-                            expected[r, k, j, f] = 0.0
+                            dens[c * n_feat + f] = 0.0
                         continue
                     total = 0.0
-                    for c in range(m_count):
-                        resp[c] = exp(comp[c] - peak) if comp[c] > -INFINITY else 0.0
-                        total = total + resp[c]
-                    log_b[r, k, j] = log(total) + peak
+                    for f in range(n_feat):
+                        diff = z[r, f] - mu[k, j, c, f]
+                        value = norm_const[k, j, c, f] - diff * diff * half_prec[k, j, c, f]
+                        dens[c * n_feat + f] = value
+                        total = total + value
+                    comp[c] = log_w[k, j, c] + total  # log w_jm N_jm(o)
+                    if comp[c] > peak:
+                        peak = comp[c]
+                if peak == -INFINITY:  # a padded state: never entered
+                    log_b[r, k, j] = -INFINITY
+                    h[r, k, j] = 0.0
+                    for f in range(n_feat):
+                        expected[r, k, j, f] = 0.0
+                    continue
+                total = 0.0
+                for c in range(m_count):
+                    resp[c] = exp(comp[c] - peak) if comp[c] > -INFINITY else 0.0
+                    total = total + resp[c]
+                log_b[r, k, j] = log(total) + peak
+                value = 0.0
+                for c in range(m_count):
+                    resp[c] = resp[c] / total
+                    if resp[c] > 0.0:
+                        lr = comp[c] - log_b[r, k, j]  # log r_j(m)
+                        value = value + resp[c] * (log_w[k, j, c] - lr)
+                h[r, k, j] = value
+                for f in range(n_feat):
                     value = 0.0
                     for c in range(m_count):
-                        resp[c] = resp[c] / total
-                        if resp[c] > 0.0:
-                            lr = comp[c] - log_b[r, k, j]  # log r_j(m)
-                            value = value + resp[c] * (log_w[k, j, c] - lr)
-                    h[r, k, j] = value
-                    for f in range(n_feat):
-                        value = 0.0
-                        for c in range(m_count):
-                            value = value + resp[c] * dens[c * n_feat + f]
-                        expected[r, k, j, f] = value
+                        value = value + resp[c] * dens[c * n_feat + f]
+                    expected[r, k, j, f] = value

@@ -148,7 +148,7 @@ class Aligner:
         return self.stats, self.can_stats, self._projection
 
     def adopt_reading(self, state: tuple[AlignStats, CanStats, LocalProjection | None]) -> None:
-        """Take over another aligner's :meth:`reading_state` (:mod:`replay.read_ahead`)."""
+        """Take over another aligner's :meth:`reading_state` (:mod:`replay.ahead`)."""
         self.stats, self.can_stats, self._projection = state
 
     # --- the two ways out: blocks (the pipeline) and frames (notebooks, tests) ---

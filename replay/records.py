@@ -15,9 +15,9 @@ import numpy as np
 
 
 class _Record:
-    """Pickled as its fields, rebuilt by its constructor: five times cheaper than a slotted
-    dataclass's own ``__setstate__`` (the reading process sends ~20 records a frame,
-    :mod:`replay.read_ahead`)."""
+    """Pickled as its fields, rebuilt by its constructor: for images 13 times cheaper to unpickle
+    than a slotted dataclass's own ``__setstate__`` (the child process of :mod:`replay.ahead`
+    sends every fix, image and string of the drive)."""
 
     __slots__ = ()
 

@@ -100,14 +100,14 @@ def assert_same_run(here: tuple[list[ResultBlock], dict[str, object], list[str]]
 
 
 @pytest.mark.parametrize("stem", ["short_city", "demo_helsinki"])
-def test_a_bundled_drive_read_ahead_is_the_same_run(stem: str) -> None:
+def test_a_bundled_drive_run_ahead_is_the_same_run(stem: str) -> None:
     path = RECORDINGS / f"{stem}.mcap"
     here = replay_blocks(path, ahead=False)
     assert len(here[0]) > 3 and here[0][0].aligned.projection is not None
     assert_same_run(here, replay_blocks(path, ahead=True))
 
 
-def test_a_damaged_drive_read_ahead_says_what_reading_here_says(tmp_path: Path) -> None:
+def test_a_damaged_drive_run_ahead_says_what_running_here_says(tmp_path: Path) -> None:
     source = (RECORDINGS / "short_city.mcap").read_bytes()
     cut = tmp_path / "cut.mcap"
     cut.write_bytes(source[: len(source) * 2 // 3])  # summary and footer lost, the rest read by a scan
@@ -168,7 +168,7 @@ def test_a_run_that_stops_early_leaves_no_reading_process() -> None:
         pipeline.close()  # and closing again is harmless
 
 
-def test_replay_writes_the_same_recording_read_ahead_or_not(tmp_path: Path) -> None:
+def test_replay_writes_the_same_recording_run_ahead_or_not(tmp_path: Path) -> None:
     """The CLI end to end (the child's fork included): every entity's rows, read back from the files."""
     recordings = {}
     for flag in ("0", "1"):

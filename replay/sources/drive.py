@@ -156,7 +156,7 @@ class Drive:
         self.path = path
         self.kind = kind
         self.config = config
-        self.overrides: dict[str, str] = dict(overrides)  # role -> topic, as asked (replay.read_ahead)
+        self.overrides: dict[str, str] = dict(overrides)  # role -> topic, as asked (replay.ahead)
         self._container: Container | None = container
         self.files: tuple[Path, ...] = container.files
         self.start_ns = container.start_ns
@@ -307,7 +307,7 @@ class Drive:
         return {name: getattr(self, name) for name in self._READING}
 
     def adopt_reading(self, state: Mapping[str, object]) -> None:
-        """Take over what another Drive of this file found reading it (:mod:`replay.read_ahead`)."""
+        """Take over what another Drive of this file found reading it (:mod:`replay.ahead`)."""
         for name in self._READING:
             setattr(self, name, state[name])
 
