@@ -16,7 +16,7 @@ calls into a library's threads (numpy's and Rerun's start at import; Python 3.12
 forking them, and the warning is silenced here for that reason). Records our packages log in the
 child are logged again here, so the terminal and the recording see them as if logged here. The
 child ignores Ctrl-C (the whole process group gets it; this process decides and stops the child)
-and ends when this process closes the pipe.
+and ends when this process closes the pipe or dies (it holds no copy of this process's end).
 """
 
 from __future__ import annotations
@@ -67,8 +67,8 @@ class Ahead(Generic[T, R]):
         context = multiprocessing.get_context("fork")
         self._conn, child_end = context.Pipe(duplex=False)
         _widen(child_end)
-        self._process = context.Process(target=_run_child, args=(produce, child_end), daemon=True,
-                                        name=name)
+        self._process = context.Process(target=_run_child, args=(produce, child_end, self._conn),
+                                        daemon=True, name=name)
         try:
             with warnings.catch_warnings():
                 # Python 3.12+: forking a process with threads may deadlock the child; this child
@@ -136,8 +136,12 @@ class _Forward(logging.Handler):
         self.conn.send(("log", (record.name, record.levelno, record.getMessage())))
 
 
-def _run_child(produce: Callable[[], Generator[Any, None, Any]], conn: Connection) -> None:
+def _run_child(produce: Callable[[], Generator[Any, None, Any]], conn: Connection,
+               parent_end: Connection) -> None:
     """The child: send each item, then the return value; or the error."""
+    # The fork copied the parent's end of the pipe: closed here, the parent's death leaves the pipe
+    # without a reader, and the next send fails (BrokenPipeError) instead of waiting for ever.
+    parent_end.close()
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the whole group: the parent decides
     for number in (signal.SIGTERM, signal.SIGHUP):
         signal.signal(number, signal.SIG_DFL)  # not the parent's handlers, inherited with the fork

@@ -9,12 +9,14 @@ recording either way.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import logging
 import os
 import shutil
 import subprocess
 import sys
+import time
 from collections.abc import Generator
 from pathlib import Path
 
@@ -264,3 +266,41 @@ def test_without_a_process_to_spare_the_run_stays_in_this_process(monkeypatch: p
         assert pipeline._ahead is None
         blocks = list(pipeline.blocks())
         assert_same_run(here, (blocks, drive.reading_state(), pipeline.warnings()))
+
+
+def test_the_child_ends_when_the_parent_is_killed(tmp_path: Path) -> None:
+    """SIGKILL of the parent (the OOM killer, a scheduler) leaves no child behind: with the pipe
+    full, the child's next send fails as soon as no reader is left (it must not hold one itself)."""
+    script = tmp_path / "parent.py"
+    script.write_text(
+        "import itertools, sys, time\n"
+        "from pathlib import Path\n"
+        "from replay.ahead import Ahead\n"
+        "def endless():\n"
+        "    yield from itertools.count()\n"
+        "ahead = Ahead(endless, path=Path('drive.mcap'), name='test')\n"
+        "print(ahead._process.pid, flush=True)\n"
+        "time.sleep(60)\n"
+    )
+    parent = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True)
+    assert parent.stdout is not None
+    child = int(parent.stdout.readline())
+    time.sleep(0.5)  # the child fills the pipe and waits on it
+    parent.kill()
+    parent.wait(timeout=10)
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline:
+        try:
+            os.kill(child, 0)
+        except ProcessLookupError:
+            return
+        _reap(child)
+        time.sleep(0.05)
+    os.kill(child, 9)
+    raise AssertionError("the child outlived its parent by 10 s")
+
+
+def _reap(pid: int) -> None:
+    """The orphan is re-parented to init (or to this process, as a subreaper): reap it if ours."""
+    with contextlib.suppress(ChildProcessError):
+        os.waitpid(pid, os.WNOHANG)
