@@ -38,6 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from geo.errors import MapError
+from geo.spatial import PointIndex
 
 logger = logging.getLogger(__name__)
 
@@ -307,9 +308,7 @@ def _cluster_junctions(found: list[Intersection]) -> tuple[Intersection, ...]:
             i = parent[i]
         return i
 
-    from scipy.spatial import cKDTree  # here: ~0.3 s of imports a run without a map never pays
-
-    for a, b in cKDTree(xy).query_pairs(JUNCTION_CLUSTER_M):
+    for a, b in PointIndex(xy).pairs_within(JUNCTION_CLUSTER_M):
         parent[root(a)] = root(b)
     cluster_min: dict[int, int] = {}
     for i, inter in enumerate(found):

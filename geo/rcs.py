@@ -6,7 +6,7 @@ Per position, in local metres of a :class:`geo.projection.LocalProjection`:
    where ``penalty`` is ``|sin(dheading)|`` on a two-way road (either direction of travel fits) and
    ``(1 - cos(dheading)) / 2`` on a oneway (driving against it costs the full weight). That is what
    chooses between parallel roads: the two carriageways of a motorway, a link beside it, a frontage
-   road. Candidates come from a cKDTree over the midpoints of segments cut to <= ``densify_m``;
+   road. Candidates come from a k-d tree (geo.spatial) over the midpoints of segments cut to <= ``densify_m``;
    only the ``candidates`` nearest are scored, never all ways. The direction of travel on the
    matched way is its geometry's on a oneway, else the one nearer the heading.
 2. **The state**, first rule that applies:
@@ -46,6 +46,7 @@ from numpy.typing import ArrayLike
 from geo.osm_map import Intersection, RoadMap
 from geo.projection import LocalProjection
 from geo.road_graph import OFF, ON, RoadGraph
+from geo.spatial import PointIndex
 
 logger = logging.getLogger(__name__)
 
@@ -320,9 +321,7 @@ class RoadwayClassifier:
         self._seg_ux, self._seg_uy = d[:, 0] / length, d[:, 1] / length  # unit direction = (cos, sin) heading
         self._seg_len = length
         self._seg_oneway = self._way_oneway[self._seg_way]
-        from scipy.spatial import cKDTree  # here: ~0.3 s of imports a run without a map never pays
-
-        self._seg_tree = cKDTree((self._seg_a + self._seg_b) / 2)
+        self._seg_tree = PointIndex((self._seg_a + self._seg_b) / 2)
 
     def _build_junctions(self) -> None:
         cfg = self.config
@@ -353,9 +352,7 @@ class RoadwayClassifier:
         for index, node in enumerate(nodes):
             ids = junction_ways[node.junction_id]
             keys.extend(index * self._n_codes + code_of[w] for w in ids if w in code_of)
-        from scipy.spatial import cKDTree
-
-        return cKDTree(np.column_stack((x, y))), np.unique(np.array(keys, dtype=np.int64))
+        return PointIndex(np.column_stack((x, y))), np.unique(np.array(keys, dtype=np.int64))
 
     def _build_graph(self) -> None:
         """Ramp kinds, along-road distances and curvature per piece, from :class:`RoadGraph`."""

@@ -4,6 +4,9 @@ The CLI turns every :class:`ReplayError` (and the estimator's and geo's root err
 one-line message and exit code 2; anything else is an internal error with its traceback (exit 1).
 """
 
+from estimator.errors import EstimatorError
+from geo.errors import GeoError
+
 
 class ReplayError(Exception):
     """Root of every error raised by :mod:`replay`; ``str(err)`` is the one-line user message."""
@@ -36,3 +39,9 @@ class UsageError(ReplayError):
 
 class OutputError(ReplayError):
     """An output that could not be written completely (full disk, I/O error, failed verification)."""
+
+
+#: Exit code of a multi-drive command in which some drives failed (the contract).
+EXIT_SOME_FAILED = 3
+#: The errors that mean "this drive is bad" (one line each), not "the tool is broken".
+DRIVE_ERRORS = (ReplayError, EstimatorError, GeoError)

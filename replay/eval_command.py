@@ -19,10 +19,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from estimator.errors import EstimatorError
-from geo.errors import GeoError
 from geo.osm_map import RoadMap
-from replay.errors import DriveError, ReplayError
+from replay.errors import DRIVE_ERRORS, EXIT_SOME_FAILED, DriveError
 from replay.evaluation import (
     DriveCounts,
     DriveEvaluation,
@@ -45,10 +43,6 @@ from replay.sources import open_drive
 
 log = logging.getLogger(__name__)
 
-#: Exit code of a multi-drive command in which some drives failed (the contract).
-EXIT_SOME_FAILED = 3
-#: The errors that mean "this drive is bad" (one line each), not "the tool is broken".
-DRIVE_ERRORS = (ReplayError, EstimatorError, GeoError)
 
 
 @dataclass(frozen=True)

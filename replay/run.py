@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from replay.ahead import worth_running_ahead
-from replay.errors import DriveError, UsageError
+from replay.errors import DRIVE_ERRORS, EXIT_SOME_FAILED, DriveError, UsageError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.explain import StretchExplainer
 from replay.labels import require_overlap
@@ -190,7 +190,6 @@ LIVE_FLUSH_FRAMES = 600
 
 def replay_command(args: argparse.Namespace) -> int:
     """`replay DRIVE... [-o OUT.rrd] ...`: each drive into its recording (beside it by default)."""
-    from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED
     from replay.fleet.inputs import expand_drives, materialise
 
     storage_options = json.loads(args.storage_options) if args.storage_options else {}

@@ -40,8 +40,8 @@ from estimator.training import (
 )
 from geo.osm_map import RoadMap
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
-from replay.errors import DriveError
-from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED, internal_failure
+from replay.errors import DRIVE_ERRORS, EXIT_SOME_FAILED, DriveError
+from replay.eval_command import internal_failure
 from replay.fleet.engine import Engine, TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.labels import Labels, require_overlap

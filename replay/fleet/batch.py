@@ -37,7 +37,7 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from replay.eval_command import DRIVE_ERRORS, EXIT_SOME_FAILED
+from replay.errors import DRIVE_ERRORS, EXIT_SOME_FAILED
 from replay.evaluation import DriveCounts, combine, report
 from replay.fleet.engine import TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
