@@ -78,6 +78,22 @@ def run_child(argv: list[str], env: dict[str, str]) -> ChildRun:
     return ChildRun(wall, usage.ru_maxrss / 1024, proc.returncode, "\n".join(tail))
 
 
+def compile_bytecode() -> None:
+    """Write the project's bytecode (``__pycache__``) before anything is timed.
+
+    An installed tool has it (pip compiles a wheel; a source checkout writes it on its first run),
+    but an environment with ``PYTHONDONTWRITEBYTECODE=1`` (this machine's shell has it) never
+    writes it, and each timed run would compile every module of ours again: 0.13 s of a 10-minute
+    drive's 1.3 s, measured. Rerun's and the other libraries' bytecode was written by pip.
+    """
+    subprocess.run([sys.executable, "-m", "compileall", "-q", *(str(REPO / p) for p in PACKAGES)],
+                   check=True, stdout=subprocess.DEVNULL)
+
+
+#: The project's packages a replay imports.
+PACKAGES = ("replay", "estimator", "geo")
+
+
 def rerun_cli() -> str:
     found = shutil.which("rerun", path=str(Path(sys.executable).parent)) or shutil.which("rerun")
     if not found:
@@ -140,6 +156,7 @@ def main(argv: list[str] | None = None) -> int:
     env = {**os.environ, "RERUN_ANALYTICS": "0", "PYTHONPATH": str(REPO)}
     work = args.work_dir or Path(tempfile.mkdtemp(prefix="bench_replay_"))
     work.mkdir(parents=True, exist_ok=True)
+    compile_bytecode()
     try:
         lengths = [args.minutes] + ([args.short_minutes] if args.short_minutes > 0 else [])
         rows = [bench_drive(minutes, work, args.models, env) for minutes in lengths]

@@ -20,6 +20,9 @@ import tempfile
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO / "benchmarks"))
+
+from bench_replay import compile_bytecode  # noqa: E402  (the bytecode an installed tool has)
 
 
 def main() -> None:
@@ -29,6 +32,7 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=5)
     args = parser.parse_args()
     env = {**os.environ, "RERUN_ANALYTICS": "0"}
+    compile_bytecode()
     times = []
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(args.runs):

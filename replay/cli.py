@@ -444,6 +444,23 @@ def main(argv: Sequence[str] | None = None) -> int:
         with contextlib.suppress(OSError):
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 128 + signal.SIGPIPE
+    finally:
+        if argv is None:  # the console script, about to exit (not a caller going on, such as a test)
+            skip_exit_collection()
+
+
+def skip_exit_collection() -> None:
+    """Spare the interpreter's garbage collection at exit: the command is done, its files closed.
+
+    At exit CPython collects every object still alive (the models, the sink's buffers, the
+    modules' own objects): 0.13 s of a 10-minute drive's 1.3 s (benchmarks/bench_replay.py).
+    ``gc.freeze`` moves them to the permanent generation, which no collection visits; modules are
+    still torn down and ``atexit`` handlers (Rerun's flush, Ray's shutdown, temporary folders) still
+    run.
+    """
+    import gc
+
+    gc.freeze()
 
 
 if __name__ == "__main__":

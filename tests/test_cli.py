@@ -410,3 +410,18 @@ def test_serve_keeps_a_grpc_server_up_then_writes_the_recording(
     rerun_cli = shutil.which("rerun", path=str(Path(sys.executable).parent)) or "rerun"
     verify = subprocess.run([rerun_cli, "rrd", "verify", out], capture_output=True, text=True, env=env)
     assert verify.returncode == 0, verify.stderr
+
+
+def test_only_the_console_script_skips_the_collection_at_exit(capsys: pytest.CaptureFixture[str]) -> None:
+    """main(argv) from a caller that goes on (a test, a script) leaves the collector alone; the
+    console script (argv None, about to exit) freezes what is alive, sparing the exit's collection."""
+    import gc
+
+    before = gc.get_freeze_count()
+    code, _, _ = run_cli(capsys, "train", "--help")
+    assert code == 0 and gc.get_freeze_count() == before
+    script = ("import gc, sys\nfrom replay.cli import main\nsys.argv = ['replay', 'train', '--help']\n"
+              "try:\n    main()\nexcept SystemExit:\n    pass\nprint(gc.get_freeze_count() > 0)\n")
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60,
+                         env={**os.environ, "RERUN_ANALYTICS": "0"})
+    assert run.stdout.strip().splitlines()[-1] == "True", run.stderr[-500:]
