@@ -16,10 +16,35 @@ neighbour beyond ``distance_upper_bound``).
 
 from __future__ import annotations
 
+import os
 from collections.abc import Iterator
 
 import numpy as np
-from pykdtree.kdtree import KDTree
+
+
+def _import_single_threaded() -> type:
+    """pykdtree's KDTree, its OpenMP runtime started with one thread.
+
+    pykdtree parallelises a query with OpenMP (its own copy of GNU libgomp), and libgomp's thread
+    pool does not survive a fork: a child forked after a query (``replay DRIVE``'s second process,
+    after a test or a notebook classified positions) hangs in its first query. One thread has no
+    pool, and the blocks of 100 positions queried here gain nothing from more. libgomp reads
+    ``OMP_NUM_THREADS`` once, when its library loads (with this import); the variable is restored
+    after it, so no other library is affected.
+    """
+    saved = os.environ.get("OMP_NUM_THREADS")
+    os.environ["OMP_NUM_THREADS"] = "1"
+    try:
+        from pykdtree.kdtree import KDTree as tree
+    finally:
+        if saved is None:
+            del os.environ["OMP_NUM_THREADS"]
+        else:
+            os.environ["OMP_NUM_THREADS"] = saved
+    return tree
+
+
+KDTree = _import_single_threaded()
 
 
 class PointIndex:

@@ -33,6 +33,7 @@ import math
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -234,17 +235,11 @@ class Aligner:
         fixes: list[list[GpsFix]] = [[] for _ in range(n)]
         images: list[list[CameraImage]] = [[] for _ in range(n)]
         texts: list[list[TextMessage]] = [[] for _ in range(n)]
-        gps = GpsBlock.empty(n)
-        for row, raw in enumerate(per_tick):
+        by_type: dict[type, list[list[Any]]] = {GpsFix: fixes, CameraImage: images, TextMessage: texts}
+        for row, raw in per_tick:
             for r in raw:
-                if isinstance(r, GpsFix):
-                    fixes[row].append(r)
-                elif isinstance(r, CameraImage):
-                    images[row].append(r)
-                elif isinstance(r, TextMessage):
-                    texts[row].append(r)
-            if fixes[row]:
-                self._measure(fixes[row], gps, row)
+                by_type[type(r)][row].append(r)
+        gps = self._measure(fixes, n)
         observations = ObservationBlock(
             index=state.first_index + np.arange(first, last_tick + 1, dtype=np.int64),
             t_ns=ticks,
@@ -285,48 +280,60 @@ class Aligner:
 
     def _distribute(
         self, state: _Pending, first: int, last: int, closing: bool = False
-    ) -> list[list[DriveRecord]]:
-        """Assign pending non-CAN records to the ticks ``first..last`` (the rest stay pending).
+    ) -> list[tuple[int, list[DriveRecord]]]:
+        """Assign pending non-CAN records to the ticks ``first..last`` (the rest stay pending):
+        ``(row, its records in time order)`` for each row that has any, rows ascending.
 
         ``closing``: no tick follows, so records after ``last`` go to the final tick, not lost.
         """
-        buckets: list[list[DriveRecord]] = [[] for _ in range(last - first + 1)]
+        buckets: dict[int, list[DriveRecord]] = {}
         keep: list[tuple[int, DriveRecord]] = []
         for t_ns, record in state.others:
             tick = -(-(t_ns - state.t0_ns) // self.period_ns)  # first tick at or after it
             if tick > last and not closing:
                 keep.append((t_ns, record))
                 continue
-            buckets[max(min(tick, last), first) - first].append(record)
+            buckets.setdefault(max(min(tick, last), first) - first, []).append(record)
         state.others = keep
-        for bucket in buckets:
+        for bucket in buckets.values():
             bucket.sort(key=_last_time)
-        return buckets
+        return sorted(buckets.items())
 
-    def _measure(self, fixes: list[GpsFix], gps: GpsBlock, row: int) -> None:
-        """Row *row* of *gps*: the newest valid fix of the interval, projected."""
-        self.stats.fixes += len(fixes)
-        valid = [f for f in fixes if valid_fix(f)]
-        self.stats.invalid_fixes += len(fixes) - len(valid)
-        if not valid:
-            return
-        fix = max(valid, key=lambda f: f.t_ns)
-        if self._projection is None:
-            first = min(valid, key=lambda f: f.t_ns)
-            self._projection = LocalProjection(first.lat, first.lon)
-            logger.info("local projection origin: lat %.7f lon %.7f", first.lat, first.lon)
-        x, y = self._projection.point_to_local(fix.lat, fix.lon)
-        gps.has_fix[row] = True
-        gps.t_ns[row] = fix.t_ns
-        gps.lat[row], gps.lon[row], gps.alt[row] = fix.lat, fix.lon, fix.alt
-        gps.x[row], gps.y[row] = x, y
-        if fix.covariance is not None:
-            c = fix.covariance  # row-major 3x3 ENU: the horizontal block is east/north
-            gps.covariance[row] = ((c[0], c[1]), (c[3], c[4]))
+    def _measure(self, fixes: list[list[GpsFix]], n: int) -> GpsBlock:
+        """The block's GPS rows: each frame's newest valid fix, projected (one call per block)."""
+        gps = GpsBlock.empty(n)
+        rows: list[int] = []
+        for row, frame_fixes in enumerate(fixes):
+            if not frame_fixes:
+                continue
+            self.stats.fixes += len(frame_fixes)
+            valid = [f for f in frame_fixes if valid_fix(f)]
+            self.stats.invalid_fixes += len(frame_fixes) - len(valid)
+            if not valid:
+                continue
+            fix = max(valid, key=_fix_time)
+            if self._projection is None:
+                first = min(valid, key=_fix_time)
+                self._projection = LocalProjection(first.lat, first.lon)
+                logger.info("local projection origin: lat %.7f lon %.7f", first.lat, first.lon)
+            rows.append(row)
+            gps.t_ns[row] = fix.t_ns
+            gps.lat[row], gps.lon[row], gps.alt[row] = fix.lat, fix.lon, fix.alt
+            if fix.covariance is not None:
+                c = fix.covariance  # row-major 3x3 ENU: the horizontal block is east/north
+                gps.covariance[row] = ((c[0], c[1]), (c[3], c[4]))
+        if rows and self._projection is not None:
+            gps.has_fix[rows] = True
+            gps.x[rows], gps.y[rows] = self._projection.to_local(gps.lat[rows], gps.lon[rows])
+        return gps
 
     def warnings(self, path: str | Path) -> list[str]:
         """This drive's alignment and CAN decoding warnings, one line each."""
         return [*self.stats.warnings(path), *self.can_stats.warnings(path, tuple(self.decoder.signals))]
+
+
+def _fix_time(fix: GpsFix) -> int:
+    return fix.t_ns
 
 
 def _last_time(record: DriveRecord) -> int:

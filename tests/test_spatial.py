@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pickle
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -62,3 +63,29 @@ def test_pickles_by_its_points(points: np.ndarray) -> None:
     index = pickle.loads(pickle.dumps(PointIndex(points)))
     np.testing.assert_array_equal(index.query(points[:50], 2)[1],
                                   cKDTree(points).query(points[:50], k=2)[1])
+
+
+def test_a_process_forked_after_a_query_can_query() -> None:
+    """libgomp's thread pool does not survive a fork: with pykdtree's OpenMP on more than one
+    thread, a child forked after a query (replay DRIVE's second process after a notebook or a
+    test classified positions) hung in its first query. OMP_NUM_THREADS=4 must not bring it back."""
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import os, numpy as np\n"
+        "from geo.spatial import PointIndex\n"
+        "rng = np.random.default_rng(0)\n"
+        "index = PointIndex(rng.uniform(0, 100, (5000, 2)))\n"
+        "index.query(rng.uniform(0, 100, (2000, 2)), 4)\n"
+        "pid = os.fork()\n"
+        "if pid == 0:\n"
+        "    index.query(rng.uniform(0, 100, (2000, 2)), 4)\n"
+        "    os._exit(0)\n"
+        "print(os.waitpid(pid, 0)[1], os.environ['OMP_NUM_THREADS'])\n"
+    )
+    env = {**os.environ, "OMP_NUM_THREADS": "4"}
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, env=env,
+                         cwd=Path(__file__).resolve().parents[1])
+    assert run.stdout.split() == ["0", "4"], run.stderr[-500:]  # the child ended; the variable restored
