@@ -78,15 +78,6 @@ class AttributionFrames:
         return out
 
 
-@dataclass(frozen=True, slots=True, eq=False)
-class BlockEmissions:
-    """:meth:`AttributionBank.emissions` of one block: its row count and, for its scored rows,
-    ``(log b_j(o), E_j(f), h_j)`` (None when no row is scored)."""
-
-    rows: int
-    scored: tuple[np.ndarray, np.ndarray, np.ndarray] | None
-
-
 class AttributionBank:
     """The forward recursion of every metastate with each frame's log-likelihood split per feature.
 
@@ -180,28 +171,14 @@ class AttributionBank:
         )
         return log_b, expected, h
 
-    def emissions(self, features: np.ndarray, scored: np.ndarray | None = None, *,
-                  compiled: bool = True) -> BlockEmissions:
-        """What :meth:`run` needs of the scored rows of *features* that does not depend on the
-        past: any process may compute it (``replay DRIVE``'s child does, beside the DSS)."""
-        x = np.asarray(features, dtype=np.float64).reshape(-1, self._f)
-        scored = np.ones(len(x), dtype=bool) if scored is None else np.asarray(scored, dtype=bool)
-        rows = np.flatnonzero(scored)
-        if not len(rows):
-            return BlockEmissions(len(x), None)
-        compute = self._emissions_compiled if compiled and accel.kernels is not None else self._emissions
-        return BlockEmissions(len(x), compute(x[rows]))
-
     # -- the recursion ------------------------------------------------------------------------
     def run(self, features: np.ndarray, restart: np.ndarray,
-            scored: np.ndarray | None = None, *, compiled: bool = True,
-            emissions: BlockEmissions | None = None) -> AttributionFrames:
+            scored: np.ndarray | None = None, *, compiled: bool = True) -> AttributionFrames:
         """Score rows of raw *features* (B, F).
 
         ``restart[t, k]``: metastate k's scored sequence starts afresh at row t (a reset, a graft,
         the drive's first frame). ``scored[t]`` False: row t is not scored (the DSS held it); its
-        output repeats the previous row's. *emissions*: :meth:`emissions` of these rows, when
-        already computed. The recursion runs in the compiled kernel
+        output repeats the previous row's. The recursion runs in the compiled kernel
         (:func:`estimator._kernels.attribution_block`) when it is built, else here in numpy (the
         reference, ``compiled=False``).
         """
@@ -212,13 +189,8 @@ class AttributionBank:
         parts = np.empty((b, self._k, self._f + 1))
         rows = np.flatnonzero(scored)
         kernels = accel.kernels if compiled else None
-        if emissions is None:
-            emissions = self.emissions(x, scored, compiled=compiled)
-        if emissions.rows != b:
-            raise ValueError(f"emissions of {emissions.rows} rows for a block of {b}")
         if len(rows):
-            assert emissions.scored is not None
-            log_b, expected, h = emissions.scored
+            log_b, expected, h = self._emissions_compiled(x[rows]) if kernels else self._emissions(x[rows])
         slots = self._log_post.shape[1]
         if kernels is not None:
             if len(rows):

@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from estimator.attribution import AttributionBank, AttributionFrames, BlockEmissions
+from estimator.attribution import AttributionBank, AttributionFrames
 from estimator.css import CssConfig, CssFilter
 from estimator.dss import Dss, DssBlock, DssEvent, DssStep
 from estimator.features import FeatureExtractor
@@ -397,15 +397,9 @@ class ExplainStage:
     def __init__(self, setup: EstimatorSetup) -> None:
         self.bank = AttributionBank(setup.models, setup.window_frames)
 
-    def emissions(self, features: np.ndarray, dss: DssFrames) -> BlockEmissions:
-        """The part without a past (:meth:`AttributionBank.emissions`): computed with the DSS, in
-        the child process when there is one, where it costs the parent nothing."""
-        return self.bank.emissions(features, dss.scored)
-
-    def run(self, features: np.ndarray, dss: DssFrames,
-            emissions: BlockEmissions | None = None) -> AttributionFrames:
+    def run(self, features: np.ndarray, dss: DssFrames) -> AttributionFrames:
         assert dss.frames_scored is not None
-        return self.bank.run(features, dss.frames_scored == 1, dss.scored, emissions=emissions)
+        return self.bank.run(features, dss.frames_scored == 1, dss.scored)
 
 
 # ---- the pipeline ----------------------------------------------------------------------------------
@@ -430,8 +424,6 @@ class EstimatedBlock:
     front: FrontBlock
     dss: DssFrames
     events: tuple[DssEvent, ...]  # grafts, prunes and resets, in order, with their frames
-    #: the attribution's emissions (step 9's part without a past), when the pipeline explains
-    emissions: BlockEmissions | None = None
 
     def without_context(self) -> EstimatedBlock:
         """The block without the drive's context (sent once, not with every block)."""
@@ -591,15 +583,14 @@ class DrivePipeline:
         if aligned.gap is not None:
             events.append(self.dss.restart(int(obs.t_ns[0]), int(obs.index[0]), aligned.gap))
         dss = self.dss.run(obs, front.features, front.external, events)
-        emissions = self.explain.emissions(front.features, dss) if self.explain is not None else None
-        return EstimatedBlock(front, dss, tuple(events), emissions)
+        return EstimatedBlock(front, dss, tuple(events))
 
     def _finish(self, block: EstimatedBlock) -> ResultBlock:
         """Steps 8-9: the truth and the attribution."""
         front, dss = block.front, block.dss
         obs = front.aligned.observations
         truth = self.truth.truth_at(obs.t_ns) if self.truth is not None else None
-        explain = self.explain.run(front.features, dss, block.emissions) if self.explain is not None else None
+        explain = self.explain.run(front.features, dss) if self.explain is not None else None
         return ResultBlock(front.aligned, front.context, front.css, front.road, front.external,
                            self.features.names, front.features, dss, block.events, truth, explain)
 

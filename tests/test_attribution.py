@@ -164,26 +164,6 @@ def test_restarts_and_held_frames_follow_the_scored_sequence(rng: np.random.Gene
             assert out.loglik[t, k] == pytest.approx(hmm[m].score(x[rows[first : i + 1]]), abs=1e-9)
 
 
-@pytest.mark.parametrize("compiled", [True, False])
-def test_emissions_computed_elsewhere_give_the_same_parts(rng: np.random.Generator, compiled: bool) -> None:
-    """replay DRIVE's child computes the emissions beside the DSS and the parent runs the
-    recursion on them: the same parts, bit for bit, as a bank that computes them itself."""
-    params = {"Straight": _random_params(rng, 3, 2, 2, False), "Stop": _random_params(rng, 2, 3, 2, True)}
-    models = _models(params, 2)
-    blocks = [rng.normal(0, 1, (n, 2)) for n in (7, 1, 12)]
-    scored = [np.ones(len(x), bool) for x in blocks]
-    scored[0][[2, 3]] = False
-    scored[1][:] = False  # a block with nothing scored
-    here, elsewhere, computing = (AttributionBank(models, 4) for _ in range(3))
-    for x, s in zip(blocks, scored, strict=True):
-        restart = np.zeros((len(x), 2), bool)
-        emissions = computing.emissions(x, s, compiled=compiled)
-        ours = elsewhere.run(x, restart, s, compiled=compiled, emissions=emissions)
-        np.testing.assert_array_equal(ours.parts, here.run(x, restart, s, compiled=compiled).parts)
-    with pytest.raises(ValueError, match="emissions of 7 rows for a block of 1"):
-        elsewhere.run(blocks[1], np.zeros((1, 2), bool), emissions=computing.emissions(blocks[0]))
-
-
 def test_far_off_frames_stay_exact_in_log_space(rng: np.random.Generator) -> None:
     """A state whose probability underflows float64 still explains a later frame (hmmlearn agrees)."""
     p = MetastateParams(
