@@ -61,6 +61,7 @@ def forward_block(
     cdef double shift, total, value, amax, newest_norm
     cdef double pred[64]
     cdef double scaled[64]
+    cdef double joint[64]
     if n > 64:
         raise ValueError(f"at most 64 hidden states per metastate, got {n}")
     for s in range(n_slots):
@@ -94,11 +95,12 @@ def forward_block(
                         pred[j] = value
                 total = 0.0
                 for j in range(n):
-                    total = total + pred[j] * scaled[j]
+                    joint[j] = pred[j] * scaled[j]  # once: the same products feed the total and p
+                    total = total + joint[j]
                 if total >= UNDERFLOW_GUARD:
                     value = 1.0 / total
                     for j in range(n):
-                        p[s, base + j] = pred[j] * scaled[j] * value
+                        p[s, base + j] = joint[j] * value
                     cum[s, k] = cum[s, k] + shift
                     mant[s, k] = mant[s, k] * total
                     if mant[s, k] < 1e-100:
