@@ -13,7 +13,6 @@ import argparse
 import json
 import logging
 import sys
-import tempfile
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,7 +32,7 @@ from replay.evaluation import (
 from replay.fleet.engine import TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.labels import require_overlap
-from replay.outputs import atomic_write, check_drive, guard_run
+from replay.outputs import atomic_write, check_drive, guard_run, scratch_folder
 from replay.pipeline import DrivePipeline
 from replay.provenance import warn_training_drives
 from replay.run import require_gps_or_can, run_drive
@@ -83,9 +82,9 @@ class EvalShared:
 
 def eval_task(ref: DriveRef, shared: EvalShared) -> DriveOutcome:
     """One drive of ``replay eval`` (on a worker): fetched if remote, run, evaluated."""
-    with tempfile.TemporaryDirectory(prefix="replay-eval-") as scratch:
+    with scratch_folder("replay-eval-") as scratch:  # a killed worker's is removed by the next
         try:
-            local = materialise(ref, Path(scratch), shared.storage_options)
+            local = materialise(ref, scratch, shared.storage_options)
             road_map = map_source(shared.map, local)
         except DRIVE_ERRORS as err:
             return DriveOutcome(ref.uri, error=str(err))

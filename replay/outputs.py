@@ -29,9 +29,11 @@ import os
 import secrets
 import shutil
 import signal
+import socket
 import stat
 import struct
 import subprocess
+import tempfile
 import threading
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from pathlib import Path
@@ -291,8 +293,7 @@ def atomic_write(
     folder = path.parent
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        scratch = Path(folder / f"{PARTIAL_PREFIX}{os.getpid()}-{secrets.token_hex(4)}")
-        scratch.mkdir(mode=0o700)
+        scratch = private_folder(folder, PARTIAL_PREFIX)
     except OSError as err:
         raise _write_error(path, what, err, folder) from err
     partial = scratch / path.name
@@ -321,6 +322,73 @@ def atomic_write(
             raise
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
+
+
+def private_folder(parent: Path, prefix: str) -> Path:
+    """A new folder ``<parent>/<prefix><host>-<pid>-<random>`` (mode 0700), for this process alone.
+
+    First, once per process and folder, the folders of the same prefix that processes of this host
+    left behind and that are gone (:func:`sweep_abandoned`): what a run killed with SIGKILL (the
+    OOM killer, a scheduler) or a Ray worker killed mid-drive could not remove.
+    """
+    key = (str(parent), prefix)
+    if key not in _SWEPT:
+        _SWEPT.add(key)
+        sweep_abandoned(parent, prefix)
+    folder = parent / f"{prefix}{_HOST}-{os.getpid()}-{secrets.token_hex(4)}"
+    folder.mkdir(mode=0o700)
+    return folder
+
+
+@contextlib.contextmanager
+def scratch_folder(prefix: str) -> Iterator[Path]:
+    """A :func:`private_folder` in the temporary directory, removed at the end (like
+    ``tempfile.TemporaryDirectory``, but one that a killed process left is removed later)."""
+    folder = private_folder(Path(tempfile.gettempdir()), prefix)
+    try:
+        yield folder
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def sweep_abandoned(parent: Path, prefix: str) -> list[Path]:
+    """Remove the folders :func:`private_folder` made in *parent* for processes of this host that
+    no longer exist; returns them. A folder of another host (a shared file system) or of a live
+    process is never touched; a reused process id only keeps a folder longer."""
+    removed: list[Path] = []
+    mine = f"{prefix}{_HOST}-"
+    try:
+        entries = list(os.scandir(parent))
+    except OSError:
+        return removed
+    for entry in entries:
+        if not entry.name.startswith(mine):
+            continue
+        pid_text = entry.name[len(mine):].split("-", 1)[0]
+        if not pid_text.isdigit() or _alive(int(pid_text)):
+            continue
+        with contextlib.suppress(OSError):
+            if entry.is_dir(follow_symlinks=False):
+                shutil.rmtree(entry.path, ignore_errors=True)
+                removed.append(Path(entry.path))
+    if removed:
+        log.debug("removed %d folder(s) left in %s by processes that are gone", len(removed), parent)
+    return removed
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
+
+
+#: This host in private folders' names (letters, digits, dots and dashes only).
+_HOST = "".join(c if c.isalnum() or c in ".-" else "-" for c in socket.gethostname()) or "host"
+_SWEPT: set[tuple[str, str]] = set()
 
 
 class _Drain:

@@ -17,7 +17,6 @@ import dataclasses
 import json
 import logging
 import sys
-import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -45,7 +44,7 @@ from replay.eval_command import internal_failure
 from replay.fleet.engine import Engine, TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.labels import Labels, require_overlap
-from replay.outputs import atomic_write, check_drive, guard_run
+from replay.outputs import atomic_write, check_drive, guard_run, scratch_folder
 from replay.pipeline import ContinuousFront
 from replay.provenance import InputFile, tool_version
 from replay.settings import Settings
@@ -110,9 +109,9 @@ class TrainOutcome:
 
 def features_task(ref: DriveRef, shared: TrainShared) -> TrainOutcome:
     """One drive's features and labels (on a worker): the replay's steps 1-6."""
-    with tempfile.TemporaryDirectory(prefix="replay-train-") as scratch:
+    with scratch_folder("replay-train-") as scratch:  # a killed worker's is removed by the next
         try:
-            local = materialise(ref, Path(scratch), shared.storage_options)
+            local = materialise(ref, scratch, shared.storage_options)
             truth = truth_for(None, local, required=True)
             assert truth is not None
             decoder = shared.decoder if shared.explicit_vehicle else vehicle_decoder(local, shared.decoder)

@@ -49,6 +49,7 @@ from replay.outputs import (
     drive_files,
     interrupt_exit_code,
     interrupt_on_signals,
+    sweep_abandoned,
     verify_rrd,
 )
 
@@ -470,3 +471,72 @@ def test_a_signal_swallowed_by_a_finalizer_still_stops_the_run(signum: int) -> N
     assert caught.value.signum == signum and interrupt_exit_code(caught.value) == 128 + signum
     assert done == [0, 1, 2]  # the drive in hand finishes; no other starts
     check_interrupted()  # left the block: forgotten
+
+
+def _dead_pid() -> int:
+    """The id of a process that has ended (and been reaped)."""
+    ended = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True,
+                           text=True, check=True)
+    return int(ended.stdout)
+
+
+def test_folders_of_processes_that_are_gone_are_swept_and_no_others(tmp_path: Path) -> None:
+    host = socket.gethostname()
+    host = "".join(c if c.isalnum() or c in ".-" else "-" for c in host) or "host"
+    dead, alive = _dead_pid(), os.getpid()
+    names = {
+        f"{PARTIAL_PREFIX}{host}-{dead}-0a1b2c3d": False,   # this host, process gone: swept
+        f"{PARTIAL_PREFIX}{host}-{alive}-0a1b2c3d": True,   # this host, process alive
+        f"{PARTIAL_PREFIX}other-host-{dead}-0a1b2c3d": True,  # another host (a shared file system)
+        f"{PARTIAL_PREFIX}{dead}-0a1b2c3d": True,           # the old naming, no host: not ours to judge
+        "unrelated": True,
+    }
+    for name in names:
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "x.rrd").write_bytes(b"partial")
+    (tmp_path / f"{PARTIAL_PREFIX}{host}-{dead}-file").write_bytes(b"a file, not a folder: kept")
+    removed = sweep_abandoned(tmp_path, PARTIAL_PREFIX)
+    assert [p.name for p in removed] == [n for n, kept in names.items() if not kept]
+    assert {p.name for p in tmp_path.iterdir()} == {n for n, kept in names.items() if kept} | {
+        f"{PARTIAL_PREFIX}{host}-{dead}-file"}
+
+
+def test_a_replay_killed_with_sigkill_leaves_a_folder_the_next_run_removes(ws: Workspace) -> None:
+    """SIGKILL (the OOM killer, a scheduler) gives no process a chance to clean up: the partial
+    recording's folder stays beside the output, and the next run writing there removes it."""
+    out = ws.root / "out"
+    env = {**os.environ, "RERUN_ANALYTICS": "0", "PYTHONPATH": str(Path(__file__).resolve().parents[1])}
+    command = [sys.executable, "-m", "replay.cli", str(ws.drive), "-o", str(out / "a.rrd"), "-q"]
+    killed = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    while not list(out.glob(f"{PARTIAL_PREFIX}*")) and killed.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    killed.kill()
+    killed.wait(timeout=30)
+    left = list(out.glob(f"{PARTIAL_PREFIX}*"))
+    assert left and not (out / "a.rrd").exists(), "the run finished before it could be killed"
+    run = run_process(ws.drive, "-o", out / "b.rrd", "-q")
+    assert run.returncode == 0, run.stderr
+    assert (out / "b.rrd").is_file() and not any(p.exists() for p in left)
+    assert not list(out.glob(f"{PARTIAL_PREFIX}*"))
+
+
+def test_a_batch_worker_folder_left_in_the_temporary_directory_is_removed(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """replay batch / eval / train tasks work in a scratch folder in the temporary directory; a
+    worker killed mid-drive (Ctrl-C, Ray's shutdown) left it there, one per interrupted drive."""
+    import tempfile
+
+    from replay import outputs
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    monkeypatch.setattr(outputs, "_SWEPT", set())
+    host = outputs._HOST
+    abandoned = tmp_path / f"replay-batch-{host}-{_dead_pid()}-00ff00ff"
+    abandoned.mkdir()
+    with outputs.scratch_folder("replay-batch-") as scratch:
+        assert scratch.parent == tmp_path and scratch.name.startswith(f"replay-batch-{host}-{os.getpid()}-")
+        assert not abandoned.exists()
+        (scratch / "drive.mcap").write_bytes(b"x")
+    assert not scratch.exists()

@@ -43,7 +43,7 @@ from replay.fleet.engine import TaskFailure, make_engine
 from replay.fleet.inputs import DriveRef, expand_drives, materialise
 from replay.fleet.store import OutputStore
 from replay.mcap_out import McapSink
-from replay.outputs import guard_run, verify_rrd
+from replay.outputs import guard_run, scratch_folder, verify_rrd
 from replay.pipeline import DrivePipeline
 from replay.run import open_recording, require_gps_or_can, run_drive
 from replay.setup import EstimatorSetup, decoder_for, load_setup, map_source, truth_for
@@ -113,10 +113,11 @@ def outputs_of(name: str, options: BatchOptions) -> list[str]:
 def batch_drive(ref: DriveRef, shared: BatchShared) -> DriveResult:
     """Replay one drive into its outputs in the store; a bad drive becomes its error, not a raise."""
     store = OutputStore(shared.options.out_dir, shared.options.storage_options)
-    with tempfile.TemporaryDirectory(prefix="replay-batch-") as scratch:
+    # a worker killed mid-drive (Ctrl-C, Ray's shutdown) cannot remove its folder: the next one does
+    with scratch_folder("replay-batch-") as scratch:
         try:
-            local = materialise(ref, Path(scratch), shared.options.storage_options)
-            manifest = _replay_into(ref, local, shared, store, Path(scratch))
+            local = materialise(ref, scratch, shared.options.storage_options)
+            manifest = _replay_into(ref, local, shared, store, scratch)
         except DRIVE_ERRORS as err:
             return DriveResult(ref.name, ref.uri, error=str(err))
     return DriveResult(ref.name, ref.uri, manifest=manifest)
