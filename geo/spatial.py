@@ -65,7 +65,8 @@ class PointIndex:
     ) -> tuple[np.ndarray, np.ndarray]:
         """The *k* nearest points of each row of *xy*, nearest first: ``(distance, index)``, each
         ``(m, k)``. A neighbour missing (fewer than *k* points, or none within the bound) has
-        distance ``inf`` and index ``n``."""
+        distance ``inf`` and index ``n``; so has every neighbour of a row with a non-finite
+        coordinate (cKDTree raised; the classifier moves such rows far away before asking)."""
         queries = np.ascontiguousarray(xy, dtype=np.float64).reshape(-1, self.points.shape[1])
         m = len(queries)
         if m == 0:

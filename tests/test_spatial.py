@@ -44,6 +44,12 @@ def test_more_neighbours_than_points_are_missing_as_in_ckdtree() -> None:
     assert idx.tolist() == [[0, 3]] and np.isinf(dist[0, 1])
 
 
+def test_a_non_finite_query_has_no_neighbours() -> None:
+    dist, idx = PointIndex(np.array([[0.0, 0.0], [1.0, 1.0]])).query(
+        np.array([[np.nan, 0.0], [np.inf, 1.0], [0.0, 0.1]]), 2)
+    assert idx.tolist() == [[2, 2], [2, 2], [0, 1]] and np.isinf(dist[:2]).all()
+
+
 def test_no_queries_and_no_points() -> None:
     dist, idx = PointIndex(np.zeros((4, 2))).query(np.empty((0, 2)), 3)
     assert dist.shape == idx.shape == (0, 3)
