@@ -30,7 +30,8 @@ def _import_single_threaded() -> type:
     after a test or a notebook classified positions) hangs in its first query. One thread has no
     pool, and the blocks of 100 positions queried here gain nothing from more. libgomp reads
     ``OMP_NUM_THREADS`` once, when its library loads (with this import); the variable is restored
-    after it, so no other library is affected.
+    after it, so no other library is affected. (A process that imported pykdtree before this module
+    keeps the runtime it started then.)
     """
     saved = os.environ.get("OMP_NUM_THREADS")
     os.environ["OMP_NUM_THREADS"] = "1"
