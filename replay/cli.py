@@ -429,6 +429,10 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     args = list(sys.argv[1:] if argv is None else argv)
     command = COMMANDS.get(args[0], _run_replay) if args else _run_replay
+    if argv is None and command is _run_replay:  # the console script: the process ends after it
+        from replay.run import StartUpHeap
+
+        StartUpHeap.enabled = True
     if args and args[0] in COMMANDS:
         args = args[1:]
     try:

@@ -219,6 +219,30 @@ def replay_command(args: argparse.Namespace) -> int:
     return 0
 
 
+class StartUpHeap:
+    """Keeps the collector off what start-up built, in the console script's first drive.
+
+    A full collection walks every object alive: the modules, the settings and models, Rerun's
+    thousands of classes. In ``replay DRIVE`` such collections cost 25-40 ms each, one during
+    Rerun's import and one or more during the run (measured with ``gc.callbacks``). What exists once
+    start-up is done lives as long as the process, so it is frozen (``gc.freeze``: the permanent
+    generation, which no collection walks) before the fork, then again once Rerun is imported.
+    Only in the console script (``replay.cli.main`` sets :attr:`enabled`) and only for its first
+    drive: a caller that goes on (a test, a notebook) or a later drive would freeze the garbage
+    left by what ran before.
+    """
+
+    enabled = False
+
+    @classmethod
+    def freeze(cls, last: bool = False) -> None:
+        if cls.enabled:
+            import gc
+
+            gc.freeze()
+            cls.enabled = not last
+
+
 def replay_one(
     drive_path: Path, args: argparse.Namespace, setup: EstimatorSetup, output: Path | None
 ) -> None:
@@ -232,6 +256,7 @@ def replay_one(
         truth = truth_for(args.labels, drive_path)
         require_overlap(truth, drive)
         road_map = map_source(args.map, drive_path)
+        StartUpHeap.freeze()
         # steps 1-7 are forked off here, before the recording's threads start (replay.ahead)
         pipeline = DrivePipeline(drive, setup, road_map=road_map, truth=truth, ecs=args.ecs, tcs=args.tcs,
                                  decoder=decoder_for(drive_path, setup), explain=True,
@@ -248,6 +273,7 @@ def replay_one(
             flush_every = LIVE_FLUSH_FRAMES if args.spawn or args.serve else FLUSH_FRAMES
             sink = RerunSink(stream, maneuvers=setup.models.maneuvers, feature_names=pipeline.features.names,
                              provenance_markdown=provenance, views=views, flush_every_frames=flush_every)
+            StartUpHeap.freeze(last=True)  # Rerun's classes too
             run = run_drive(pipeline, sink, quiet=args.quiet)
             stream.flush()
             for warning in run.warnings:

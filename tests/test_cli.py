@@ -15,6 +15,7 @@ import os
 import shutil
 import subprocess
 import sys
+import textwrap
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -36,6 +37,7 @@ from estimator.models import MetastateModels
 from replay import entities as ep
 from replay.cli import main
 from replay.drive_writer import DriveWriter
+from replay.outputs import verify_rrd
 from replay.records import CameraImage
 
 REPO = Path(__file__).resolve().parents[1]
@@ -425,3 +427,39 @@ def test_only_the_console_script_skips_the_collection_at_exit(capsys: pytest.Cap
     run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60,
                          env={**os.environ, "RERUN_ANALYTICS": "0"})
     assert run.stdout.strip().splitlines()[-1] == "True", run.stderr[-500:]
+
+
+def test_only_the_console_scripts_first_drive_freezes_its_start_up(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """The console script freezes what start-up built (before the fork, and once Rerun is imported)
+    so full collections skip it; a caller that goes on (here: main(argv)) must not have its
+    garbage frozen. The console script's recording is complete either way."""
+    import gc
+
+    from replay.run import StartUpHeap
+
+    drive = tmp_path / "short_city.mcap"
+    shutil.copy(REPO / "recordings" / "short_city.mcap", drive)
+    before = gc.get_freeze_count()
+    code, _, err = run_cli(capsys, drive, "-o", tmp_path / "here.rrd", "-q")
+    assert code == 0, err
+    assert gc.get_freeze_count() == before and not StartUpHeap.enabled
+    script = textwrap.dedent(f"""
+        import gc, sys
+        from replay import run
+        from replay.cli import main
+        frozen = []
+        _freeze = run.StartUpHeap.freeze.__func__
+        def freeze(cls, last=False):
+            _freeze(cls, last)
+            frozen.append(gc.get_freeze_count())
+        run.StartUpHeap.freeze = classmethod(freeze)
+        sys.argv = ["replay", {str(drive)!r}, "-o", {str(tmp_path / "script.rrd")!r}, "-q"]
+        code = main()
+        print(code, len(frozen), frozen[0] > 0, frozen[1] > frozen[0], run.StartUpHeap.enabled)
+    """)
+    run = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
+                         env={**os.environ, "RERUN_ANALYTICS": "0"}, cwd=REPO)
+    assert run.stdout.split() == ["0", "2", "True", "True", "False"], run.stderr[-800:]
+    verify_rrd(tmp_path / "script.rrd")
