@@ -311,9 +311,9 @@ class Aligner:
             self.stats.invalid_fixes += len(frame_fixes) - len(valid)
             if not valid:
                 continue
-            fix = max(valid, key=_fix_time)
+            fix = max(valid, key=_last_time)
             if self._projection is None:
-                first = min(valid, key=_fix_time)
+                first = min(valid, key=_last_time)
                 self._projection = LocalProjection(first.lat, first.lon)
                 logger.info("local projection origin: lat %.7f lon %.7f", first.lat, first.lon)
             rows.append(row)
@@ -330,10 +330,6 @@ class Aligner:
     def warnings(self, path: str | Path) -> list[str]:
         """This drive's alignment and CAN decoding warnings, one line each."""
         return [*self.stats.warnings(path), *self.can_stats.warnings(path, tuple(self.decoder.signals))]
-
-
-def _fix_time(fix: GpsFix) -> int:
-    return fix.t_ns
 
 
 def _last_time(record: DriveRecord) -> int:

@@ -481,8 +481,9 @@ def _dead_pid() -> int:
 
 
 def test_folders_of_processes_that_are_gone_are_swept_and_no_others(tmp_path: Path) -> None:
-    host = socket.gethostname()
-    host = "".join(c if c.isalnum() or c in ".-" else "-" for c in host) or "host"
+    from replay import outputs
+
+    host = outputs._HOST  # this host, as private_folder names its folders
     dead, alive = _dead_pid(), os.getpid()
     names = {
         f"{PARTIAL_PREFIX}{host}-{dead}-0a1b2c3d": False,   # this host, process gone: swept
