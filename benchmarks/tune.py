@@ -54,7 +54,8 @@ from replay.sources import open_drive  # noqa: E402
 
 CACHE = REPO / "corpus" / "cache"
 CONVENTIONS = ("braking-merge", "standing-link")
-AREAS = ("helsinki", "e18-motorway", "e18", "braunschweig", "a10-kw")
+#: sim.corpus.AREAS, longer names first (e18-motorway before e18)
+AREAS = ("helsinki", "e18-motorway", "e18", "braunschweig", "a10-kw", "berlin-adlershof", "curved-motorway")
 
 
 def area_of(name: str) -> str:

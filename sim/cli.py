@@ -33,8 +33,9 @@ def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--map",
         default="helsinki",
-        help="bundled map (helsinki, e18), the generated motorway (e18-motorway) or an OSM file "
-        "(.osm.pbf / .osm); default helsinki",
+        help="bundled map (helsinki, e18), a generated motorway (e18-motorway, curved-motorway), a "
+        "SUMO-shipped area (braunschweig, a10-kw, berlin-adlershof) or an OSM file (.osm.pbf / .osm); "
+        "default helsinki",
     )
     parser.add_argument(
         "--seed", type=int, default=1, help="seed of routes, traffic and sensor noise (default 1)"
@@ -77,7 +78,7 @@ def add_simulate_arguments(parser: argparse.ArgumentParser) -> None:
     group.add_argument(
         "--corpus",
         choices=("train", "heldout", "fleet-train", "fleet-heldout"),
-        help="generate a whole seeded corpus instead of --egos drives on --map (fleet-*: five map "
+        help="generate a whole seeded corpus instead of --egos drives on --map (fleet-*: seven map "
         "areas, varied drivers, two vehicles; vehicle B's drives go to OUT_DIR/vehicle_b)",
     )
     group.add_argument(

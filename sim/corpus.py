@@ -19,7 +19,7 @@ from pathlib import Path
 
 from sim.drive import DriveOptions, DriveSummary
 from sim.errors import SimError
-from sim.highway import GENERATED_MOTORWAY
+from sim.highway import CURVED_MOTORWAY, GENERATED_MOTORWAY
 from sim.simulate import Scenario, copy_map_beside, maneuver_totals, simulate
 from sim.traffic import RouteRequirements
 
@@ -38,6 +38,9 @@ SMALL_CITY_ROUTE = RouteRequirements(min_length_m=1000.0, max_length_m=3000.0, m
 A10_ROUTE = RouteRequirements(800.0, 5000.0, 2, min_left_turns=0, min_right_turns=0, motorway=True,
                               one_ramp=True)
 
+#: Berlin-Adlershof (SUMO's OSM-derived network): arterials of two lanes each way, a science park.
+BERLIN_ROUTE = RouteRequirements(min_length_m=1200.0, max_length_m=3000.0, min_junctions=8)
+
 #: The route requirements ``replay simulate --map NAME`` uses by default.
 DEFAULT_ROUTES: dict[str, RouteRequirements] = {
     "helsinki": CITY_ROUTE,
@@ -45,10 +48,14 @@ DEFAULT_ROUTES: dict[str, RouteRequirements] = {
     GENERATED_MOTORWAY: MOTORWAY_ROUTE,
     "braunschweig": SMALL_CITY_ROUTE,
     "a10-kw": A10_ROUTE,
+    "berlin-adlershof": BERLIN_ROUTE,
+    CURVED_MOTORWAY.name: MOTORWAY_ROUTE,
 }
 
 #: The map areas of the corpora (leave-one-area-out evaluates each one unseen).
-AREAS: tuple[str, ...] = ("helsinki", "e18", GENERATED_MOTORWAY, "braunschweig", "a10-kw")
+AREAS: tuple[str, ...] = (
+    "helsinki", "e18", GENERATED_MOTORWAY, "braunschweig", "a10-kw", "berlin-adlershof", CURVED_MOTORWAY.name,
+)  # fmt: skip
 #: Where the drives of the second vehicle go inside a corpus folder (with its DBC and signal map).
 VEHICLE_B_DIR = "vehicle_b"
 
@@ -67,6 +74,8 @@ class CorpusPlan:
     braunschweig_seeds: tuple[int, ...] = ()  # central Braunschweig (SUMO's OSM-derived network)
     a10_seeds: tuple[int, ...] = ()  # the A10 at Königs Wusterhausen (SUMO's OSM-derived network)
     other_egos: int = 4
+    berlin_seeds: tuple[int, ...] = ()  # Berlin-Adlershof (SUMO's OSM-derived network)
+    curved_seeds: tuple[int, ...] = ()  # the curved generated motorway (sim.highway.CURVED_MOTORWAY)
     drivers: str = "keen"  #: "varied": every ego its own driver (sim.traffic.driver_vtypes)
     #: every this many scenarios (counted in plan order) one is driven by vehicle B; 0 = never
     vehicle_b_every: int = 0
@@ -87,6 +96,9 @@ class CorpusPlan:
             *plan(GENERATED_MOTORWAY, self.motorway_seeds, self.motorway_egos, MOTORWAY_ROUTE, 1.5),
             *plan("braunschweig", self.braunschweig_seeds, self.other_egos, SMALL_CITY_ROUTE, 3.0),
             *plan("a10-kw", self.a10_seeds, self.other_egos, A10_ROUTE, 2.0),
+            # the two areas added last, so the scenarios above keep their vehicles (vehicle_of)
+            *plan("berlin-adlershof", self.berlin_seeds, self.other_egos, BERLIN_ROUTE, 2.5),
+            *plan(CURVED_MOTORWAY.name, self.curved_seeds, self.motorway_egos, MOTORWAY_ROUTE, 1.2),
         ]
 
     def vehicle_of(self, index: int) -> str:
@@ -105,11 +117,13 @@ CORPUS_PLANS: dict[str, CorpusPlan] = {
                           motorway_seeds=(700, 701, 702, 703), city_egos=3, motorway_egos=5),
     "fleet-train": CorpusPlan("fleet", city_seeds=(100, 101, 102, 103), interchange_seeds=(200, 201),
                               motorway_seeds=(300, 301, 302), braunschweig_seeds=(400, 401),
-                              a10_seeds=(450, 451), drivers="varied", vehicle_b_every=2),
+                              a10_seeds=(450, 451), berlin_seeds=(420, 421), curved_seeds=(350, 351),
+                              drivers="varied", vehicle_b_every=2),
     "fleet-heldout": CorpusPlan("fleetheld", city_seeds=(500, 501), interchange_seeds=(600,),
                                 motorway_seeds=(700, 701, 702), braunschweig_seeds=(800,),
-                                a10_seeds=(850, 851), city_egos=3, motorway_egos=5, other_egos=3,
-                                drivers="varied", vehicle_b_every=2),
+                                a10_seeds=(850, 851), berlin_seeds=(860, 861), curved_seeds=(750, 751),
+                                city_egos=3, motorway_egos=5, other_egos=3, drivers="varied",
+                                vehicle_b_every=2),
 }  # fmt: skip
 
 

@@ -85,12 +85,13 @@ def run_tool(cmd: list[str], what: str, cwd: Path) -> None:
 
 
 def network_for(map_name: str, work_dir: Path) -> Network:
-    """The network of a ``--map`` value: a bundled extract, an OSM file, or the generated motorway."""
-    from sim.highway import GENERATED_MOTORWAY, build_generated_motorway
+    """The network of a ``--map`` value: a bundled extract, an OSM file, a SUMO-shipped area or a
+    generated motorway."""
+    from sim.highway import GENERATED_MOTORWAYS, build_generated_motorway
     from sim.sumo_areas import SUMO_AREAS, build_sumo_area
 
-    if map_name == GENERATED_MOTORWAY:
-        return build_generated_motorway(work_dir)
+    if map_name in GENERATED_MOTORWAYS:
+        return build_generated_motorway(work_dir, GENERATED_MOTORWAYS[map_name])
     if map_name in SUMO_AREAS:
         return build_sumo_area(map_name, work_dir)
     return build_network(resolve_map(map_name), work_dir)
@@ -100,7 +101,10 @@ def resolve_map(name_or_path: str) -> Path:
     """A bundled map name (``helsinki``, ``e18``) or a path to an OSM file."""
     path = BUNDLED_MAPS.get(name_or_path, Path(name_or_path))
     if not path.exists():
-        names = ", ".join([*BUNDLED_MAPS, "e18-motorway", "braunschweig", "a10-kw"])
+        from sim.highway import GENERATED_MOTORWAYS
+        from sim.sumo_areas import SUMO_AREAS
+
+        names = ", ".join([*BUNDLED_MAPS, *GENERATED_MOTORWAYS, *SUMO_AREAS])
         raise SimError(f"{path}: map not found (not a file, nor one of the maps {names})")
     return path
 

@@ -16,7 +16,7 @@ from replay.beside import is_map_name
 from sim.can_encoding import load_dbc
 from sim.drive import DriveOptions, DriveSummary, clock_base_ns, write_drive
 from sim.errors import SimError
-from sim.highway import GENERATED_MOTORWAY, GENERATED_MOTORWAY_OSM, osm_xml
+from sim.highway import GENERATED_MOTORWAYS, osm_xml
 from sim.network import Network, network_for, resolve_map
 from sim.run import SimulationRecord, run_simulation
 from sim.traffic import (
@@ -137,24 +137,27 @@ def _write_drives(
 
 
 def map_file_for(map_name: str) -> Path:
-    """The OpenStreetMap file of a ``--map`` value: the extract itself, or the generated
-    motorway's export (``recordings/e18_motorway.osm``)."""
+    """The OpenStreetMap file of a ``--map`` value: the extract itself, a SUMO area's export or a
+    generated motorway's (``recordings/e18_motorway.osm``, ``recordings/curved_motorway.osm``)."""
     from sim.sumo_areas import SUMO_AREAS
 
     if map_name in SUMO_AREAS:
         return SUMO_AREAS[map_name].osm_path
-    return GENERATED_MOTORWAY_OSM if map_name == GENERATED_MOTORWAY else resolve_map(map_name)
+    if map_name in GENERATED_MOTORWAYS:
+        return GENERATED_MOTORWAYS[map_name].osm_path
+    return resolve_map(map_name)
 
 
 def copy_map_beside(map_name: str, out_dir: Path) -> Path:
     """Put the OSM file of *map_name* into *out_dir* unless it is already there; return its path there.
 
-    The generated motorway's file is written from its definition (:func:`sim.highway.osm_xml`), so
+    A generated motorway's file is written from its definition (:func:`sim.highway.osm_xml`), so
     it is never stale. A different file of the same name in *out_dir* is an error (it would give
     the drives the wrong map), raised before anything is simulated.
     """
     source = map_file_for(map_name)
-    content = osm_xml().encode() if map_name == GENERATED_MOTORWAY else source.read_bytes()
+    generated = GENERATED_MOTORWAYS.get(map_name)
+    content = osm_xml(generated).encode() if generated else source.read_bytes()
     target = out_dir / source.name
     if target.exists():
         if target.read_bytes() != content:

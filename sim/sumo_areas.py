@@ -1,11 +1,13 @@
 """More map areas: the OpenStreetMap-derived road networks that SUMO itself ships.
 
 The ``eclipse-sumo`` wheel ships, among its demo scenarios (``tools/game``), SUMO networks that
-were converted from OpenStreetMap: central Braunschweig (``bs3d/bs.net.xml``, a city) and the A10
+were converted from OpenStreetMap: central Braunschweig (``bs3d/bs.net.xml``, a city), the A10
 at Königs Wusterhausen south of Berlin (``A10KW/osm.net.xml``, a real motorway interchange with its
-ramps and the local roads around it). Both are geo-referenced (``<location projParameter=...>``),
-so they give drives in two more areas, in another country, with real OSM ramp geometry that is
-neither of the Finnish extracts. Data © OpenStreetMap contributors, ODbL.
+ramps and the local roads around it) and Berlin-Adlershof (``DRT/osm.net.xml``, a science park and
+its arterials, most of them two lanes each way: Rudower Chaussee, Groß-Berliner Damm). All are
+geo-referenced (``<location projParameter=...>``), so they give drives in three more areas, in
+another country, with real OSM ramp and street geometry that is neither of the Finnish extracts.
+Data © OpenStreetMap contributors, ODbL.
 
 For the simulation the network is re-converted with netconvert (passenger roads only, the largest
 connected part, ramps guessed, signals). For the replay the same converted network is exported as
@@ -53,6 +55,8 @@ SUMO_AREAS: dict[str, SumoArea] = {
                              "central Braunschweig, Germany (SUMO tools/game/bs3d)"),
     "a10-kw": SumoArea("a10-kw", "tools/game/A10KW/osm.net.xml", "a10_koenigs_wusterhausen.osm",
                        "the A10 at Königs Wusterhausen, Germany (SUMO tools/game/A10KW)"),
+    "berlin-adlershof": SumoArea("berlin-adlershof", "tools/game/DRT/osm.net.xml", "berlin_adlershof.osm",
+                                 "Berlin-Adlershof, Germany (SUMO tools/game/DRT)"),
 }  # fmt: skip
 
 NETCONVERT_OPTIONS: tuple[str, ...] = (
@@ -141,14 +145,18 @@ def osm_xml(net: sumolib.net.Net, note: str) -> str:
     return "<?xml version='1.0' encoding='UTF-8'?>\n" + ET.tostring(root, encoding="unicode") + "\n"
 
 
+def export_note(area: SumoArea) -> str:
+    """The export's note: where the data comes from, its licence, and that it is not to be uploaded."""
+    return (f"Road network of {area.description}: OpenStreetMap data (c) OpenStreetMap contributors, "
+            "ODbL, as converted to a SUMO network and shipped by Eclipse SUMO, re-exported as OSM XML "
+            "by sim/sumo_areas.py (passenger roads only; ids are not OSM ids). Never upload.")
+
+
 def export_osm(name: str, work_dir: Path) -> Path:
     """Build area *name* and write its OSM export to ``recordings/``."""
     area = SUMO_AREAS[name]
     network = build_sumo_area(name, work_dir)
-    note = (f"Road network of {area.description}: OpenStreetMap data (c) OpenStreetMap contributors, "
-            "ODbL, as converted to a SUMO network and shipped by Eclipse SUMO, re-exported as OSM XML "
-            "by sim/sumo_areas.py (passenger roads only; ids are not OSM ids). Never upload.")
-    area.osm_path.write_text(osm_xml(network.net, note), encoding="utf-8")
+    area.osm_path.write_text(osm_xml(network.net, export_note(area)), encoding="utf-8")
     return area.osm_path
 
 

@@ -383,19 +383,26 @@ def test_generated_motorway_is_placed_beside_the_e18(tmp_path: Path) -> None:
 
 
 def _osm_nodes_and_links(path: Path) -> tuple[dict[str, tuple[float, float]], dict[tuple[str, str], str]]:
-    """The export's nodes by SUMO id (lat, lon) and its drivable node-to-node links -> highway type."""
+    """The export's nodes by SUMO id (lat, lon) and its drivable node-to-node links -> highway type.
+
+    A bent layout's shape nodes (no ``sumo:id``) only draw the road: a link joins the SUMO
+    junctions a way passes through one after another."""
     import xml.etree.ElementTree as ET
 
     root = ET.parse(path).getroot()
     by_osm_id = {n.get("id", ""): n for n in root.iter("node")}
-    sumo_id = {i: n.findall("tag[@k='sumo:id']")[0].get("v", "") for i, n in by_osm_id.items()}
+    sumo_id = {
+        i: tags[0].get("v", "") for i, n in by_osm_id.items() if (tags := n.findall("tag[@k='sumo:id']"))
+    }
     nodes = {
-        sumo_id[i]: (float(n.get("lat", "nan")), float(n.get("lon", "nan"))) for i, n in by_osm_id.items()
+        sumo_id[i]: (float(n.get("lat", "nan")), float(n.get("lon", "nan")))
+        for i, n in by_osm_id.items()
+        if i in sumo_id
     }
     links: dict[tuple[str, str], str] = {}
     for way in root.iter("way"):
         tags = {t.get("k"): t.get("v") for t in way.iter("tag")}
-        refs = [sumo_id[nd.get("ref", "")] for nd in way.iter("nd")]
+        refs = [sumo_id[ref] for nd in way.iter("nd") if (ref := nd.get("ref", "")) in sumo_id]
         for a, b in itertools.pairwise(refs):
             links[(a, b)] = str(tags["highway"])
             if tags["oneway"] == "no":
@@ -403,14 +410,16 @@ def _osm_nodes_and_links(path: Path) -> tuple[dict[str, tuple[float, float]], di
     return nodes, links
 
 
-def test_generated_motorway_osm_is_the_committed_file() -> None:
-    """recordings/e18_motorway.osm is exactly what sim.highway makes now (regenerate if this fails)."""
-    from sim.highway import GENERATED_MOTORWAY_OSM, osm_xml
+@pytest.mark.parametrize("name", ["e18-motorway", "curved-motorway"])
+def test_generated_motorway_osm_is_the_committed_file(name: str) -> None:
+    """recordings/<layout>.osm is exactly what sim.highway makes now (regenerate if this fails)."""
+    from sim.highway import GENERATED_MOTORWAYS, osm_xml
 
-    text = GENERATED_MOTORWAY_OSM.read_text(encoding="utf-8")
-    assert text == osm_xml(), "python -m sim.highway recordings/e18_motorway.osm"
+    layout = GENERATED_MOTORWAYS[name]
+    text = layout.osm_path.read_text(encoding="utf-8")
+    assert text == osm_xml(layout), "python -m sim.highway"
     assert "NOT OpenStreetMap data" in text and 'upload="never"' in text
-    assert GENERATED_MOTORWAY_OSM.stat().st_size < 1_000_000
+    assert layout.osm_path.stat().st_size < 1_000_000
 
 
 def test_generated_motorway_osm_gives_highway_ramp_and_intersection() -> None:
@@ -455,13 +464,75 @@ def test_generated_motorway_osm_gives_highway_ramp_and_intersection() -> None:
         assert list(classifier.classify_many(x, y, heading)["state"]) == [expected] * len(points), expected
 
 
-def test_bundled_map_areas_do_not_overlap() -> None:
-    """replay's map_source takes the first map beside a drive whose area holds its first fix."""
+def test_curved_motorway_osm_gives_highway_ramps_and_intersections_on_its_bends() -> None:
+    """The second generated motorway: its export is bent (the roads follow S-bends), and the RCS
+    sees the motorway, the ramps, the zones before a diverge / after a merge and the terminals."""
     from geo.osm_map import RoadMap
-    from sim.highway import GENERATED_MOTORWAY_OSM
-    from sim.network import BUNDLED_MAPS
+    from geo.projection import LocalProjection
+    from geo.rcs import RoadwayClassifier
+    from sim.highway import CURVED_MOTORWAY, _bent, _layout
 
-    bounds = [RoadMap.load(p).bounds for p in [*BUNDLED_MAPS.values(), GENERATED_MOTORWAY_OSM]]
+    layout = CURVED_MOTORWAY
+    road_map = RoadMap.load(layout.osm_path)
+    kinds = [(i.kind, i.degree) for i in road_map.intersections]
+    assert kinds.count(("merge", 3)) == 16 and sum(k == "urban" for k, _ in kinds) == 16
+    nodes, _roads = _layout(layout)
+    theta = np.radians(90.0 - layout.bearing_deg)
+    rotate = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
+
+    def world(local: np.ndarray) -> np.ndarray:
+        return (rotate @ _bent(layout, np.atleast_2d(local)).T).T
+
+    # the centre line's heading sways by the amplitude: bends, not a straight road
+    xs = np.arange(0.0, layout.length_m, 10.0)
+    centre = world(np.column_stack([xs, np.zeros_like(xs)]))
+    headings = np.degrees(np.unwrap(np.arctan2(*np.diff(centre, axis=0).T[::-1])))
+    assert np.ptp(headings) == pytest.approx(2 * layout.bend_deg, abs=0.5)
+    # distances along and beside the centre line are kept (the bend is an isometry of the strip)
+    assert np.hypot(*np.diff(centre, axis=0).T) == pytest.approx(10.0, abs=1e-3)
+
+    def at(a: str, b: str, along_m: float, right_m: float = 0.0) -> tuple[float, float, float]:
+        pa, pb = np.array(nodes[a]), np.array(nodes[b])
+        unit = (pb - pa) / np.linalg.norm(pb - pa)
+        local = pa + along_m * unit + right_m * np.array([unit[1], -unit[0]])
+        here, ahead = world(np.array([local, local + unit]))
+        return float(here[0]), float(here[1]), float(np.arctan2(*(ahead - here)[::-1]))
+
+    cases = {
+        "Highway": [at("E_start", "E_off0", 900.0, 4.0), at("W_off1", "W_on2", 1000.0, 4.0),
+                    at("E_on2", "E_off3", 800.0, 2.0)],
+        "OffRamp": [at("E_off1", "S1", 180.0, 1.0), at("E_on0", "E_off1", 1650.0, 4.0)],
+        "OnRamp": [at("N2", "W_on2", 120.0, 1.0), at("E_on1", "E_off2", 120.0, 4.0)],
+        "Intersection": [at("S0", "N0", 12.0, 2.0), at("S2", "SS2", 15.0, 2.0)],
+        "Road": [at("S1", "N1", 120.0, 2.0), at("SS1", "SS2", 1300.0, 2.0)],
+    }  # fmt: skip
+    classifier = RoadwayClassifier(road_map, LocalProjection(layout.origin_lat, layout.origin_lon))
+    for expected, points in cases.items():
+        x, y, heading = np.array(points).T
+        assert list(classifier.classify_many(x, y, heading)["state"]) == [expected] * len(points), expected
+
+
+@pytest.mark.sumo
+def test_sumo_area_exports_are_the_committed_files(tmp_path: Path) -> None:
+    """recordings/ holds exactly the OSM export of each SUMO-shipped area (regenerate with
+    ``python -m sim.sumo_areas`` if this fails), so the replay's map and SUMO's network agree."""
+    from sim.sumo_areas import SUMO_AREAS, build_sumo_area, export_note, osm_xml
+
+    assert set(SUMO_AREAS) == {"braunschweig", "a10-kw", "berlin-adlershof"}
+    for name, area in SUMO_AREAS.items():
+        network = build_sumo_area(name, tmp_path)
+        assert area.osm_path.read_text(encoding="utf-8") == osm_xml(network.net, export_note(area)), name
+
+
+def test_bundled_map_areas_do_not_overlap() -> None:
+    """replay's map_source takes the first map beside a drive whose area holds its first fix:
+    the maps of the corpora's seven areas (all put beside a corpus's drives) never overlap."""
+    from geo.osm_map import RoadMap
+    from sim.corpus import AREAS
+    from sim.simulate import map_file_for
+
+    bounds = [RoadMap.load(map_file_for(area)).bounds for area in AREAS]
+    assert len(bounds) == 7
     margin = 0.002  # replay.setup.map_source's
     for a, b in itertools.combinations(bounds, 2):
         apart_lat = a.max_lat + margin < b.min_lat - margin or b.max_lat + margin < a.min_lat - margin
@@ -470,12 +541,14 @@ def test_bundled_map_areas_do_not_overlap() -> None:
 
 
 @pytest.mark.sumo
-def test_generated_motorway_osm_matches_the_sumo_network(tmp_path: Path) -> None:
+@pytest.mark.parametrize("name", ["e18-motorway", "curved-motorway"])
+def test_generated_motorway_osm_matches_the_sumo_network(tmp_path: Path, name: str) -> None:
     """Same nodes at the same places, same directed links with the same road types."""
-    from sim.highway import GENERATED_MOTORWAY_OSM, build_generated_motorway
+    from sim.highway import GENERATED_MOTORWAYS, build_generated_motorway
 
-    net = build_generated_motorway(tmp_path).net
-    osm_nodes, osm_links = _osm_nodes_and_links(GENERATED_MOTORWAY_OSM)
+    layout = GENERATED_MOTORWAYS[name]
+    net = build_generated_motorway(tmp_path, layout).net
+    osm_nodes, osm_links = _osm_nodes_and_links(layout.osm_path)
     added = "-Added"  # netconvert's acceleration / deceleration lane starts (--ramps.guess)
     sumo_nodes = [n for n in net.getNodes() if added not in n.getID()]
     assert {n.getID() for n in sumo_nodes} == set(osm_nodes)
