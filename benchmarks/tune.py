@@ -228,6 +228,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     e.add_argument("--convention", default=CONVENTIONS[0])
     e.add_argument("--json", type=Path)
     e.add_argument("--no-map", action="store_true", help="RC Unknown everywhere (the paper's original)")
+    e.add_argument("--by-area", action="store_true", help="also a row per map area")
     lo = sub.add_parser("loao", help="leave-one-map-area-out: train without an area, test on it")
     lo.add_argument("--train", type=Path, nargs="+", required=True)
     lo.add_argument("--test", type=Path, nargs="+", required=True)
@@ -250,9 +251,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         models.save(args.o)
         print(f"wrote {args.o}")
     elif args.cmd == "eval":
-        rep = evaluate(MetastateModels.load(args.models), load_all(args.folders), args.mode, args.window,
-                       convention=args.convention, no_map=args.no_map)
+        models, drives = MetastateModels.load(args.models), load_all(args.folders)
+        rep = evaluate(models, drives, args.mode, args.window, convention=args.convention, no_map=args.no_map)
         print(summary(rep))
+        for area in AREAS if args.by_area else ():
+            if in_area := [d for d in drives if d.area == area]:
+                area_rep = evaluate(models, in_area, args.mode, args.window, convention=args.convention,
+                                    no_map=args.no_map)
+                print(f"{area} ({len(in_area)} drives): {summary(area_rep)}")
         if args.json:
             args.json.write_text(json.dumps(rep, indent=1))
     elif args.cmd == "loao":
