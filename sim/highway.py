@@ -107,7 +107,7 @@ E18_MOTORWAY = MotorwayLayout(
     "beside the E18 between Loviisa and Kotka",
 )  # fmt: skip
 #: A second one, for a second motorway area: 3+3 lanes at 130 km/h, S-bends, wider interchange
-#: spacing and slower ramps, placed in Lower Saxony between Braunschweig and Wolfsburg, so a model
+#: spacing and slower ramps, placed in Lower Saxony east of Braunschweig, so a model
 #: that has never seen the first still meets motorway lane changes far from any junction.
 CURVED_MOTORWAY = MotorwayLayout(
     "curved-motorway", "curved_motorway.osm", 52.3650, 10.9300, 120.0, "A39 (generated)",
