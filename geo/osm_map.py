@@ -162,6 +162,29 @@ class MapWays:
     bounds: Bounds
 
 
+def declared_bounds(path: str | Path) -> Bounds | None:
+    """The area an OSM file declares in its header (XML ``<bounds>``, the PBF header's bbox), read
+    without reading its data (a few ms); None when it declares none or cannot be read.
+
+    A declared box is what the writer said, not what the data covers: use it only to rule a file
+    out by a wide margin (``replay.setup.map_source``), never to choose one.
+    """
+    try:
+        import osmium
+
+        reader = osmium.io.Reader(str(path), osmium.osm.osm_entity_bits.NOTHING)
+        try:
+            box = reader.header().box()
+        finally:
+            reader.close()
+    except (RuntimeError, OSError, ValueError):
+        return None  # read_ways says what is wrong with the file
+    if not box.valid():
+        return None
+    bottom_left, top_right = box.bottom_left, box.top_right
+    return Bounds(bottom_left.lat, bottom_left.lon, top_right.lat, top_right.lon)
+
+
 def read_ways(path: str | Path) -> MapWays:
     """The drivable ways of an OSM PBF or XML file; raises :class:`MapError` naming the file."""
     path = Path(path)

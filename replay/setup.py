@@ -18,7 +18,7 @@ from typing import Any
 
 from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
-from geo.osm_map import MapWays, RoadMap, read_ways
+from geo.osm_map import Bounds, MapWays, RoadMap, declared_bounds, read_ways
 from replay.beside import is_file, maps_in
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DriveError, UsageError
@@ -174,6 +174,17 @@ def labels_beside(drive_path: Path) -> Path | None:
     return candidate if is_file(candidate) else None
 
 
+#: A map whose header declares an area this far (degrees, ~5 km and more) from the first fix is not
+#: read at all: a declared box may be a little smaller than the data it holds (an extract's
+#: complete ways reach beyond its cut), never kilometres.
+DECLARED_AREA_MARGIN_DEG = 0.05
+
+
+@functools.lru_cache(maxsize=64)
+def _declared_bounds(path: Path, mtime_ns: int) -> Bounds | None:
+    return declared_bounds(path)
+
+
 @functools.lru_cache(maxsize=8)
 def _read_ways(path: Path, mtime_ns: int) -> MapWays:
     """A map file's ways read once per run (``replay eval`` resolves one per drive, mostly the
@@ -206,6 +217,9 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
     def resolve(lat: float, lon: float) -> RoadMap | None:
         for path in candidates:
             key = path.resolve(), path.stat().st_mtime_ns
+            declared = _declared_bounds(*key)  # the header: a map of another city is not even read
+            if declared is not None and not declared.contains(lat, lon, margin_deg=DECLARED_AREA_MARGIN_DEG):
+                continue
             # the bounds first: the intersections only of the map that is used
             if _read_ways(*key).bounds.contains(lat, lon, margin_deg=0.002):
                 log.info("using map %s (contains the first fix %.5f, %.5f)", path, lat, lon)

@@ -64,3 +64,50 @@ def test_only_the_map_that_covers_the_drive_is_built(tmp_path: Path) -> None:
     assert setup_module._load_map.cache_info().currsize == 1  # the other two: bounds only
     assert resolve(0.5, 0.5) is None  # nowhere near any of them
     assert setup_module._load_map.cache_info().currsize == 1
+
+
+def test_a_map_whose_header_declares_another_area_is_not_read(tmp_path: Path) -> None:
+    """Maps that declare their area (``<bounds>``, as the bundled exports do) far from the first fix
+    are ruled out from their header alone; a map without a declared area is read for its bounds."""
+    from replay import setup as setup_module
+
+    recordings = Path(__file__).resolve().parents[1] / "recordings"
+    names = ("berlin_adlershof.osm", "braunschweig.osm", "curved_motorway.osm", "e18_motorway.osm",
+             "helsinki_centre.osm.pbf")  # fmt: skip
+    for name in names:
+        shutil.copy(recordings / name, tmp_path / name)
+    resolve = setup_module.map_source(None, tmp_path / "drive.mcap")
+    assert callable(resolve)
+    setup_module._read_ways.cache_clear()
+    road_map = resolve(60.1699, 24.9384)  # central Helsinki: its PBF declares no area
+    assert road_map is not None and road_map.path.name == "helsinki_centre.osm.pbf"
+    read = setup_module._read_ways.cache_info()
+    assert read.currsize == 1  # the four maps of other areas: their headers only
+    road_map = resolve(52.43, 13.53)  # Berlin-Adlershof: the first map, found by its data
+    assert road_map is not None and road_map.path.name == "berlin_adlershof.osm"
+
+
+def test_a_declared_area_a_little_smaller_than_the_data_still_finds_the_map(tmp_path: Path) -> None:
+    """A header box is what the writer said: an extract's complete ways reach beyond its cut. A fix
+    outside the declared box but on the map's roads (within the ~5 km margin) still gets the map."""
+    from conftest import write_hand_map
+
+    from geo.osm_map import declared_bounds, read_ways
+    from replay import setup as setup_module
+
+    path = write_hand_map(tmp_path / "area.osm", {1: (0.0, 0.0), 2: (2000.0, 0.0)},
+                          [(10, [1, 2], {"highway": "primary"})])  # fmt: skip
+    data = read_ways(path).bounds
+    text = path.read_text(encoding="utf-8")
+    west_half = (data.min_lon + data.max_lon) / 2  # the declared box covers only the western half
+    box = (f'<bounds minlat="{data.min_lat:.7f}" minlon="{data.min_lon:.7f}" '
+           f'maxlat="{data.max_lat + 0.001:.7f}" maxlon="{west_half:.7f}"/>')
+    path.write_text(text.replace('generator="tests">', 'generator="tests">\n  ' + box, 1), encoding="utf-8")
+    declared = declared_bounds(path)
+    assert declared is not None and declared.max_lon < data.max_lon
+    assert declared_bounds(tmp_path / "missing.osm") is None
+    resolve = setup_module.map_source(None, tmp_path / "drive.mcap")
+    assert callable(resolve)
+    east_end = resolve(data.max_lat, data.max_lon)  # outside the declared box, on the road
+    assert east_end is not None and east_end.path.name == "area.osm"
+    assert resolve(data.max_lat + 1.0, data.max_lon) is None  # a degree away: ruled out unread
