@@ -176,7 +176,7 @@ def labels_beside(drive_path: Path) -> Path | None:
 
 #: A map whose header declares an area this far (degrees, ~5 km and more) from the first fix is not
 #: read at all: a declared box may be a little smaller than the data it holds (an extract's
-#: complete ways reach beyond its cut), never kilometres.
+#: complete ways reach beyond its cut); the margin keeps such a map.
 DECLARED_AREA_MARGIN_DEG = 0.05
 
 
