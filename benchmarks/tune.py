@@ -51,16 +51,13 @@ from replay.pipeline import ContinuousFront  # noqa: E402
 from replay.settings import Settings  # noqa: E402
 from replay.setup import map_source, vehicle_decoder  # noqa: E402
 from replay.sources import open_drive  # noqa: E402
+from sim.corpus import AREAS  # noqa: E402  (the map areas of the corpora the harness reads)
 
 CACHE = REPO / "corpus" / "cache"
 CONVENTIONS = ("braking-merge", "standing-link")
-#: sim.corpus.AREAS, longer names first (e18-motorway before e18)
-AREAS = ("helsinki", "e18-motorway", "e18", "braunschweig", "a10-kw", "berlin-adlershof", "curved-motorway")
-
-
 def area_of(name: str) -> str:
     """The map area of a corpus drive from its file name (``<prefix>_<area>_s<seed>_<ego>``)."""
-    for area in AREAS:  # e18-motorway before e18
+    for area in sorted(AREAS, key=len, reverse=True):  # e18-motorway before e18
         if f"_{area}_s" in name:
             return area
     return "other"

@@ -13,6 +13,8 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from pathlib import Path
 
 import osmium
@@ -29,6 +31,13 @@ DRIVABLE_HIGHWAYS = frozenset(
         "residential", "living_street", "service",
     }
 )  # fmt: skip
+
+
+def add_bounds(root: ET.Element, lats: Sequence[float], lons: Sequence[float]) -> None:
+    """The ``<bounds>`` of an OSM XML export being written: the area it declares in its header, so
+    ``replay`` rules out a map of another area without reading it (``geo.osm_map.declared_bounds``)."""
+    ET.SubElement(root, "bounds", minlat=f"{min(lats):.7f}", minlon=f"{min(lons):.7f}",
+                  maxlat=f"{max(lats):.7f}", maxlon=f"{max(lons):.7f}")  # fmt: skip
 
 
 def extract_drivable(src: Path, dst: Path) -> tuple[int, int]:

@@ -29,6 +29,7 @@ from pathlib import Path
 import sumolib
 
 from sim.network import RECORDINGS_DIR, Network, load_network, run_tool, sumo_binary, sumo_home
+from sim.osm_extract import add_bounds
 
 logger = logging.getLogger(__name__)
 
@@ -133,10 +134,7 @@ def osm_xml(net: sumolib.net.Net, note: str) -> str:
         ways.append((refs, tags))
     root = ET.Element("osm", version="0.6", generator="replay sim.sumo_areas", upload="never")
     ET.SubElement(root, "note").text = note
-    # the area in the header: replay rules out a map of another area without reading it
-    lats, lons = [lat for _, lat, _ in nodes], [lon for _, _, lon in nodes]
-    ET.SubElement(root, "bounds", minlat=f"{min(lats):.7f}", minlon=f"{min(lons):.7f}",
-                  maxlat=f"{max(lats):.7f}", maxlon=f"{max(lons):.7f}")  # fmt: skip
+    add_bounds(root, [lat for _, lat, _ in nodes], [lon for _, _, lon in nodes])
     for nid, lat, lon in nodes:
         ET.SubElement(root, "node", id=str(nid), version="1", lat=f"{lat:.7f}", lon=f"{lon:.7f}")
     for wid, (refs, tags) in enumerate(ways, start=1):
