@@ -218,7 +218,7 @@ class LocateStage:
                     f"({lat:.5f}, {lon:.5f}): running without a map (every metastate in the DSS)"
                 )
         elif self._source is not None:
-            road_map = self._source(lat, lon)
+            road_map = self._source(lat, lon, self.warnings.append)
             if road_map is None:
                 self.warnings.append(
                     f"{self._path}: no map beside the drive contains its first fix ({lat:.5f}, {lon:.5f}): "

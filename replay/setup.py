@@ -14,10 +14,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 from estimator.dss_config import DssConfiguration
 from estimator.models import MetastateModels
+from geo.errors import MapError
 from geo.osm_map import Bounds, MapWays, RoadMap, declared_bounds, read_ways
 from replay.beside import is_file, maps_in
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
@@ -29,8 +30,14 @@ from replay.settings import Settings
 log = logging.getLogger(__name__)
 
 
-#: Finds the map for a drive once its first GPS fix is known: (lat, lon) -> map or None.
-MapResolver = Callable[[float, float], RoadMap | None]
+class MapResolver(Protocol):
+    """Finds the map for a drive once its first GPS fix is known: (lat, lon) -> map or None.
+
+    *warn* hears of maps beside the drive that could not be read but were not needed (another one
+    covers the drive): they become the drive's warnings.
+    """
+
+    def __call__(self, lat: float, lon: float, warn: Callable[[str], None] = ...) -> RoadMap | None: ...
 
 
 @dataclass(frozen=True)
@@ -203,7 +210,9 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
 
     The resolver looks beside the drive for OpenStreetMap files and, once the drive's first GPS
     fix is known, uses the one whose area contains it. None of them containing it means no map:
-    the paper's original HSS+HMM with every metastate in the DSS (and a warning).
+    the paper's original HSS+HMM with every metastate in the DSS (and a warning). A map that cannot
+    be read is skipped with a warning when another one covers the drive; when none does, its
+    :class:`MapError` fails the drive (it may have been the drive's own map).
     """
     if map_arg is not None:
         if not map_arg.is_file():
@@ -214,16 +223,27 @@ def map_source(map_arg: Path | None, drive_path: Path) -> RoadMap | MapResolver 
     if not candidates:
         return None
 
-    def resolve(lat: float, lon: float) -> RoadMap | None:
+    def resolve(lat: float, lon: float, warn: Callable[[str], None] = log.warning) -> RoadMap | None:
+        unreadable: list[MapError] = []
         for path in candidates:
             key = path.resolve(), path.stat().st_mtime_ns
             declared = _declared_bounds(*key)  # the header: a map of another city is not even read
             if declared is not None and not declared.contains(lat, lon, margin_deg=DECLARED_AREA_MARGIN_DEG):
                 continue
-            # the bounds first: the intersections only of the map that is used
-            if _read_ways(*key).bounds.contains(lat, lon, margin_deg=0.002):
+            try:  # the bounds first: the intersections only of the map that is used
+                covers = _read_ways(*key).bounds.contains(lat, lon, margin_deg=0.002)
+            except MapError as exc:  # one broken map in a folder of many must not cost every drive
+                unreadable.append(exc)
+                continue
+            if covers:
                 log.info("using map %s (contains the first fix %.5f, %.5f)", path, lat, lon)
+                for skipped in unreadable:
+                    warn(f"{skipped} (skipped: {path.name} beside the drive covers it)")
                 return _load_map(*key)
+        if unreadable:
+            # it may have been the drive's own map: the user learns it is broken rather than getting
+            # a run without a map
+            raise unreadable[0]
         return None  # LocateStage says so, as one of the drive's warnings
 
     return resolve

@@ -111,3 +111,26 @@ def test_a_declared_area_a_little_smaller_than_the_data_still_finds_the_map(tmp_
     east_end = resolve(data.max_lat, data.max_lon)  # outside the declared box, on the road
     assert east_end is not None and east_end.path.name == "area.osm"
     assert resolve(data.max_lat + 1.0, data.max_lon) is None  # a degree away: ruled out unread
+
+
+def test_an_unreadable_map_is_skipped_when_another_covers_the_drive(tmp_path: Path) -> None:
+    """A fleet folder with one broken map among good ones: drives the good ones cover keep their
+    map (the broken one becomes a warning naming it); a drive only the broken one could cover
+    fails with its error, naming it, rather than running without a map."""
+    import pytest
+
+    from geo.errors import MapError
+    from replay import setup as setup_module
+
+    recordings = Path(__file__).resolve().parents[1] / "recordings"
+    shutil.copy(recordings / "helsinki_centre.osm.pbf", tmp_path / "helsinki_centre.osm.pbf")
+    broken = tmp_path / "a_broken.osm.pbf"  # sorts first, declares no area: it has to be read
+    broken.write_bytes(b"\x00\x00\x00\x0eOSMHeader" + os.urandom(64))
+    resolve = setup_module.map_source(None, tmp_path / "drive.mcap")
+    assert callable(resolve)
+    warnings: list[str] = []
+    road_map = resolve(60.1699, 24.9384, warnings.append)  # central Helsinki
+    assert road_map is not None and road_map.path.name == "helsinki_centre.osm.pbf"
+    assert len(warnings) == 1 and str(broken) in warnings[0] and "helsinki_centre.osm.pbf" in warnings[0]
+    with pytest.raises(MapError, match=r"a_broken\.osm\.pbf"):
+        resolve(0.5, 0.5, warnings.append)  # no readable map covers it: the broken one may be its map

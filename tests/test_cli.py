@@ -224,6 +224,23 @@ def test_failure_part_way_leaves_no_output(
     _no_output(tmp_path, out)
 
 
+def test_a_broken_map_beside_a_drive_another_map_covers_is_only_a_warning(
+    capsys: pytest.CaptureFixture[str], models: Path, tmp_path: Path
+) -> None:
+    """One corrupt map in a folder of drives and maps must not fail the drives another map covers:
+    the drive is replayed with the good map, and the broken file is named in a warning."""
+    drive = tmp_path / "drive.mcap"
+    write_labelled_drive(drive, short_route(), seed=5)
+    broken_map = tmp_path / "a_broken.osm.pbf"  # sorts before the good one, declares no area
+    broken_map.write_bytes(b"\x00\x00\x00\x0eOSMHeader" + os.urandom(64))
+    shutil.copy(Path(__file__).resolve().parents[1] / "recordings" / "helsinki_centre.osm.pbf", tmp_path)
+    code, _out, err = run_cli(capsys, drive, "--models", models)
+    assert code == 0, err
+    assert drive.with_suffix(".rrd").is_file()
+    assert str(broken_map) in err and "skipped" in err
+    assert "without a map" not in err
+
+
 # --- success ------------------------------------------------------------------------------------
 
 
