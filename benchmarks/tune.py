@@ -53,7 +53,8 @@ from replay.setup import map_source, vehicle_decoder  # noqa: E402
 from replay.sources import open_drive  # noqa: E402
 from sim.corpus import AREAS  # noqa: E402  (the map areas of the corpora the harness reads)
 
-CACHE = REPO / "corpus" / "cache"
+#: One cache per feature-set version: features of another version are another cache, not stale rows.
+CACHE = REPO / "corpus" / "cache" / FEATURE_SET_VERSION.replace("/", "-")
 CONVENTIONS = ("braking-merge", "standing-link")
 def area_of(name: str) -> str:
     """The map area of a corpus drive from its file name (``<prefix>_<area>_s<seed>_<ego>``)."""
@@ -130,6 +131,9 @@ class Cached:
 
         z = np.load(path)
         drive = str(z["drive"])
+        if tuple(z["names"].tolist()) != ALL_NAMES:
+            raise SystemExit(f"{path}: cached with other features than this version's {FEATURE_SET_VERSION}: "
+                             "remove it and run `tune.py cache` again")
         intervals = {c: [LabelInterval(int(a), int(b), MANEUVERS[int(m)])
                          for a, b, m in z[c + "/intervals"]]
                      for c in CONVENTIONS}

@@ -52,6 +52,11 @@ stop_vs_junction          1        log((v^2 / 2b + 5 m) / (junction_ahead + 5 m)
                                    b = max(-long_accel, 0.1 m/s^2): 0 when the braking would end
                                    at the junction ahead, negative when it ends well before
                                    (a queue), positive when it would not stop there.
+on_ramp_link              1        1 on the link of an on- or off-ramp (RC OnRamp / OffRamp and the
+                                   matched way a ``*_link``), else 0 (feature set 3). The RC's ramp
+                                   states also hold the motorway around the link (before its
+                                   diverge, after its merge), where Straight and lane changes are
+                                   common; on the link itself the car is entering or leaving.
 ========================  =======  ==============================================================
 
 Without a map, or where RC is Unknown (no road matched), the map-relative features take the
@@ -80,10 +85,12 @@ import numpy as np
 
 from estimator.errors import ModelFileError
 from estimator.observation import SIGNAL_NAMES, CssBlock, CssState, Observation, ObservationBlock
+from estimator.vocabulary import RC_OFF_RAMP, RC_ON_RAMP
 
 #: Bump when the meaning, order or scaling of any component changes (model files record it).
-#: Version 2 adds the map-relative features after the fourteen of version 1 (unchanged).
-FEATURE_SET_VERSION = "css-features/2"
+#: Version 2 adds the map-relative features after the fourteen of version 1 (unchanged); version 3
+#: adds ``on_ramp_link`` after them (the others unchanged).
+FEATURE_SET_VERSION = "css-features/3"
 
 _COMPONENTS: tuple[tuple[str, str], ...] = (
     ("speed", "m/s"),
@@ -108,10 +115,11 @@ _COMPONENTS: tuple[tuple[str, str], ...] = (
     ("merge_ahead", "m"),
     ("merge_behind", "m"),
     ("stop_vs_junction", "1"),
+    ("on_ramp_link", "1"),
 )
 #: The feature set of the first release (models trained on it select these).
 FEATURE_SET_1: tuple[str, ...] = tuple(name for name, _ in _COMPONENTS[:14])
-#: The map-relative features (feature set 2).
+#: The map-relative features (feature sets 2 and 3).
 MAP_FEATURES: tuple[str, ...] = tuple(name for name, _ in _COMPONENTS[14:])
 
 #: Caps of the along-road distances (m): "nothing near" beyond them, and without a map.
@@ -180,15 +188,20 @@ class _Blinker:
         return self.active_s
 
 
-def _road_values(road: Any) -> tuple[float, float, float, float, float, float, float]:
-    """(heading_rel rad, curvature 1/m, junction, diverge, merge ahead, merge behind m, matched)
-    of an RC decision (None, or no road matched: the values of "no information")."""
+#: The RC states of a ramp (``geo.rcs``): on their link, on_ramp_link is 1.
+_RAMP_STATES = (RC_ON_RAMP, RC_OFF_RAMP)
+
+
+def _road_values(road: Any) -> tuple[float, float, float, float, float, float, float, float]:
+    """(heading_rel rad, curvature 1/m, junction, diverge, merge ahead, merge behind m, matched,
+    on a ramp's link) of an RC decision (None, or no road matched: the values of "no information")."""
     if road is None or getattr(road, "way_id", None) is None:
-        return 0.0, 0.0, math.inf, math.inf, math.inf, math.inf, 0.0
+        return 0.0, 0.0, math.inf, math.inf, math.inf, math.inf, 0.0, 0.0
     rel = road.heading_rel_rad if math.isfinite(road.heading_rel_rad) else 0.0
     curv = road.curvature_ahead if math.isfinite(road.curvature_ahead) else 0.0
+    on_link = float(road.state in _RAMP_STATES and road.way_type.endswith("_link"))
     return (rel, curv, road.junction_ahead_m, road.diverge_ahead_m, road.merge_ahead_m,
-            road.merge_behind_m, 1.0)
+            road.merge_behind_m, 1.0, on_link)
 
 
 class FeatureExtractor:
@@ -269,7 +282,7 @@ class FeatureExtractor:
         heading_change, lateral_offset = self._context(css)
         left_s = self._left.step(turn_left)
         right_s = self._right.step(turn_right)
-        rel, curv, junction, diverge, merge, behind, matched = _road_values(road)
+        rel, curv, junction, diverge, merge, behind, matched, on_link = _road_values(road)
         dt = 1.0 / self.rate_hz
         # (no fall back to CAN speed here: speed is finite by construction above)
         self._shift[self._shift_count % len(self._shift)] = speed * math.sin(rel) * dt * matched
@@ -301,6 +314,7 @@ class FeatureExtractor:
                 min(merge, RAMP_CAP_M),
                 min(behind, RAMP_CAP_M),
                 min(max(stop_ratio, -STOP_CLIP), STOP_CLIP),
+                on_link,
             ]
         )
         # a CAN value of +-inf would survive the fills above; the contract is a finite vector
@@ -361,7 +375,7 @@ class FeatureExtractor:
         heading_change, lateral_offset = self._context_block(css, init)
         left_s = self._blinker_block(self._left, turn_left)
         right_s = self._blinker_block(self._right, turn_right)
-        rel, curv, junction, diverge, merge, behind, matched = self._road_block(road, n)
+        rel, curv, junction, diverge, merge, behind, matched, on_link = self._road_block(road, n)
         shift = self._shift_block(speed * np.sin(rel) * (1.0 / self.rate_hz) * matched)
         junction_m = np.minimum(junction, JUNCTION_CAP_M)
         decel = np.maximum(-long_accel, STOP_MIN_DECEL)
@@ -376,7 +390,7 @@ class FeatureExtractor:
             np.sign(steering) * np.log1p(np.abs(steering) / STEERING_LOG_SCALE_DEG),
             np.degrees(rel), shift, curv * 1000.0, junction_m, np.minimum(diverge, RAMP_CAP_M),
             np.minimum(merge, RAMP_CAP_M), np.minimum(behind, RAMP_CAP_M),
-            np.clip(stop_ratio, -STOP_CLIP, STOP_CLIP),
+            np.clip(stop_ratio, -STOP_CLIP, STOP_CLIP), on_link,
         ]  # fmt: skip
         if not n:
             return np.empty((0, len(self._columns)))
@@ -450,7 +464,7 @@ class FeatureExtractor:
     def _road_block(road: Any, n: int) -> tuple[np.ndarray, ...]:
         if road is None:
             zeros, inf = np.zeros(n), np.full(n, math.inf)
-            return zeros, zeros, inf, inf, inf, inf, zeros
+            return zeros, zeros, inf, inf, inf, inf, zeros, zeros
         matched = np.asarray(road.updated, bool) & (np.asarray(road.way_id) >= 0)
         rel = np.where(matched & np.isfinite(road.heading_rel_rad), road.heading_rel_rad, 0.0)
         curv = np.where(matched & np.isfinite(road.curvature_ahead), road.curvature_ahead, 0.0)
@@ -458,8 +472,10 @@ class FeatureExtractor:
         def dist(values: np.ndarray) -> np.ndarray:
             return np.where(matched, values, math.inf)
 
+        link = np.char.endswith(np.asarray(road.way_type, dtype=str), "_link")
+        on_link = matched & np.isin(np.asarray(road.state, dtype=str), _RAMP_STATES) & link
         return (rel, curv, dist(road.junction_ahead_m), dist(road.diverge_ahead_m), dist(road.merge_ahead_m),
-                dist(road.merge_behind_m), matched.astype(float))
+                dist(road.merge_behind_m), matched.astype(float), on_link.astype(float))
 
     def extract_batch(
         self, observations: Sequence[Observation], css_states: Sequence[CssState]

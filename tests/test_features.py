@@ -162,7 +162,7 @@ def test_models_of_feature_set_1_select_their_features_and_unknown_names_fail() 
     from estimator.errors import ModelFileError
     from estimator.features import FEATURE_SET_1, MAP_FEATURES
 
-    assert FEATURE_SET_VERSION == "css-features/2"
+    assert FEATURE_SET_VERSION == "css-features/3"
     full = FeatureExtractor()
     first = len(FEATURE_SET_1)
     assert full.names[:first] == FEATURE_SET_1 and full.names[first:] == MAP_FEATURES
@@ -238,6 +238,7 @@ def test_extract_block_equals_step_frame_by_frame(highway_frames: tuple[list, li
     np.testing.assert_allclose(got, expected, rtol=1e-12, atol=1e-12)
     # the map features moved: the drive has an on-ramp, a motorway and an off-ramp
     assert np.ptp(column(expected, "merge_ahead")) > 100 and np.ptp(column(expected, "junction_ahead")) > 100
+    assert set(column(expected, "on_ramp_link")) == {0.0, 1.0}  # on a link and off it
     # without a road (no map) the block path equals the per-frame path as well
     plain = FeatureExtractor()
     no_map = np.array([plain.step(o, s) for o, s in zip(observations, states, strict=True)])
@@ -260,6 +261,13 @@ def test_map_features_are_the_road_decisions_values(highway_frames: tuple[list, 
         assert v["road_curvature"] == pytest.approx(1000.0 * d.curvature_ahead)
         assert v["junction_ahead"] == pytest.approx(min(d.junction_ahead_m, JUNCTION_CAP_M))
         assert v["merge_ahead"] == pytest.approx(min(d.merge_ahead_m, RAMP_CAP_M))
+        on_link = d.state in ("OnRamp", "OffRamp") and d.way_type in ("motorway_link", "trunk_link")
+        assert v["on_ramp_link"] == float(on_link)
+    # both ramps' links, and the motorway around them in a ramp state (before the diverge, after
+    # the merge) where the car is not on a link
+    ramp_states = [(d.state, d.way_type) for d in decisions if d is not None and d.way_id is not None]
+    assert {("OnRamp", "motorway_link"), ("OffRamp", "motorway_link")} <= set(ramp_states)
+    assert any(state in ("OnRamp", "OffRamp") and way == "motorway" for state, way in ramp_states)
 
 
 def test_a_model_file_of_feature_set_1_still_loads_and_runs_the_replay(tmp_path: Path) -> None:

@@ -48,6 +48,18 @@ def _at(rc: RoadwayClassifier, x: float, y: float, heading_deg: float):
     return decision
 
 
+def _feature(decision: object, name: str) -> float:
+    """The feature *name* of a stationary frame with this RC decision (the real extractor)."""
+    from estimator.css import CssState
+    from estimator.features import FeatureExtractor
+    from estimator.observation import Observation
+
+    extractor = FeatureExtractor(names=(name,))
+    obs = Observation(index=0, t_ns=0, signals={}, ages_s={})
+    css = CssState(0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, {})
+    return float(extractor.step(obs, css, decision)[0])
+
+
 def test_one_interchange_gives_the_right_rc_dss_sets_and_basis(interchange: RoadwayClassifier) -> None:
     dss = DssConfiguration.load()
     off_heading = math.degrees(math.atan2(-80.0, 150.0))  # along the off-ramp's first segment
@@ -67,6 +79,8 @@ def test_one_interchange_gives_the_right_rc_dss_sets_and_basis(interchange: Road
         assert (d.state, d.way_id, d.ramp_way_id) == (state, way, ramp_way), (x, y, d)
         for word in words:
             assert word in d.basis, (d.basis, word)
+        # on_ramp_link: 1 on the two links only, 0 on the motorway in a ramp state and elsewhere
+        assert _feature(d, "on_ramp_link") == (1.0 if way in (200, 201) else 0.0), (x, y, d)
         members = dss.members_for(d.state)
         if state == "OnRamp":
             assert "EnterHighway" in members and "ExitHighway" not in members
