@@ -1,10 +1,11 @@
 """The held-out figures of issue 13 for one model file, from the cached drives of benchmarks/tune.py.
 
-Both DSS modes at every scored-sequence limit (0 = since reset, 2, 3, 5, 8 s), the default without a
-map, both modes in the other label convention (``standing-link``), and the default per map area and
-per car; printed and written as JSON (render it with ``--markdown``)::
+Both DSS modes at every scored-sequence limit (0 = since reset, 2, 3, 5, 8 s), the default with
+every metastate always in the DSS (the map's features kept) and without a map (the drives replayed
+without it: ``tune.py cache --no-map``), both modes in the other label convention
+(``standing-link``), and the default per map area and per car; printed and written as JSON::
 
-    python benchmarks/tune.py cache corpus/heldout
+    python benchmarks/tune.py cache corpus/heldout && python benchmarks/tune.py cache --no-map corpus/heldout
     python benchmarks/heldout_tables.py estimator/data/models.npz heldout.json [--folder corpus/heldout]
 
 Run it once per final configuration: the held-out set is not for tuning.
@@ -19,7 +20,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from tune import AREAS, evaluate, load_all, summary
+from tune import AREAS, NO_MAP_CACHE, evaluate, load_all, summary
 
 from estimator.models import MetastateModels
 
@@ -42,7 +43,8 @@ def main() -> int:
     for mode in ("reset", "carry"):
         for w in (0.0, 2.0, 3.0, 5.0, 8.0):
             run(f"{mode} {w:g}", held, mode, w)
-    run("carry 3 no map", held, "carry", 3.0, no_map=True)
+    run("carry 3 every metastate", held, "carry", 3.0, every_metastate=True)  # the DSS's part of the map
+    run("carry 3 no map", load_all([args.folder], NO_MAP_CACHE), "carry", 3.0, every_metastate=True)
     for mode in ("reset", "carry"):
         run(f"{mode} 3 standing-link", held, mode, 3.0, convention="standing-link")
     for area in AREAS:

@@ -55,6 +55,9 @@ from sim.corpus import AREAS  # noqa: E402  (the map areas of the corpora the ha
 
 #: One cache per feature-set version: features of another version are another cache, not stale rows.
 CACHE = REPO / "corpus" / "cache" / FEATURE_SET_VERSION.replace("/", "-")
+#: The same drives replayed without their maps (RC Unknown, the map features at "no information"):
+#: what `replay --map none` sees, for the "no map" rows.
+NO_MAP_CACHE = CACHE.with_name(CACHE.name + "-no-map")
 CONVENTIONS = ("braking-merge", "standing-link")
 def area_of(name: str) -> str:
     """The map area of a corpus drive from its file name (``<prefix>_<area>_s<seed>_<ego>``)."""
@@ -79,7 +82,8 @@ def cache_path(drive: Path, cache: Path = CACHE) -> Path:
     return cache / folder / f"{drive.stem}.npz"
 
 
-def build_cache(drive: Path, rcs: RcsConfig, cache: Path = CACHE, rate_hz: float = 10.0) -> Path:
+def build_cache(drive: Path, rcs: RcsConfig, cache: Path = CACHE, rate_hz: float = 10.0,
+                use_map: bool = True) -> Path:
     """Run one drive through the replay's continuous steps and the RC; cache the per-frame results."""
     out = cache_path(drive, cache)
     if out.is_file():
@@ -91,7 +95,8 @@ def build_cache(drive: Path, rcs: RcsConfig, cache: Path = CACHE, rate_hz: float
                        rcs=rcs)
     rows, times, rc_states = [], [], []
     with open_drive(drive) as d:
-        front = ContinuousFront(decoder, settings, path=drive, road_map=map_source(None, drive))
+        road_map = map_source(None, drive) if use_map else None
+        front = ContinuousFront(decoder, settings, path=drive, road_map=road_map)
         for block in front.blocks(d):  # the replay's steps 1-6, every feature this version computes
             rows.append(block.features)
             times.append(block.aligned.observations.t_ns)
@@ -162,7 +167,7 @@ def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig,
 
 def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "carry", window_s: float = 3.0,
              dss_config: DssConfiguration | None = None, convention: str = CONVENTIONS[0],
-             no_map: bool = False, **dss_kwargs: Any) -> dict[str, Any]:
+             every_metastate: bool = False, **dss_kwargs: Any) -> dict[str, Any]:
     config = dss_config or DssConfiguration.load()
     cols = FeatureExtractor.select(models.feature_names)
     counts = []
@@ -176,7 +181,7 @@ def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "car
         x = d.features[:, cols]
         truth = d.truth[convention]
         for i in range(len(x)):
-            rc = RC_UNKNOWN if no_map else str(d.rc[i])
+            rc = RC_UNKNOWN if every_metastate else str(d.rc[i])
             external = {"rc": rc, "ecs": "Dry", "tcs": "FreeFlow"}
             target = config.members_for(rc)
             if not (set(target) == set(dss.members) and before == external):
@@ -215,6 +220,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     sub = parser.add_subparsers(dest="cmd", required=True)
     c = sub.add_parser("cache")
     c.add_argument("folders", type=Path, nargs="+")
+    c.add_argument("--no-map", action="store_true", help=f"replay without the maps, into {NO_MAP_CACHE.name}")
     t = sub.add_parser("train")
     t.add_argument("--train", type=Path, nargs="+", required=True)
     t.add_argument("-o", type=Path, required=True)
@@ -228,7 +234,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     e.add_argument("--window", type=float, default=3.0)
     e.add_argument("--convention", default=CONVENTIONS[0])
     e.add_argument("--json", type=Path)
-    e.add_argument("--no-map", action="store_true", help="RC Unknown everywhere (the paper's original)")
+    e.add_argument("--no-map", action="store_true",
+                   help=f"the drives replayed without their maps (cache --no-map first: {NO_MAP_CACHE.name})")
+    e.add_argument("--every-metastate", action="store_true",
+                   help="RC Unknown in the DSS (every metastate always), the map features kept")
     e.add_argument("--by-area", action="store_true", help="also a row per map area")
     lo = sub.add_parser("loao", help="leave-one-map-area-out: train without an area, test on it")
     lo.add_argument("--train", type=Path, nargs="+", required=True)
@@ -244,7 +253,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if args.cmd == "cache":
         for drive in drives_in(args.folders):
             started = time.perf_counter()
-            build_cache(drive, RcsConfig())
+            build_cache(drive, RcsConfig(), NO_MAP_CACHE if args.no_map else CACHE, use_map=not args.no_map)
             print(f"{drive}: {time.perf_counter() - started:.1f} s", flush=True)
     elif args.cmd == "train":
         names = feature_names(args.features)
@@ -252,13 +261,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         models.save(args.o)
         print(f"wrote {args.o}")
     elif args.cmd == "eval":
-        models, drives = MetastateModels.load(args.models), load_all(args.folders)
-        rep = evaluate(models, drives, args.mode, args.window, convention=args.convention, no_map=args.no_map)
+        models = MetastateModels.load(args.models)
+        drives = load_all(args.folders, NO_MAP_CACHE if args.no_map else CACHE)
+        every = args.no_map or args.every_metastate
+        rep = evaluate(models, drives, args.mode, args.window, convention=args.convention,
+                       every_metastate=every)
         print(summary(rep))
         for area in AREAS if args.by_area else ():
             if in_area := [d for d in drives if d.area == area]:
                 area_rep = evaluate(models, in_area, args.mode, args.window, convention=args.convention,
-                                    no_map=args.no_map)
+                                    every_metastate=every)
                 print(f"{area} ({len(in_area)} drives): {summary(area_rep)}")
         if args.json:
             args.json.write_text(json.dumps(rep, indent=1))

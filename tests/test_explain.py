@@ -47,15 +47,25 @@ def test_every_mismatch_stretch_of_the_demo_drive_has_a_summary() -> None:
     if not DEMO.is_file():
         pytest.skip("needs the bundled demo drive")
     pipeline = _pipeline(DEMO)
-    # the margins of each frame, from the DSS's log-likelihoods alone (not from the parts)
+    # the margins of each frame, from the attribution's own log-likelihoods (its recursion keeps
+    # tiny state probabilities in log space), checked against the DSS's: equal, except on the few
+    # frames where the DSS's linear forward variable let a state underflow (docs/ESTIMATOR.md,
+    # "A state lost to underflow")
     truth_margin: dict[int, float] = {}
+    compared = differ = 0
     for block in pipeline.blocks():
         column = {m: k for k, m in enumerate(block.dss.maneuvers)}
-        assert block.truth is not None
+        assert block.truth is not None and block.explain is not None
+        exact, fast = block.explain.loglik, block.dss.loglik
+        scored = ~np.isnan(fast)
+        slack = TOL + 1e-9 * np.abs(exact[scored])  # rounding of sums of thousands of nats
+        compared += int(scored.sum())
+        differ += int((np.abs(fast[scored] - exact[scored]) > slack).sum())
         for i, (t, e) in enumerate(zip(block.truth, block.dss.estimate, strict=True)):
-            if t != e and t in column and not np.isnan(block.dss.loglik[i, column[t]]):
+            if t != e and t in column and not np.isnan(fast[i, column[t]]):
                 frame = int(block.observations.index[i])
-                truth_margin[frame] = float(block.dss.loglik[i, column[e]] - block.dss.loglik[i, column[t]])
+                truth_margin[frame] = float(exact[i, column[e]] - exact[i, column[t]])
+    assert differ <= 0.01 * compared, (differ, compared)
     pipeline.drive.close()
     pipeline = _pipeline(DEMO)
     run = run_drive(pipeline, NullSink())

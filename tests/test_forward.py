@@ -141,3 +141,39 @@ def test_exact_log_space_path_when_only_an_unreachable_state_explains_the_frame(
             ll = bank.step(x[t])
             assert np.isfinite(ll[0])
             assert ll[0] == pytest.approx(hmmlearn_score(models, "Straight", x[: t + 1]), abs=1e-6, rel=1e-12)
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "known limitation: the linear forward variable lets a state whose normalised probability falls "
+    "below ~1e-308 underflow to 0; a left-to-right model cannot refill it, so later frames that fit "
+    "it are scored too low (docs/ESTIMATOR.md, 'A state lost to underflow')"))
+@pytest.mark.parametrize("compiled", [False, True])
+def test_a_state_explained_800_nats_worse_than_the_others_is_not_lost(compiled: bool) -> None:
+    """Left-to-right, two states both occupied; frames 1-3 sit on state 1 and ~800 nats from
+    state 0 (its probability falls below what a double holds), then the frames go back to state 0.
+
+    A forward variable that lets state 0 underflow to 0 can never refill it (no transition leads
+    back), and the likelihood comes out thousands of nats too low. Scored since reset (a window
+    restarts its slots and hides it here).
+    """
+    window = None
+    from estimator import accel
+
+    if compiled and accel.kernels is None:
+        pytest.skip("the compiled kernels are not built")
+    trans = np.array([[0.95, 0.05], [0.0, 1.0]])
+    means = np.array([[[0.0] * N_FEATURES], [[10.0] * N_FEATURES]])
+    params = MetastateParams(np.array([0.5, 0.5]), trans, np.ones((2, 1)), means,
+                             np.full((2, 1, N_FEATURES), 1.0))
+    models = MetastateModels({"Straight": params}, tuple("abcd"), ("1",) * 4, np.zeros(4), np.ones(4))
+    # ~ (10^2 / 2) * 4 features = 200 nats a frame against state 0, four frames: ~800 nats
+    x = np.vstack([np.full(N_FEATURES, 10.0)] * 4 + [np.zeros(N_FEATURES)] * 6)
+    bank = ForwardBank(models, window_frames=window)
+    with np.errstate(divide="raise", invalid="raise", over="raise"):
+        if compiled:
+            lls = bank.step_block(x, compiled=True)[0][:, 0]
+        else:
+            lls = np.array([bank.step(row)[0] for row in x])
+    for t, ll in enumerate(lls):
+        lo = 0 if window is None else max(0, t - window + 1)
+        assert ll == pytest.approx(hmmlearn_score(models, "Straight", x[lo : t + 1]), abs=1e-6, rel=1e-12), t
