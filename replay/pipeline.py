@@ -38,7 +38,7 @@ import numpy as np
 from estimator.attribution import AttributionBank, AttributionFrames
 from estimator.css import CssConfig, CssFilter
 from estimator.dss import Dss, DssBlock, DssEvent, DssStep
-from estimator.features import FeatureExtractor
+from estimator.features import ALL_NAMES, MAP_FEATURES, FeatureExtractor
 from estimator.observation import CssBlock, CssState, Observation, ObservationBlock
 from estimator.vocabulary import RC_UNKNOWN
 from geo.external import ExternalStates
@@ -197,10 +197,12 @@ class LocateStage:
     not used (a warning says so); without it, the resolver looks for a map beside the drive.
     """
 
-    def __init__(self, road_map: RoadMap | MapResolver | None, rcs: RcsConfig, path: str | Path) -> None:
+    def __init__(self, road_map: RoadMap | MapResolver | None, rcs: RcsConfig, path: str | Path,
+                 map_features: tuple[str, ...] = ()) -> None:
         self._source = road_map
         self._rcs = rcs
         self._path = path
+        self._map_features = map_features  # the models' map-relative features, if any
         self.context: GeoContext | None = None
         self.warnings: list[str] = []
 
@@ -216,19 +218,31 @@ class LocateStage:
                 self.warnings.append(
                     f"{self._path}: the map {self._source.path} does not cover the drive's first fix "
                     f"({lat:.5f}, {lon:.5f}): running without a map (every metastate in the DSS)"
+                    + self._models_need_a_map()
                 )
         elif self._source is not None:
             road_map = self._source(lat, lon, self.warnings.append)
             if road_map is None:
                 self.warnings.append(
                     f"{self._path}: no map beside the drive contains its first fix ({lat:.5f}, {lon:.5f}): "
-                    "running without a map (every metastate in the DSS)"
+                    "running without a map (every metastate in the DSS)" + self._models_need_a_map()
                 )
         classifier = None
         if road_map is not None:
             classifier = RoadwayClassifier(road_map, projection, self._rcs)
         self.context = GeoContext(projection, road_map, classifier)
         return self.context
+
+
+    def _models_need_a_map(self) -> str:
+        """The rest of a no-map warning when the models use map features: measured, models
+        trained with a map lose most of their accuracy without one (docs/ESTIMATOR.md, fifth
+        round: the shipped ones 0.77 frame accuracy, 0.40 macro F1)."""
+        if not self._map_features:
+            return ""
+        return (f"; the models use map features ({', '.join(self._map_features[:3])}, ...) and were "
+                "trained with a map: without one they see values never seen in training and lose much "
+                "of their accuracy (for such drives train models without map features)")
 
 
 class CssStage:
@@ -469,7 +483,8 @@ class ContinuousFront:
         self.path = path
         align = settings.align
         self.aligner = Aligner(decoder, align.rate_hz, block_frames or align.block_frames)
-        self.locate = LocateStage(road_map, settings.rcs, path)
+        map_features = tuple(n for n in (feature_names or ALL_NAMES) if n in MAP_FEATURES)
+        self.locate = LocateStage(road_map, settings.rcs, path, map_features)
         self.css = CssStage(settings.css)
         self.road = RoadStage()
         self.external = ExternalStage(ecs, tcs)

@@ -265,8 +265,9 @@ def _(ws, rng):
 def _(ws, rng):
     ws.map_beside.unlink()
     shutil.copyfile(ws.other_map, ws.root / ws.other_map.name)
-    return [ws.drive], Warn("no map beside the drive contains its first fix", (str(ws.drive),),
-                            stdout="map: none")
+    # the models use map features: the warning says that they lose their accuracy without a map
+    return [ws.drive], Warn("no map beside the drive contains its first fix",
+                            (str(ws.drive), "the models use map features"), stdout="map: none")
 
 
 @case("map: --map of random bytes")
