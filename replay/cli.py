@@ -239,6 +239,10 @@ def build_train_parser() -> argparse.ArgumentParser:
     parser.add_argument("--strict", action="store_true",
                         help="stop with exit 2 at the first drive that cannot be read, writing no model "
                         "(default: train on the others, exit 3)")
+    parser.add_argument("--without-map-features", action="store_true",
+                        help="train on the features of the CAN and the Kalman state only (feature set 1): "
+                        "models for drives without a map (models trained with map features lose most "
+                        "of their accuracy without one)")
     from estimator.training import TrainingConfig
 
     config = TrainingConfig()

@@ -542,6 +542,7 @@ class DrivePipeline:
     ) -> None:
         """*ahead*: steps 1-7 run in a child process, started now (:mod:`replay.ahead`)."""
         self.drive = drive
+        setup = setup.for_drive(road_map)  # no map at all: the shipped models without map features
         self.setup = setup
         self.truth = truth
         self.front = ContinuousFront(

@@ -55,6 +55,9 @@ class EstimatorSetup:
     provenance: Provenance | None = None
     #: --dbc / --signals were given: every drive uses them (else a vehicle.dbc beside a drive wins)
     explicit_vehicle: bool = False
+    #: the shipped models for drives without a map (no map-relative features): used instead of
+    #: ``models`` for a drive with no map at all (``--models`` not given; see :meth:`for_drive`)
+    models_without_map: MetastateModels | None = None
 
     @property
     def rate_hz(self) -> float:
@@ -64,6 +67,14 @@ class EstimatorSetup:
     def window_frames(self) -> int | None:
         return self.settings.dss.window_frames(self.settings.align.rate_hz)
 
+    def for_drive(self, road_map: object) -> EstimatorSetup:
+        """The setup of one drive: with no map at all (*road_map* None) and shipped models for
+        that case, those; else this one. Models trained with map features lose most of their
+        accuracy without a map (docs/ESTIMATOR.md, fifth round)."""
+        if road_map is not None or self.models_without_map is None:
+            return self
+        return dataclasses.replace(self, models=self.models_without_map, models_without_map=None)
+
     def with_provenance(self, inputs: tuple[InputFile, ...]) -> EstimatorSetup:
         provenance = Provenance(tool_version(), inputs, self.settings.to_dict(), self.settings.digest())
         return dataclasses.replace(self, provenance=provenance)
@@ -72,6 +83,11 @@ class EstimatorSetup:
 def shipped_models_path() -> Path:
     """The default metastate models, trained on the simulator's training corpus."""
     return Path(str(resources.files("estimator") / "data" / "models.npz"))
+
+
+def shipped_models_without_map_path() -> Path:
+    """The default models for drives without a map: the same training, without the map features."""
+    return Path(str(resources.files("estimator") / "data" / "models_without_map.npz"))
 
 
 def settings_from_args(args: argparse.Namespace) -> Settings:
@@ -117,15 +133,20 @@ def build_setup(
     if not models_path.exists():
         raise UsageError(f"{models_path}: model file not found (train one with `replay train`)")
     loaded = MetastateModels.load(models_path)
+    no_map_path = shipped_models_without_map_path()
+    # the shipped models come with their twin for drives without a map; --models replaces both
+    without_map = MetastateModels.load(no_map_path) if models is None and no_map_path.exists() else None
     dss = DssConfiguration.load(dss_config)
     inputs = [
         InputFile.of("models", models_path),
+        *([InputFile.of("models-without-map", no_map_path)] if without_map is not None else []),
         *(InputFile.of("dss", p) for p in dss.paths),
         InputFile.of("dbc", dbc if dbc is not None else DEFAULT_DBC),
         InputFile.of("signals", signals if signals is not None else DEFAULT_SIGNALS),
     ]
     setup = EstimatorSetup(decoder, loaded, dss, settings if settings is not None else Settings(),
-                           explicit_vehicle=dbc is not None or signals is not None)
+                           explicit_vehicle=dbc is not None or signals is not None,
+                           models_without_map=without_map)
     return setup.with_provenance(tuple(inputs))
 
 

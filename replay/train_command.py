@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from estimator.errors import TrainingError
-from estimator.features import FEATURE_SET_VERSION
+from estimator.features import FEATURE_SET_1, FEATURE_SET_VERSION
 from estimator.fsm import learn_fsm
 from estimator.models import MetastateModels
 from estimator.training import (
@@ -84,6 +84,13 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
     t_ns = np.concatenate(times)
     return LabelledDrive(drive_path, np.vstack(rows), tuple(truth.truth_at(t_ns)),
                          tuple(extractor.names), tuple(extractor.units))
+
+
+def without_map_features(drive: LabelledDrive) -> LabelledDrive:
+    """The drive's features of set 1 only (CAN and Kalman state; no map-relative feature)."""
+    cols = [drive.feature_names.index(n) for n in FEATURE_SET_1]
+    return dataclasses.replace(drive, features=drive.features[:, cols], feature_names=FEATURE_SET_1,
+                               feature_units=tuple(drive.feature_units[i] for i in cols))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -182,6 +189,8 @@ def _train_on(engine: Engine, args: argparse.Namespace, refs: list[DriveRef], sh
         if internal:
             return 1
         raise DriveError(f"none of the {len(refs)} drives could be read for training (each listed above)")
+    if getattr(args, "without_map_features", False):
+        drives = [without_map_features(d) for d in drives]
     speed = drives[0].feature_names.index("speed")  # Stop is cut into its braking and standing phases
     segments = merge_segments(*(cut_segments(d.features, d.labels, config=hyper.segments,
                                              speed=d.features[:, speed]) for d in drives))

@@ -300,3 +300,32 @@ def test_compiled_attribution_equals_the_numpy_reference(rng: np.random.Generato
     a, b = np.concatenate(want), np.concatenate(got)
     assert np.array_equal(np.isnan(a), np.isnan(b))
     np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-6)
+
+
+def test_a_drive_without_any_map_gets_the_shipped_models_without_map_features(tmp_path: Path) -> None:
+    """Models trained with map features lose most of their accuracy without a map (measured:
+    docs/ESTIMATOR.md, fifth round), so the shipped models come with a twin trained without them:
+    a drive with no map at all runs on it; a drive with a map, or a run given --models, does not."""
+    import shutil
+
+    from estimator.features import FEATURE_SET_1
+    from replay.setup import build_setup
+
+    setup = build_setup()
+    assert setup.models_without_map is not None
+    assert setup.models_without_map.feature_names == FEATURE_SET_1
+    assert setup.models.maneuvers == setup.models_without_map.maneuvers
+    assert setup.provenance is not None
+    assert {"models", "models-without-map"} <= {f.role for f in setup.provenance.inputs}
+    alone = tmp_path / "short_city.mcap"  # no map beside it
+    shutil.copy(RECORDINGS / "short_city.mcap", alone)
+    with open_drive(alone) as drive:
+        pipeline = DrivePipeline(drive, setup, road_map=map_source(None, alone))
+        assert pipeline.features.names == FEATURE_SET_1 and pipeline.setup.models is setup.models_without_map
+        estimates = [e for block in pipeline.blocks() for e in block.dss.estimate]
+    assert estimates and set(estimates) <= set(setup.models.maneuvers)
+    with open_drive(RECORDINGS / "short_city.mcap") as drive:  # the map beside it in recordings/
+        with_map = DrivePipeline(drive, setup, road_map=map_source(None, RECORDINGS / "short_city.mcap"))
+        assert with_map.setup.models is setup.models and "on_ramp_link" in with_map.features.names
+    given = build_setup(models=shipped_models_path())  # --models: that file for every drive
+    assert given.models_without_map is None and given.for_drive(None) is given

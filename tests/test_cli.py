@@ -241,6 +241,23 @@ def test_a_broken_map_beside_a_drive_another_map_covers_is_only_a_warning(
     assert "without a map" not in err
 
 
+def test_train_without_map_features_writes_models_of_feature_set_1(
+    capsys: pytest.CaptureFixture[str], corpus: Path, models: Path, tmp_path: Path
+) -> None:
+    """``replay train --without-map-features``: models for drives without a map, on the CAN and
+    Kalman-state features only (the training drive has a map; its map features are left out)."""
+    from estimator.features import FEATURE_SET_1
+
+    out = tmp_path / "no_map.npz"
+    code, _out, err = run_cli(capsys, "train", corpus / "train.mcap", "-o", out, "-q",
+                              "--without-map-features")
+    assert code == 0, err
+    no_map = MetastateModels.load(out)
+    assert no_map.feature_names == FEATURE_SET_1 and len(no_map.feature_units) == len(FEATURE_SET_1)
+    with_map = MetastateModels.load(models)  # the same drive, every feature
+    assert no_map.maneuvers == with_map.maneuvers and len(with_map.feature_names) > len(FEATURE_SET_1)
+
+
 # --- success ------------------------------------------------------------------------------------
 
 
