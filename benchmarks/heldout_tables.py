@@ -20,9 +20,10 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from tune import AREAS, NO_MAP_CACHE, evaluate, load_all, summary
+from tune import AREAS, NO_MAP_CACHE, drive_counts, load_all, summary
 
 from estimator.models import MetastateModels
+from replay.evaluation import combine, report
 
 
 def main() -> int:
@@ -36,21 +37,28 @@ def main() -> int:
     held = load_all([args.folder])
     res = {}
 
-    def run(key: str, drives: list, *a: object, **k: object) -> None:
-        res[key] = evaluate(m, drives, *a, **k)  # type: ignore[arg-type]
-        print(key, len(drives), summary(res[key]), flush=True)
+    def add(key: str, counts: list) -> None:
+        res[key] = report(combine(counts))
+        print(key, len(counts), summary(res[key]), flush=True)
 
+    def run(key: str, drives: list, *a: object, **k: object) -> list:
+        counts = drive_counts(m, drives, *a, **k)  # type: ignore[arg-type]
+        add(key, counts)
+        return counts
+
+    per_drive = {}
     for mode in ("reset", "carry"):
         for w in (0.0, 2.0, 3.0, 5.0, 8.0):
-            run(f"{mode} {w:g}", held, mode, w)
+            per_drive[mode, w] = run(f"{mode} {w:g}", held, mode, w)
     run("carry 3 every metastate", held, "carry", 3.0, every_metastate=True)  # the DSS's part of the map
-    run("carry 3 no map", load_all([args.folder], NO_MAP_CACHE), "carry", 3.0, every_metastate=True)
+    run("carry 3 no map", load_all([args.folder], NO_MAP_CACHE), "carry", 3.0)  # its RC is Unknown
     for mode in ("reset", "carry"):
         run(f"{mode} 3 standing-link", held, mode, 3.0, convention="standing-link")
+    default = list(zip(held, per_drive["carry", 3.0], strict=True))  # the default, per area and car
     for area in AREAS:
-        run(f"area {area}", [d for d in held if d.area == area], "carry", 3.0)
+        add(f"area {area}", [c for d, c in default if d.area == area])
     for vehicle in ("reference", "vehicle_b"):
-        run(f"vehicle {vehicle}", [d for d in held if d.vehicle == vehicle], "carry", 3.0)
+        add(f"vehicle {vehicle}", [c for d, c in default if d.vehicle == vehicle])
     args.out.write_text(json.dumps(res, indent=1))
     return 0
 

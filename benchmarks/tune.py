@@ -56,9 +56,11 @@ from sim.corpus import AREAS  # noqa: E402  (the map areas of the corpora the ha
 #: One cache per feature-set version: features of another version are another cache, not stale rows.
 CACHE = REPO / "corpus" / "cache" / FEATURE_SET_VERSION.replace("/", "-")
 #: The same drives replayed without their maps (RC Unknown, the map features at "no information"):
-#: what `replay --map none` sees, for the "no map" rows.
+#: what `replay` sees for a drive with no map, for the "no map" rows.
 NO_MAP_CACHE = CACHE.with_name(CACHE.name + "-no-map")
 CONVENTIONS = ("braking-merge", "standing-link")
+
+
 def area_of(name: str) -> str:
     """The map area of a corpus drive from its file name (``<prefix>_<area>_s<seed>_<ego>``)."""
     for area in sorted(AREAS, key=len, reverse=True):  # e18-motorway before e18
@@ -168,12 +170,23 @@ def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig,
 def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "carry", window_s: float = 3.0,
              dss_config: DssConfiguration | None = None, convention: str = CONVENTIONS[0],
              every_metastate: bool = False, **dss_kwargs: Any) -> dict[str, Any]:
+    """The evaluation report of *drives* (``replay eval``'s figures)."""
+    return report(combine(drive_counts(models, drives, mode, window_s, dss_config, convention,
+                                       every_metastate, **dss_kwargs)))
+
+
+def drive_counts(models: MetastateModels, drives: Sequence[Cached], mode: str = "carry",
+                 window_s: float = 3.0, dss_config: DssConfiguration | None = None,
+                 convention: str = CONVENTIONS[0], every_metastate: bool = False,
+                 **dss_kwargs: Any) -> list[Any]:
+    """Each drive's evaluation counts, in order: ``report(combine(...))`` of any subset of them is
+    that subset's report, so per-area rows need not run the drives again."""
     config = dss_config or DssConfiguration.load()
     cols = FeatureExtractor.select(models.feature_names)
+    initial = tuple(m for m in config.members_for(RC_UNKNOWN) if m in models.maneuvers)
+    window = None if window_s <= 0 else max(1, round(window_s * 10))
     counts = []
     for d in drives:
-        initial = tuple(m for m in config.members_for(RC_UNKNOWN) if m in models.maneuvers)
-        window = None if window_s <= 0 else max(1, round(window_s * 10))
         dss = Dss(models, models.fsm, mode=mode, window_frames=window,  # type: ignore[arg-type]
                   initial_members=initial, **dss_kwargs)
         ev = DriveEvaluator(d.intervals[convention])
@@ -190,7 +203,7 @@ def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "car
             step = dss.step(x[i])
             ev.add(int(d.t_ns[i]), i, str(truth[i]), step.estimate, rc, step.members)
         counts.append(ev.finish().counts)
-    return report(combine(counts))
+    return counts
 
 
 def feature_names(spec: str) -> tuple[str, ...]:
@@ -262,16 +275,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"wrote {args.o}")
     elif args.cmd == "eval":
         models = MetastateModels.load(args.models)
-        drives = load_all(args.folders, NO_MAP_CACHE if args.no_map else CACHE)
-        every = args.no_map or args.every_metastate
-        rep = evaluate(models, drives, args.mode, args.window, convention=args.convention,
-                       every_metastate=every)
+        drives = load_all(args.folders, NO_MAP_CACHE if args.no_map else CACHE)  # no map: RC Unknown
+        counts = drive_counts(models, drives, args.mode, args.window, convention=args.convention,
+                              every_metastate=args.every_metastate)
+        rep = report(combine(counts))
         print(summary(rep))
         for area in AREAS if args.by_area else ():
-            if in_area := [d for d in drives if d.area == area]:
-                area_rep = evaluate(models, in_area, args.mode, args.window, convention=args.convention,
-                                    every_metastate=every)
-                print(f"{area} ({len(in_area)} drives): {summary(area_rep)}")
+            if in_area := [c for d, c in zip(drives, counts, strict=True) if d.area == area]:
+                print(f"{area} ({len(in_area)} drives): {summary(report(combine(in_area)))}")
         if args.json:
             args.json.write_text(json.dumps(rep, indent=1))
     elif args.cmd == "loao":

@@ -38,7 +38,7 @@ import numpy as np
 from estimator.attribution import AttributionBank, AttributionFrames
 from estimator.css import CssConfig, CssFilter
 from estimator.dss import Dss, DssBlock, DssEvent, DssStep
-from estimator.features import ALL_NAMES, MAP_FEATURES, FeatureExtractor
+from estimator.features import MAP_FEATURES, FeatureExtractor
 from estimator.observation import CssBlock, CssState, Observation, ObservationBlock
 from estimator.vocabulary import RC_UNKNOWN
 from geo.external import ExternalStates
@@ -232,7 +232,6 @@ class LocateStage:
             classifier = RoadwayClassifier(road_map, projection, self._rcs)
         self.context = GeoContext(projection, road_map, classifier)
         return self.context
-
 
     def _models_need_a_map(self) -> str:
         """The rest of a no-map warning when the models use map features: measured, models
@@ -483,12 +482,12 @@ class ContinuousFront:
         self.path = path
         align = settings.align
         self.aligner = Aligner(decoder, align.rate_hz, block_frames or align.block_frames)
-        map_features = tuple(n for n in (feature_names or ALL_NAMES) if n in MAP_FEATURES)
+        self.features = FeatureStage(align.rate_hz, feature_names)
+        map_features = tuple(n for n in self.features.names if n in MAP_FEATURES)
         self.locate = LocateStage(road_map, settings.rcs, path, map_features)
         self.css = CssStage(settings.css)
         self.road = RoadStage()
         self.external = ExternalStage(ecs, tcs)
-        self.features = FeatureStage(align.rate_hz, feature_names)
 
     @property
     def context(self) -> GeoContext | None:
