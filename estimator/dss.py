@@ -28,6 +28,7 @@ import math
 from collections import deque
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 from typing import Literal, NamedTuple
 
 import numpy as np
@@ -53,6 +54,11 @@ CARRY_EVIDENCE_SCALE = 0.6
 #: Carry mode: the estimate moves to another member only when its log posterior exceeds the current
 #: estimate's by this many nats (hysteresis against one-frame flickers; causal). Tuned: 6.
 CARRY_SWITCH_MARGIN = 6.0
+#: Carry mode: the margins per maneuver *entered* that differ from ``CARRY_SWITCH_MARGIN``. Straight
+#: takes over as soon as it leads: the hysteresis is there against flickers between maneuvers, and
+#: holding a turn, stop or lane change after Straight is better again only drew its tail out
+#: (validation, sixth round: +0.003 frame accuracy, +0.007 macro F1; docs/ESTIMATOR.md).
+CARRY_ENTRY_MARGINS: Mapping[str, float] = MappingProxyType({STRAIGHT: 0.0})
 
 
 @dataclass(frozen=True)
@@ -143,8 +149,8 @@ class Dss:
         ``evidence_scale``; the estimate changes only when another member's log posterior exceeds
         the current estimate's by ``switch_margin`` nats (a pruned estimate moves at once).
     entry_margins : mapping of maneuver to nats, optional
-        ``carry`` mode: the margin a member must lead by to become the estimate, per maneuver
-        (default ``switch_margin`` for every maneuver not named).
+        ``carry`` mode: the margin a member must lead by to become the estimate, per maneuver, over
+        ``CARRY_ENTRY_MARGINS`` (Straight 0); ``switch_margin`` for every maneuver named in neither.
     """
 
     def __init__(
@@ -171,7 +177,7 @@ class Dss:
         self.duration_scale = duration_scale
         self.evidence_scale = evidence_scale
         self.switch_margin = switch_margin
-        self.entry_margins: dict[str, float] = dict(entry_margins or {})
+        self.entry_margins: dict[str, float] = {**CARRY_ENTRY_MARGINS, **(entry_margins or {})}
         bad = {m: v for m, v in self.entry_margins.items() if m not in MANEUVERS or not v >= 0}
         if bad:
             raise EstimatorError(f"entry_margins must map maneuvers to margins >= 0, got {bad!r}")

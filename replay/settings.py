@@ -41,6 +41,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 from estimator.css import CssConfig
+from estimator.dss import CARRY_ENTRY_MARGINS
 from geo.rcs import RcsConfig
 from replay.errors import ReplayError
 from replay.sources.timeline import TimelineConfig
@@ -77,8 +78,9 @@ class DssSettings:
     duration_scale: float = field(default=1.0, metadata={"range": (1e-6, 1e6)})
     #: reset: how many of the latest observations are re-scored after a reset (0: the paper).
     rescore_frames: int = field(default=0, metadata={"range": (0, 100_000)})
-    #: carry: per-maneuver margins to become the estimate, overriding ``switch_margin``.
-    entry_margins: Mapping[str, float] = field(default_factory=dict)
+    #: carry: per-maneuver margins to become the estimate, overriding ``switch_margin`` (tuned:
+    #: Straight 0, estimator.dss.CARRY_ENTRY_MARGINS; a maneuver named here replaces its default).
+    entry_margins: Mapping[str, float] = field(default_factory=lambda: dict(CARRY_ENTRY_MARGINS))
 
     def window_frames(self, rate_hz: float) -> int | None:
         """The window in frames at *rate_hz*; None = since the last reset."""

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from estimator.dss import Dss, DssEvent
+from estimator.dss import CARRY_ENTRY_MARGINS, Dss, DssEvent
 from estimator.errors import EstimatorError
 from estimator.fsm import MetastateFsm
 from estimator.models import MetastateModels, MetastateParams
@@ -231,12 +231,13 @@ def test_carry_estimate_switches_only_past_the_margin(margin: float) -> None:
         step = dss.step(x)
         log_post = dss.log_posterior()
         best = max(log_post, key=log_post.get)  # type: ignore[arg-type]
+        needed = margin if best != STRAIGHT else 0.0  # CARRY_ENTRY_MARGINS: Straight takes over at once
         if step.estimate != estimate:
             switches += 1
             assert step.estimate == best
-            assert log_post[best] - log_post[estimate] > margin
+            assert log_post[best] - log_post[estimate] > needed
         else:
-            assert log_post[best] - log_post[estimate] <= margin + 1e-9
+            assert log_post[best] - log_post[estimate] <= needed + 1e-9
         estimate = step.estimate
     assert switches >= 6  # it still follows the maneuvers
 
@@ -289,7 +290,7 @@ def test_entry_margins_set_the_margin_per_maneuver_entered() -> None:
         step = dss.step(x)
         log_post = dss.log_posterior()
         best = max(log_post, key=log_post.get)  # type: ignore[arg-type]
-        needed = margins.get(best, 4.0)
+        needed = {**CARRY_ENTRY_MARGINS, **margins}.get(best, 4.0)
         if step.estimate != estimate:
             entered.add(step.estimate)
             assert step.estimate == best
@@ -298,6 +299,27 @@ def test_entry_margins_set_the_margin_per_maneuver_entered() -> None:
             assert log_post[best] - log_post[estimate] <= needed + 1e-9
         estimate = step.estimate
     assert {"Stop", "LeftLaneChange"} <= entered  # both still entered, each past its own margin
+
+
+def test_straight_is_entered_without_a_margin_unless_one_is_named() -> None:
+    """The shipped default (CARRY_ENTRY_MARGINS): leaving a maneuver for Straight needs no lead,
+    so a turn's or a stop's estimate does not outlast the evidence; naming Straight restores it."""
+    assert Dss(MODELS, mode="carry").entry_margins == {STRAIGHT: 0.0}
+    named = Dss(MODELS, mode="carry", entry_margins={"Stop": 9.0})
+    assert named.entry_margins == {STRAIGHT: 0.0, "Stop": 9.0}
+    held = Dss(MODELS, mode="carry", window_frames=10, switch_margin=6.0, entry_margins={STRAIGHT: 6.0})
+    free = Dss(MODELS, mode="carry", window_frames=10, switch_margin=6.0)
+    back_to_straight = {"held": [], "free": []}
+    for t, x in enumerate(_maneuver_sequence()):
+        for name, dss in (("held", held), ("free", free)):
+            before = dss.estimate
+            if dss.step(x).estimate == STRAIGHT != before:
+                back_to_straight[name].append(t)
+    # the same maneuvers are left, each at the same frame or earlier without the margin
+    assert len(back_to_straight["free"]) >= 3
+    assert len(back_to_straight["free"]) >= len(back_to_straight["held"])
+    pairs = list(zip(back_to_straight["free"], back_to_straight["held"], strict=False))
+    assert all(f <= h for f, h in pairs) and any(f < h for f, h in pairs)
 
 
 def test_entry_margins_are_validated() -> None:
