@@ -67,7 +67,7 @@ class TrainingConfig:
     """Hyperparameters of the metastate HMMs (defaults and reasons in docs/ESTIMATOR.md)."""
 
     n_states: int = 4
-    n_states_by_maneuver: Mapping[str, int] = field(default_factory=lambda: {STRAIGHT: 4})
+    n_states_by_maneuver: Mapping[str, int] = field(default_factory=lambda: {STRAIGHT: 5})
     n_mix: int = 6
     ergodic: tuple[str, ...] = (STRAIGHT,)
     #: startprob of a left-to-right model: this much on state 0, the rest spread evenly.
