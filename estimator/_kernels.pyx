@@ -32,6 +32,18 @@ cdef inline void matvec4(const double* p, const double* a, double* out) noexcept
         out[j] = value
 
 
+cdef inline void matvec5(const double* p, const double* a, double* out) noexcept nogil:
+    """:func:`matvec4` for a row-major 5x5 *a*: the shipped models' size (Straight has 5 states,
+    so every metastate's block is padded to 5)."""
+    cdef int i, j
+    cdef double value
+    for j in range(5):
+        value = 0.0
+        for i in range(5):
+            value = value + p[i] * a[i * 5 + j]
+        out[j] = value
+
+
 def forward_block(
     const double[:, ::1] logb,        # (B, K*N) log emission of every state of every metastate
     double[:, ::1] p,                 # (S, K*N) normalised forward variable per slot (updated)
@@ -85,8 +97,10 @@ def forward_block(
                         pred[j] = startprob[base + j]
                     cum[s, k] = 0.0
                     mant[s, k] = 1.0
-                elif n == 4:  # the usual size, unrolled by the compiler
+                elif n == 4:  # the usual sizes, unrolled by the compiler
                     matvec4(&p[s, base], &trans[k, 0, 0], pred)
+                elif n == 5:
+                    matvec5(&p[s, base], &trans[k, 0, 0], pred)
                 else:
                     for j in range(n):
                         value = 0.0
@@ -259,8 +273,10 @@ def attribution_block(
                 elif exact[k, s]:
                     slow = True
                 else:
-                    if n == 4:  # the usual size, unrolled by the compiler
+                    if n == 4:  # the usual sizes, unrolled by the compiler
                         matvec4(&g[k, s, 0], &trans[k, 0, 0], pred)
+                    elif n == 5:
+                        matvec5(&g[k, s, 0], &trans[k, 0, 0], pred)
                     else:
                         for j in range(n):
                             value = 0.0
