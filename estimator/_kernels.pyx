@@ -21,26 +21,16 @@ cdef double UNDERFLOW_GUARD = 1e-200
 cdef double EXACT_BELOW = 1e-200
 
 
-cdef inline void matvec4(const double* p, const double* a, double* out) noexcept nogil:
-    """out[j] = sum_i p[i] a[i, j] for a row-major 4x4 *a* (the same order of additions)."""
+cdef inline void matvec_small(const double* p, const double* a, double* out, const int n) noexcept nogil:
+    """out[j] = sum_i p[i] a[i, j] for a row-major n x n *a* (the same order of additions). Called
+    with a literal n (4, 5: the usual sizes; the shipped models' Straight has 5 states, so every
+    metastate's block is padded to 5), it is inlined and unrolled by the compiler."""
     cdef int i, j
     cdef double value
-    for j in range(4):
+    for j in range(n):
         value = 0.0
-        for i in range(4):
-            value = value + p[i] * a[i * 4 + j]
-        out[j] = value
-
-
-cdef inline void matvec5(const double* p, const double* a, double* out) noexcept nogil:
-    """:func:`matvec4` for a row-major 5x5 *a*: the shipped models' size (Straight has 5 states,
-    so every metastate's block is padded to 5)."""
-    cdef int i, j
-    cdef double value
-    for j in range(5):
-        value = 0.0
-        for i in range(5):
-            value = value + p[i] * a[i * 5 + j]
+        for i in range(n):
+            value = value + p[i] * a[i * n + j]
         out[j] = value
 
 
@@ -98,9 +88,9 @@ def forward_block(
                     cum[s, k] = 0.0
                     mant[s, k] = 1.0
                 elif n == 4:  # the usual sizes, unrolled by the compiler
-                    matvec4(&p[s, base], &trans[k, 0, 0], pred)
+                    matvec_small(&p[s, base], &trans[k, 0, 0], pred, 4)
                 elif n == 5:
-                    matvec5(&p[s, base], &trans[k, 0, 0], pred)
+                    matvec_small(&p[s, base], &trans[k, 0, 0], pred, 5)
                 else:
                     for j in range(n):
                         value = 0.0
@@ -274,9 +264,9 @@ def attribution_block(
                     slow = True
                 else:
                     if n == 4:  # the usual sizes, unrolled by the compiler
-                        matvec4(&g[k, s, 0], &trans[k, 0, 0], pred)
+                        matvec_small(&g[k, s, 0], &trans[k, 0, 0], pred, 4)
                     elif n == 5:
-                        matvec5(&g[k, s, 0], &trans[k, 0, 0], pred)
+                        matvec_small(&g[k, s, 0], &trans[k, 0, 0], pred, 5)
                     else:
                         for j in range(n):
                             value = 0.0

@@ -231,7 +231,7 @@ def test_carry_estimate_switches_only_past_the_margin(margin: float) -> None:
         step = dss.step(x)
         log_post = dss.log_posterior()
         best = max(log_post, key=log_post.get)  # type: ignore[arg-type]
-        needed = margin if best != STRAIGHT else 0.0  # CARRY_ENTRY_MARGINS: Straight takes over at once
+        needed = CARRY_ENTRY_MARGINS.get(best, margin)  # Straight takes over at once
         if step.estimate != estimate:
             switches += 1
             assert step.estimate == best
