@@ -126,7 +126,11 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
             progress.update((last_t - drive.start_ns) / 1e9, frames)
     progress.close()
     if frames == 0:
-        raise DriveError(f"{drive.path}: no observation frame could be formed (no GPS fix or CAN frame)")
+        # Say why when the reader lost parts: "no frame" alone would hide the damage.
+        lost = f"; {drive.read_report}" if drive.partial and drive.read_report else ""
+        raise DriveError(
+            f"{drive.path}: no observation frame could be formed (no GPS fix or CAN frame{lost})"
+        )
     # What the reader, the stages, the views and the modules found, each line once, at the end.
     from replay.sink import RerunSink
 

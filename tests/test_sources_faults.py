@@ -356,3 +356,90 @@ def test_rosbag2_compressed_file_by_file_and_cut(drive: RichDrive, tmp_path: Pat
     assert got is not None
     assert_subset(got, full)
     assert got.partial and 0 < len(got.can) < len(full.can)
+
+
+def _span_fault(blob: bytes, at: int, fault: str, rng: np.random.Generator) -> bytes:
+    """``blob`` with bytes inserted at ``at``, deleted from it, or zeroed there."""
+    if fault == "insert":
+        return blob[:at] + rng.integers(0, 256, 700, np.uint8).tobytes() + blob[at:]
+    if fault == "delete":
+        return blob[:at] + blob[at + 300 :]
+    return blob[:at] + bytes(400) + blob[at + 400 :]
+
+
+@pytest.mark.parametrize("name", ["mcap-zstd", "mcap-lz4", "mcap-none"])
+@pytest.mark.parametrize("fault", ["insert", "delete", "zeros"])
+@pytest.mark.parametrize("chunk", ["first", "middle"])
+def test_damage_inside_a_chunk_costs_that_chunk_not_the_rest(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path, seed: int, name: str, fault: str, chunk: str
+) -> None:
+    """Bytes inserted into a chunk, deleted from it or zeroed in it. An insertion or deletion moves
+    every offset after it, the summary's too, so the file is read by a scan; the scan used to stop
+    at the first record that was not where the last one said, and the rest of the drive was lost
+    (the first chunk, which defines the channels: the whole drive). It now resynchronises at the
+    next record, names the span it read around, and takes the channels from the summary."""
+    rng = np.random.default_rng(seed)
+    src = sources[name]
+    bounds = mcap_chunk_bounds(src)  # start, end of every chunk
+    k = 0 if chunk == "first" else 2 * (len(bounds) // 4)
+    middle = (bounds[k] + bounds[k + 1]) // 2
+    damaged = tmp_path / f"{fault}.mcap"
+    damaged.write_bytes(_span_fault(src.read_bytes(), middle, fault, rng))
+    full = expected_stream(drive)
+    got = attempt(damaged).stream
+    assert got is not None
+    assert_subset(got, full)  # nothing invented from the damaged bytes
+    assert got.partial and any("read only in part" in w for w in got.warnings), got.warnings
+    # One chunk of many is lost at most, and reading went on to the end of the drive.
+    assert len(got.can) > 0.6 * len(full.can)
+    assert got.can["t_ns"][-1] == full.can["t_ns"][-1]
+    assert got.gps and got.gps[-1] == full.gps[-1]
+    if fault != "zeros":  # an insertion or a deletion leaves a span that is no record
+        assert any("damaged span read around" in w for w in got.warnings), got.warnings
+
+
+def test_random_bytes_in_a_chunk_are_not_read_as_records(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path, seed: int
+) -> None:
+    """64 KiB of random bytes inserted into an uncompressed chunk: the resynchronising scan does
+    not take a record out of them (every record read was written) and finds the real ones after."""
+    rng = np.random.default_rng(seed)
+    src = sources["mcap-none"]
+    bounds = mcap_chunk_bounds(src)
+    at = (bounds[2] + bounds[3]) // 2
+    blob = src.read_bytes()
+    damaged = tmp_path / "random.mcap"
+    damaged.write_bytes(blob[:at] + rng.integers(0, 256, 1 << 16, np.uint8).tobytes() + blob[at:])
+    full = expected_stream(drive)
+    got = attempt(damaged).stream
+    assert got is not None
+    assert_subset(got, full)
+    assert got.can["t_ns"][-1] == full.can["t_ns"][-1]
+
+
+@pytest.mark.parametrize("span", [3, 8, 30, 60])
+def test_mcap_with_a_damaged_start_is_read_from_its_first_intact_record(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path, span: int
+) -> None:
+    """The magic (and the Header record) overwritten: the file still ends as an MCAP file, so it is
+    read (was: "not a drive"); only records the damage reached are lost, with a warning."""
+    blob = bytearray(sources["mcap-zstd"].read_bytes())
+    blob[:span] = bytes(range(1, span + 1))
+    damaged = tmp_path / f"start{span}.mcap"
+    damaged.write_bytes(bytes(blob))
+    full = expected_stream(drive)
+    got = attempt(damaged).stream
+    assert got is not None
+    assert_subset(got, full)
+    assert any("damaged start" in w for w in got.warnings), got.warnings
+    if span <= 30:  # magic and Header only: every message is there
+        assert got.same_records(full)
+    else:  # into the first chunk: that chunk is lost and said so
+        assert got.partial and len(got.can) > 0.6 * len(full.can)
+
+
+def test_a_file_that_is_no_mcap_at_either_end_is_still_refused(tmp_path: Path) -> None:
+    junk = tmp_path / "junk.mcap"
+    junk.write_bytes(bytes(range(256)) * 64)
+    with pytest.raises(DriveError, match=r"junk\.mcap: not a drive"):
+        open_drive(junk)

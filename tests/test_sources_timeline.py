@@ -255,6 +255,9 @@ KINDS = {
     # both stamp and log time wrong: an island, rule (c)
     "logged at boot time": lambda: [(BOOT, BOOT)],
     "logged in 2037": lambda: [(Y2037, Y2037)],
+    # a uint64 log time past int64 (damage): read as the far future, not cast to 1685, where an
+    # integer difference with the drive's times overflowed and no hole was found (a hang)
+    "logged past int64": lambda: [(Y2037, 2**63 + 12_345)],
     "30-day jump for a moment": lambda: [
         (T0 + 30 * DAY, T0 + 30 * DAY),
         (T0 + 30 * DAY + S, T0 + 30 * DAY + S),

@@ -87,6 +87,8 @@ class ReadStats:
     corrupt_blocks: int = 0  # chunks (or other units) skipped because they could not be read
     first_corrupt: str = ""  # what was wrong with the first of them, where
     lost_messages: int = 0  # messages known to exist and not read (damaged index entries, ...)
+    damaged_spans: int = 0  # spans of a file that hold no record, read around (MCAP scan)
+    first_span: str = ""  # where the first of them is, and what was found there
     cut_at: int | None = None  # byte offset where a file cut short ends
     cut_file: str = ""  # which file of the drive that is, when it has several
     scan: str = ""  # why the container was read by a linear scan instead of its index, if it was
@@ -95,12 +97,18 @@ class ReadStats:
 
     @property
     def partial(self) -> bool:
-        return bool(self.corrupt_blocks or self.lost_messages or self.cut_at is not None)
+        damaged = self.corrupt_blocks or self.damaged_spans or self.lost_messages
+        return bool(damaged or self.cut_at is not None)
 
     def corrupt(self, where: str, cause: str) -> None:
         self.corrupt_blocks += 1
         if not self.first_corrupt:
             self.first_corrupt = f"{where}: {cause}"
+
+    def skipped_span(self, start: int, end: int, found: str) -> None:
+        self.damaged_spans += 1
+        if not self.first_span:
+            self.first_span = f"bytes {start:,}-{end:,}: {found}"
 
     def merge(self, other: ReadStats, name: str = "") -> None:
         """Add ``other`` (the counts of the drive's file ``name``) to these counts."""
@@ -109,6 +117,8 @@ class ReadStats:
             self.expected = (self.expected or 0) + other.expected
         self.corrupt_blocks += other.corrupt_blocks
         self.first_corrupt = self.first_corrupt or other.first_corrupt
+        self.damaged_spans += other.damaged_spans
+        self.first_span = self.first_span or other.first_span
         self.lost_messages += other.lost_messages
         if other.cut_at is not None and self.cut_at is None:
             self.cut_at, self.cut_file = other.cut_at, other.cut_file or name

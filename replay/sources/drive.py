@@ -18,6 +18,7 @@ when :meth:`Drive.records` is exhausted (:attr:`Drive.read_report`, :attr:`Drive
 from __future__ import annotations
 
 import logging
+import os
 import stat
 from collections.abc import Iterator, Mapping
 from pathlib import Path
@@ -117,12 +118,17 @@ def _open_container(path: Path) -> tuple[Container, str]:
     try:
         with path.open("rb") as f:
             magic = f.read(max(len(MCAP_MAGIC), len(ROS1_MAGIC)))
+            size = os.fstat(f.fileno()).st_size
+            f.seek(max(size - len(MCAP_MAGIC), 0))
+            tail = f.read(len(MCAP_MAGIC))
     except OSError as err:
         raise DriveError(f"{path}: cannot read: {err.strerror}") from err
     if magic.startswith(MCAP_MAGIC):
         return _container(path, "MCAP file", McapFile), "MCAP file"
     if magic.startswith(ROS1_MAGIC):
         return _container(path, "ROS 1 bag", Ros1Bag), "ROS 1 bag"
+    if tail == MCAP_MAGIC and size >= 2 * len(MCAP_MAGIC):  # an MCAP file with a damaged start
+        return _container(path, "MCAP file", McapFile), "MCAP file"
     raise DriveError(f"{path}: not a drive (neither an MCAP file nor a ROS 1 bag)")
 
 
@@ -280,6 +286,9 @@ class Drive:
             parts.append(
                 f"{corrupt} corrupt chunk{'s' if corrupt > 1 else ''} skipped ({stats.first_corrupt})"
             )
+        if stats.damaged_spans:
+            spans = stats.damaged_spans
+            parts.append(f"{spans} damaged span{'s' if spans > 1 else ''} read around ({stats.first_span})")
         if lost:
             parts.append(f"{lost:,} messages of damaged parts lost")
         if stats.cut_at is not None:
@@ -287,7 +296,10 @@ class Drive:
         if stats.scan and not (stats.cut_at is not None and stats.scan.startswith(("no footer", "no index"))):
             parts.append(f"read by a linear scan: {stats.scan}")
         self.read_report = "; ".join(parts)
-        self.partial = bool(corrupt or lost or stats.cut_at is not None or (expected and read < expected))
+        self.partial = bool(
+            corrupt or lost or stats.damaged_spans or stats.cut_at is not None
+            or (expected and read < expected)
+        )
         if self.partial:
             # one line for the drive: the opening "truncated" warning is superseded by how much was read
             opening = f"{self.path}: {self._cut_warning}" if self._cut_warning else None

@@ -17,7 +17,15 @@ Two ways to read, chosen at open:
   channels. The data section is walked record by record; chunks are decompressed at open to find
   the channels they define, and read again by their MessageIndexes (or walked) when reading. The
   last chunk of a cut file is read as far as it decompresses; messages outside chunks are sorted
-  by log time.
+  by log time. Where the walk meets bytes that are no record (a span overwritten, inserted or
+  deleted, a length field hit), it **resynchronises**: it searches on for the next offset where a
+  plausible record begins (a data-section opcode, a body inside the file, fields that parse, and
+  another record right after it) and reads on from there, so damage in the middle costs the
+  records it hit, not the rest of the file. Past the DataEnd it reads the summary's Schemas and
+  Channels, so messages whose Channel record was lost with a damaged chunk are still named.
+
+A file whose first bytes are damaged (no magic at the start) but that ends with the MCAP magic is
+read the same way, from the first plausible record.
 
 A chunk that does not decompress, does not match its CRC or is not where its index says is
 skipped and counted (:class:`~replay.sources.blocks.ReadStats`); reading goes on at the next one.
@@ -58,6 +66,7 @@ from replay.sources.mcap_records import (
     channel_record,
     chunk_index_record,
     chunk_record,
+    log_times,
     message_spans,
     schema_record,
     walk_chunk,
@@ -83,6 +92,15 @@ INDEX_ABSENT = (
     "summary without chunk indexes",
     "summary without every channel",
 )
+#: Records a linear scan may resume at after damage: what a data section is made of.
+RESYNC_OPS = np.array(
+    [Op.SCHEMA, Op.CHANNEL, Op.MESSAGE, Op.CHUNK, Op.MESSAGE_INDEX, Op.ATTACHMENT, Op.METADATA, Op.DATA_END],
+    np.uint8,
+)
+#: Chunk compressions a resynchronised Chunk record may name.
+COMPRESSIONS = ("", "zstd", "lz4")
+#: The largest Schema or Channel record believed (real ones are a few KiB).
+MAX_DEFINITION_BYTES = 1 << 24
 #: Message encodings read: CDR (ROS 2) and ROS 1 serialization.
 ENCODINGS = {"cdr": 2, "ros1": 1}
 
@@ -174,7 +192,12 @@ class McapFile:
         size = os.fstat(self._file.fileno()).st_size
         self._size = size
         if read_at(self._file, 0, len(MAGIC)) != MAGIC:
-            raise ContainerError("not an MCAP file (bad magic)")
+            if size < 2 * len(MAGIC) or read_at(self._file, size - len(MAGIC), len(MAGIC)) != MAGIC:
+                raise ContainerError("not an MCAP file (bad magic)")
+            # The start is damaged, the end is an MCAP file's: read what follows the damage.
+            self.stats.notes.append(
+                "damaged start (no MCAP magic at byte 0); read from the first intact record"
+            )
         reason = self._read_summary(size)
         if reason:
             self.stats.scan = reason
@@ -279,10 +302,13 @@ class McapFile:
     # --- the linear scan --------------------------------------------------------------------
 
     def _scan(self, size: int) -> None:
-        """Walk the data section: channels, chunks (with their MessageIndexes), bare messages."""
+        """Walk the data section: channels, chunks (with their MessageIndexes), bare messages;
+        across damage by resynchronising at the next plausible record (:meth:`_next_record`)."""
         schemas: dict[int, str] = {}
         channels: dict[int, tuple[int, int, str, str]] = {}
         window = _ScanWindow(self._file, size)
+        #: the file ends as an MCAP file does: a record running past the end is damage, not a cut
+        whole = size >= 2 * len(MAGIC) and read_at(self._file, size - len(MAGIC), len(MAGIC)) == MAGIC
         pos = len(MAGIC)
         last_chunk: ChunkRef | None = None
         ended = False  # a DataEnd or Footer record was reached: every message is there
@@ -290,45 +316,51 @@ class McapFile:
             op, length = RECORD.unpack_from(window.get(pos, RECORD.size))
             body = pos + RECORD.size
             end = body + length
-            if op == 0:  # zeros: space a recorder reserved and never wrote
-                self.stats.cut_at = pos
-                break
             if op in (Op.DATA_END, Op.FOOTER):
                 ended = True
+                if op == Op.DATA_END and end <= size:
+                    self._summary_definitions(window, end, size, schemas, channels)
                 break
-            if end > size:
-                if op == Op.CHUNK:
+            damage = ""
+            if op == 0:  # zeros: space a recorder reserved and never wrote, or a span wiped
+                damage = "zeros"
+            elif end > size:
+                if op == Op.CHUNK and not whole:  # the file was cut inside this chunk
                     self._add_cut_chunk(pos, window, size)
-                self.stats.cut_at = pos
-                break
-            if op == Op.MESSAGE_INDEX and last_chunk is not None:
-                head = window.get(body, MESSAGE_INDEX_HEAD.size)
-                if len(head) == MESSAGE_INDEX_HEAD.size:
-                    last_chunk.index_offsets[MESSAGE_INDEX_HEAD.unpack_from(head)[0]] = pos
-            elif last_chunk is not None:  # the chunk's MessageIndexes (if any) are complete
-                last_chunk.index_known = bool(last_chunk.index_offsets)
-                last_chunk = None
-            try:
-                if op == Op.CHUNK:
-                    head = window.get(body, min(length, CHUNK_HEAD_MAX))
-                    last_chunk = self._chunk_record(pos, head, length)
-                    self._chunks.append(last_chunk)
-                elif op == Op.MESSAGE:
-                    self._bare_message(pos, window.get(body, MESSAGE_HEAD.size), length)
-                elif op in (Op.SCHEMA, Op.CHANNEL):
-                    if length > MAX_CHUNK_BYTES:
-                        raise Malformed(f"a {Op(op).name.lower()} record of {length:,} bytes")
-                    record_body = Body(window.get(body, length))
-                    if op == Op.SCHEMA:
-                        schema_id, name = schema_record(record_body)
-                        schemas[schema_id] = name
+                    self.stats.cut_at = pos
+                    break
+                damage = "no record (its length runs past the end of the file)"
+            elif Op.DATA_END < op < 0x80:  # 0x80-0xFF: private records, skipped
+                damage = f"no record (unknown opcode {op:#x})"
+            if not damage:
+                if op == Op.MESSAGE_INDEX and last_chunk is not None:
+                    head = window.get(body, MESSAGE_INDEX_HEAD.size)
+                    if len(head) == MESSAGE_INDEX_HEAD.size:
+                        last_chunk.index_offsets[MESSAGE_INDEX_HEAD.unpack_from(head)[0]] = pos
+                elif last_chunk is not None:  # the chunk's MessageIndexes (if any) are complete
+                    last_chunk.index_known = bool(last_chunk.index_offsets)
+                    last_chunk = None
+                try:
+                    self._scan_record(window, op, pos, length, schemas, channels)
+                    if op == Op.CHUNK:
+                        last_chunk = self._chunks[-1]
+                except Malformed as err:
+                    damage = str(err)
+            if damage:
+                resume = self._next_record(window, pos + 1, size)
+                if resume is None:
+                    if op == 0:
+                        self.stats.cut_at = pos
                     else:
-                        record = channel_record(record_body)
-                        channels[record[0]] = record
-            except Malformed as err:
-                self.stats.notes.append(f"damaged record at byte {pos:,} ({err}): read up to it")
-                self.stats.cut_at = pos
-                break
+                        self.stats.notes.append(f"damaged record at byte {pos:,} ({damage}): read up to it")
+                        self.stats.cut_at = pos
+                    break
+                self.stats.skipped_span(pos, resume, damage)
+                if last_chunk is not None:  # its MessageIndexes may be among the damaged bytes
+                    last_chunk.index_offsets.clear()
+                    last_chunk = None
+                pos = resume
+                continue
             pos = end
         else:
             if pos < size:
@@ -341,6 +373,118 @@ class McapFile:
             self._walk_at_open(chunk, schemas, channels)
         for channel_id, schema_id, topic, encoding in channels.values():
             self.channels[channel_id] = Channel(channel_id, topic, schemas.get(schema_id, ""), encoding)
+
+    def _scan_record(
+        self,
+        window: _ScanWindow,
+        op: int,
+        pos: int,
+        length: int,
+        schemas: dict[int, str],
+        channels: dict[int, tuple[int, int, str, str]],
+    ) -> None:
+        """Take in one data-section record the scan found (raises :class:`Malformed`)."""
+        body = pos + RECORD.size
+        if op == Op.CHUNK:
+            head = window.get(body, min(length, CHUNK_HEAD_MAX))
+            self._chunks.append(self._chunk_record(pos, head, length))
+        elif op == Op.MESSAGE:
+            self._bare_message(pos, window.get(body, MESSAGE_HEAD.size), length)
+        elif op in (Op.SCHEMA, Op.CHANNEL):
+            if length > MAX_CHUNK_BYTES:
+                raise Malformed(f"a {Op(op).name.lower()} record of {length:,} bytes")
+            record_body = Body(window.get(body, length))
+            if op == Op.SCHEMA:
+                schema_id, name = schema_record(record_body)
+                schemas[schema_id] = name
+            else:
+                record = channel_record(record_body)
+                channels[record[0]] = record
+
+    def _summary_definitions(
+        self,
+        window: _ScanWindow,
+        pos: int,
+        size: int,
+        schemas: dict[int, str],
+        channels: dict[int, tuple[int, int, str, str]],
+    ) -> None:
+        """The Schemas and Channels of the summary section after the DataEnd at ``pos``: the
+        definitions of channels whose own records were lost with a damaged chunk (those found in
+        the data section win)."""
+        found_schemas: dict[int, str] = {}
+        found_channels: dict[int, tuple[int, int, str, str]] = {}
+        while pos + RECORD.size <= size:
+            op, length = RECORD.unpack_from(window.get(pos, RECORD.size))
+            end = pos + RECORD.size + length
+            if op not in (Op.SCHEMA, Op.CHANNEL) or length > MAX_DEFINITION_BYTES or end > size:
+                break  # the definitions come first in a summary; anything else ends them
+            try:
+                self._scan_record(window, op, pos, length, found_schemas, found_channels)
+            except Malformed:
+                break
+            pos = end
+        schemas.update({k: v for k, v in found_schemas.items() if k not in schemas})
+        channels.update({k: v for k, v in found_channels.items() if k not in channels})
+
+    def _next_record(self, window: _ScanWindow, start: int, size: int) -> int | None:
+        """The first offset at or after ``start`` where a plausible record begins
+        (:meth:`_plausible`), or None. Candidates are found with numpy: an opcode of
+        :data:`RESYNC_OPS` whose uint64 length is below 2**40 (its three high bytes zero)."""
+        pos = start
+        while pos + RECORD.size <= size:
+            buf = np.frombuffer(window.get(pos, min(SCAN_WINDOW, size - pos)), np.uint8)
+            n = len(buf) - RECORD.size + 1
+            if n <= 0:
+                break
+            head = buf[:n]
+            candidates = np.isin(head, RESYNC_OPS) & (buf[6 : 6 + n] == 0) & (buf[7 : 7 + n] == 0)
+            candidates &= buf[8 : 8 + n] == 0
+            for i in np.flatnonzero(candidates):
+                if self._plausible(window, pos + int(i), size):
+                    return pos + int(i)
+            pos += n
+        return None
+
+    def _plausible(self, window: _ScanWindow, pos: int, size: int) -> bool:
+        """Whether a record of :data:`RESYNC_OPS` that parses begins at ``pos``, followed by the
+        start of another record (or the end of the file)."""
+        op, length = RECORD.unpack_from(window.get(pos, RECORD.size))
+        body = pos + RECORD.size
+        end = body + length
+        if end > size:
+            return False
+        try:
+            if op == Op.CHUNK:
+                fields = chunk_record(pos, window.get(body, min(length, CHUNK_HEAD_MAX)), length)
+                if fields.compression not in COMPRESSIONS or fields.uncompressed_size > MAX_CHUNK_BYTES:
+                    return False
+            elif op in (Op.SCHEMA, Op.CHANNEL):
+                if length > MAX_DEFINITION_BYTES:
+                    return False
+                record_body = Body(window.get(body, length))
+                if op == Op.SCHEMA:
+                    schema_record(record_body)
+                else:
+                    channel_record(record_body)
+            elif op == Op.MESSAGE:
+                if length < MESSAGE_HEAD.size:
+                    return False
+            elif op == Op.MESSAGE_INDEX:
+                head = window.get(body, MESSAGE_INDEX_HEAD.size)
+                if len(head) < MESSAGE_INDEX_HEAD.size:
+                    return False
+                _, entries = MESSAGE_INDEX_HEAD.unpack_from(head)
+                if entries % INDEX_ENTRY.itemsize or MESSAGE_INDEX_HEAD.size + entries != length:
+                    return False
+            elif op == Op.DATA_END:
+                return length == 4
+        except Malformed:
+            return False
+        if end + RECORD.size > size:
+            return end >= size - len(MAGIC)
+        next_op, next_length = RECORD.unpack_from(window.get(end, RECORD.size))
+        return 0 < next_op <= Op.DATA_END and end + RECORD.size + next_length <= size
 
     @staticmethod
     def _chunk_record(pos: int, head: bytes, length: int) -> ChunkRef:
@@ -483,7 +627,7 @@ class McapFile:
         if len(blob) != size:
             return None
         entries = np.frombuffer(blob, INDEX_ENTRY)
-        return entries["log_time"].astype(np.int64), entries["offset"].astype(np.int64)
+        return log_times(entries["log_time"]), entries["offset"].astype(np.int64)
 
 
 class _ChunkLoader:

@@ -86,6 +86,12 @@ U64 = struct.Struct("<Q")
 LATEST = 2**63 - 1
 
 
+def log_times(raw: np.ndarray) -> np.ndarray:
+    """uint64 log times as int64 nanoseconds: beyond int64 they are damage, read as :data:`LATEST`
+    (a plain cast would make them negative: 1685 instead of "the far future")."""
+    return np.minimum(raw, np.uint64(LATEST)).astype(np.int64)
+
+
 class Malformed(ValueError):
     """A record body that does not parse."""
 
@@ -218,7 +224,7 @@ def message_spans(
     valid &= starts + lengths <= n
     if not valid.all():
         return None
-    return rows["log_time"].astype(np.int64), starts, lengths
+    return log_times(rows["log_time"]), starts, lengths
 
 
 @dataclass

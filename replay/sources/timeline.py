@@ -188,7 +188,8 @@ def split_at_holes(record: ArrayRecord, gap_ns: int, max_samples: int) -> list[A
     n = len(t)
     if n == 0:
         return []
-    cuts = (np.flatnonzero(np.diff(t) > gap_ns) + 1).tolist()
+    # in float: a rogue stamp near either end of int64 would overflow an integer difference
+    cuts = (np.flatnonzero(np.diff(t.astype(np.float64)) > gap_ns) + 1).tolist()
     pieces: list[ArrayRecord] = []
     for lo, hi in itertools.pairwise([0, *cuts, n]):
         for begin in range(lo, hi, max_samples):
@@ -208,7 +209,7 @@ def choose_times(
     stamp = np.asarray(stamp_ns, np.int64)
     log = np.asarray(log_ns, np.int64)
     skew = round(config.max_stamp_skew_s * NS)
-    far = (stamp != 0) & (np.abs(stamp - log) > skew)
+    far = (stamp != 0) & (np.abs(stamp.astype(np.float64) - log.astype(np.float64)) > skew)  # no overflow
     return np.where((stamp != 0) & ~far, stamp, log), far
 
 
