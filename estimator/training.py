@@ -399,14 +399,14 @@ def train_metastates(
         raise TrainingError(f"{f} feature names but {len(feature_units)} units")
     if STRAIGHT not in segments_by_maneuver:
         raise TrainingError(f"no {STRAIGHT} segments: it is in every DSS and must be trained")
-    # -- (debug branch) every maneuver with too few examples named at once, not only the first --
+    # every maneuver with too few examples named at once, not only the first
     too_few = [f"{m}: {len(segments_by_maneuver[m])} training segment(s), need at least {hyper.min_examples}"
                for m in MANEUVERS if m in segments_by_maneuver
                and len(segments_by_maneuver[m]) < hyper.min_examples
                and (hyper.on_too_few == "error" or m == STRAIGHT)]
     if too_few:
-        raise TrainingError("; ".join(too_few))
-    # -- end --
+        raise TrainingError("; ".join(too_few) + " (label more drives with these maneuvers, or lower "
+                            "min_examples: replay train --min-examples N)")
     segments: dict[str, list[np.ndarray]] = {}
     phased = STOP_BRAKING in segments_by_maneuver and STOP_STANDING in segments_by_maneuver
     if phased and min(len(segments_by_maneuver[STOP_BRAKING]), len(segments_by_maneuver[STOP_STANDING])) \

@@ -443,3 +443,64 @@ def test_a_file_that_is_no_mcap_at_either_end_is_still_refused(tmp_path: Path) -
     junk.write_bytes(bytes(range(256)) * 64)
     with pytest.raises(DriveError, match=r"junk\.mcap: not a drive"):
         open_drive(junk)
+
+
+@pytest.mark.parametrize("name", ["ros1", "ros1-lz4", "ros1-bz2"])
+@pytest.mark.parametrize("fault", ["insert", "delete", "zeros"])
+def test_damage_inside_a_ros1_chunk_costs_that_chunk_not_the_rest(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path, seed: int, name: str, fault: str
+) -> None:
+    """The ROS 1 counterpart: an insertion or deletion moves the index the bag header points at,
+    so the bag is scanned, and the scan used to stop at the damage. It resynchronises at the next
+    record now; the chunks after the damage are read."""
+    rng = np.random.default_rng(seed)
+    src = sources[name]
+    starts = ros1_chunk_bounds(src)
+    middle = (starts[1] + starts[2]) // 2
+    damaged = tmp_path / f"{fault}.bag"
+    damaged.write_bytes(_span_fault(src.read_bytes(), middle, fault, rng))
+    full = expected_stream(drive)
+    got = attempt(damaged).stream
+    assert got is not None
+    assert_subset(got, full)
+    assert got.partial, got.report
+    assert len(got.can) > 0.6 * len(full.can)
+    assert got.can["t_ns"][-1] == full.can["t_ns"][-1]
+
+
+@pytest.mark.parametrize("span", [5, 13, 40, 5000])
+def test_ros1_bag_with_a_damaged_start_is_read_from_its_first_intact_record(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path, span: int
+) -> None:
+    """The magic (and, beyond 13 bytes, the bag header) overwritten: a ``.bag`` is still read (was:
+    "not a drive"); with the bag header gone the index cannot be found, so the chunks are scanned."""
+    blob = bytearray(sources["ros1-lz4"].read_bytes())
+    blob[:span] = bytes(range(1, 256)) * (span // 255) + bytes(range(1, span % 255 + 1))
+    damaged = tmp_path / f"start{span}.bag"
+    damaged.write_bytes(bytes(blob))
+    full = expected_stream(drive)
+    got = attempt(damaged).stream
+    assert got is not None
+    assert_subset(got, full)
+    assert any("damaged start" in w for w in got.warnings), got.warnings
+    if span <= 4096:  # the bag header is padded to 4 KiB: the first chunk is intact
+        assert got.same_records(full)
+
+
+def test_a_mcap_cut_in_its_first_chunk_and_padded_with_garbage_keeps_what_decompresses(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path, seed: int
+) -> None:
+    """A recorder that died inside its first chunk, the file then padded with bytes that are no
+    zstd data: the part of the chunk before the cut decompresses and is read (was: nothing, the
+    error ended the prefix and the drive was refused)."""
+    rng = np.random.default_rng(seed)
+    src = sources["rosbags-mcap"]
+    first = mcap_chunk_bounds(src)
+    blob = src.read_bytes()
+    at = first[0] + 3 * (first[1] - first[0]) // 4
+    damaged = tmp_path / "padded.mcap"
+    damaged.write_bytes(blob[:at] + rng.integers(0, 256, first[1] - at + 5000, np.uint8).tobytes())
+    got = attempt(damaged).stream
+    assert got is not None
+    assert got.can.size and got.partial
+    assert_subset(got, expected_stream(drive))

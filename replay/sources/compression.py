@@ -53,6 +53,8 @@ DECOMPRESSION_ERRORS: tuple[type[BaseException], ...] = (
 _ZSTD = zstandard.ZstdDecompressor()  # one context, reused (not shared across threads)
 #: Bytes read from a zstd stream at a time (whole-file decompression, cut chunks).
 STREAM_BLOCK = 1 << 20
+#: Read size of :func:`decompress_prefix` (what one read decompressed is lost with it on an error).
+PREFIX_BLOCK = 1 << 16
 #: Decompressed bytes of the frames decompressed in one call at most.
 MAX_BULK_BYTES = 1 << 30
 
@@ -113,18 +115,20 @@ def decompress_prefix(data: bytes, codec: str, size: int) -> bytes:
     size = max(size, 0)
     if codec in ("", "none"):
         return data[:size]
+    pieces: list[bytes] = []
     try:
         if codec == "zstd":
+            # What decompressed before an error is kept: a file cut inside a chunk and then
+            # overwritten (or padded with garbage) fails at the first damaged block, not before.
             reader = _ZSTD.stream_reader(io.BytesIO(data))
-            pieces = []
             got = 0
-            while got < size and (piece := reader.read(min(STREAM_BLOCK, size - got))):
+            while got < size and (piece := reader.read(min(PREFIX_BLOCK, size - got))):
                 pieces.append(piece)
                 got += len(piece)
             return b"".join(pieces)
         return _streaming(codec).decompress(data, max_length=size)
     except _PREFIX_ERRORS:
-        return b""
+        return b"".join(pieces)
 
 
 def zstd_message(data: bytes, limit: int) -> bytes:

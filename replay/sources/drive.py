@@ -129,6 +129,12 @@ def _open_container(path: Path) -> tuple[Container, str]:
         return _container(path, "ROS 1 bag", Ros1Bag), "ROS 1 bag"
     if tail == MCAP_MAGIC and size >= 2 * len(MCAP_MAGIC):  # an MCAP file with a damaged start
         return _container(path, "MCAP file", McapFile), "MCAP file"
+    if path.suffix.lower() == ".bag":  # a ROS 1 bag with a damaged start: Ros1Bag looks for records
+        try:
+            return Ros1Bag(path), "ROS 1 bag"
+        except ContainerError as err:
+            if not str(err).startswith("not a ROS 1 bag"):
+                raise DriveError(f"{path}: unreadable ROS 1 bag: {err}") from err
     raise DriveError(f"{path}: not a drive (neither an MCAP file nor a ROS 1 bag)")
 
 

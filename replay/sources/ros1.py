@@ -16,7 +16,11 @@ message's offset, and numpy gathers their headers and data (a MessageData header
 ``op``, ``conn`` and ``time``: 38 bytes). A bag whose ``index_pos`` is 0 or damaged (a recording
 that was cut: rosbag writes the index last) is scanned: chunks and their IndexData are found
 record by record, connections inside the chunks, and the chunk the file ends in is read as far
-as it decompresses.
+as it decompresses. Where the scan meets bytes that are no record (a span overwritten, inserted
+or deleted), it resynchronises at the next plausible record (a header that parses with the ``op``
+of a Chunk, IndexData, Connection or ChunkInfo, followed by another record) and reads on; the
+Connection records of the index at the end name the connections whose own records were lost.
+A ``.bag`` whose first bytes are damaged (no magic, or no bag header) is scanned the same way.
 """
 
 from __future__ import annotations
@@ -54,6 +58,16 @@ logger = logging.getLogger(__name__)
 
 __all__ = ["MAGIC", "Ros1Bag"]
 
+#: Records a scan may resume at after damage, and what finds their candidates: the ``op`` field
+#: (a 4-byte length, then ``op=``), which every record header has.
+RESYNC_OPS = (Op.CHUNK, Op.INDEX_DATA, Op.CONNECTION, Op.CHUNK_INFO)
+OP_FIELD = U32.pack(4) + b"op="
+#: How far before its ``op`` field a record may start (the header fields before it: rosbag
+#: writes ``compression`` and ``size`` first in a chunk's header, ``conn`` and ``topic`` in a
+#: connection's).
+MAX_FIELDS_BEFORE_OP = 1024
+#: Bytes searched at once for the next record.
+RESYNC_WINDOW = 4 << 20
 #: Chunks that claim to decompress to more than this are corrupt.
 MAX_CHUNK_BYTES = 1 << 30
 MAX_HEADER_BYTES = 1 << 20
@@ -147,8 +161,7 @@ class Ros1Bag:
 
     def _open(self) -> None:
         self._size = os.fstat(self._file.fileno()).st_size
-        if read_at(self._file, 0, len(MAGIC)) != MAGIC:
-            raise ContainerError("not a ROS 1 bag of format 2.0")
+        damaged_start = read_at(self._file, 0, len(MAGIC)) != MAGIC
         try:
             fields, _, _, end = self._record(len(MAGIC))
             if op_of(fields) != Op.BAG_HEADER:
@@ -156,13 +169,28 @@ class Ros1Bag:
             index_pos = field_value(fields, "index_pos", U64)
             conn_count = field_value(fields, "conn_count", U32)
             chunk_count = field_value(fields, "chunk_count", U32)
+            header = ""
         except Malformed as err:
-            raise ContainerError(f"damaged bag header ({err})") from err
+            if not damaged_start:
+                raise ContainerError(f"damaged bag header ({err})") from err
+            index_pos = conn_count = chunk_count = 0
+            end = len(MAGIC)
+            header = f" ({err})"
+        if damaged_start:
+            # Only a .bag is opened without its magic (see replay.sources.drive): read what follows.
+            first = end if not header else self._next_record(len(MAGIC))
+            if first is None:
+                raise ContainerError("not a ROS 1 bag of format 2.0 (no magic, and no record found)")
+            self.stats.notes.append(
+                f"damaged start (no ROS 1 bag magic{', no bag header' + header if header else ''}); "
+                "read from the first intact record"
+            )
+            end = first
         self._data_start = end
-        reason = self._read_index(index_pos, conn_count, chunk_count)
+        reason = self._read_index(index_pos, conn_count, chunk_count) if not header else "no bag header"
         if reason:
             self.stats.scan = reason
-            self.stats.damaged_index = True
+            self.stats.damaged_index = not header  # a damaged start has its own warning (the note)
             self.connections.clear()
             self._chunks = []
             self._scan(index_pos)
@@ -224,23 +252,37 @@ class Ros1Bag:
         return Connection(conn, topic, normalize_msgtype(msgtype))
 
     def _scan(self, index_pos: int) -> None:
-        """Walk the records after the bag header: chunks, their IndexData, connections; up to the
-        index when the header points at one inside the file (all data is before it)."""
+        """Walk the records after the bag header: chunks, their IndexData, connections; across
+        damage by resynchronising at the next plausible record (:meth:`_next_record`). A record
+        that does not parse at or after the index the header points at ends the walk (the data is
+        before it)."""
         pos = self._data_start
         last: ChunkRef | None = None
-        data_end = index_pos if self._data_start < index_pos <= self._size else self._size
-        while pos < data_end:
+        index_at = index_pos if self._data_start < index_pos <= self._size else self._size
+        while pos < self._size:
             try:
                 fields, data_pos, data_len, end = self._record(pos)
                 op = op_of(fields)
+                past_end = end > self._size and op != Op.CHUNK
+                damage = "a record running past the end of the file" if past_end else ""
             except Malformed as err:
-                self.stats.cut_at = pos
-                if pos + U32.size <= self._size and "file ends" not in str(err):
-                    self.stats.notes.append(f"damaged record at byte {pos:,} ({err}): read up to it")
-                break
-            if end > self._size:
-                if op == Op.CHUNK:
-                    self._add_chunk(fields, pos, data_pos, self._size - data_pos, complete=False)
+                damage = str(err)
+            if damage:
+                if pos >= index_at:  # a damaged index: the data is all before it
+                    break
+                resume = self._next_record(pos + 1)
+                if resume is None:
+                    self.stats.cut_at = pos
+                    cut = "file ends" in damage or "past the end" in damage  # a cut, not damage
+                    if pos + U32.size <= self._size and not cut:
+                        self.stats.notes.append(f"damaged record at byte {pos:,} ({damage}): read up to it")
+                    break
+                self.stats.skipped_span(pos, resume, damage)
+                last = None
+                pos = resume
+                continue
+            if end > self._size:  # a chunk the file ends in
+                self._add_chunk(fields, pos, data_pos, self._size - data_pos, complete=False)
                 self.stats.cut_at = pos
                 break
             try:
@@ -250,12 +292,65 @@ class Ros1Bag:
                     self._add_index(last, fields, read_at(self._file, data_pos, data_len))
                 elif op == Op.CONNECTION:
                     connection = self._connection(fields, read_at(self._file, data_pos, data_len))
-                    self.connections[connection.id] = connection
+                    self.connections.setdefault(connection.id, connection)
             except Malformed as err:
                 self.stats.notes.append(f"damaged record at byte {pos:,} ({err}): skipped")
             pos = end
         for chunk in self._chunks:
             self._walk_at_open(chunk)
+
+    def _next_record(self, start: int) -> int | None:
+        """The first offset at or after ``start`` where a plausible record begins
+        (:meth:`_plausible`), or None. Candidates are the ``op`` fields (found with ``bytes.find``)
+        whose value is one of :data:`RESYNC_OPS`; the record starts at most
+        :data:`MAX_FIELDS_BEFORE_OP` bytes before its field, with a header length reaching past it."""
+        wanted = {int(op) for op in RESYNC_OPS}
+        pos = start
+        while pos < self._size:
+            back = min(pos - start, MAX_FIELDS_BEFORE_OP + U32.size)  # the window starts this far back
+            blob = read_at(self._file, pos - back, back + RESYNC_WINDOW + len(OP_FIELD) + 1)
+            at = blob.find(OP_FIELD, back)
+            while at >= 0 and at < back + RESYNC_WINDOW:
+                if at + len(OP_FIELD) < len(blob) and blob[at + len(OP_FIELD)] in wanted:
+                    for begin in range(max(0, at - MAX_FIELDS_BEFORE_OP - U32.size), at - U32.size + 1):
+                        if begin + pos - back < start:
+                            continue
+                        (header_len,) = U32.unpack_from(blob, begin)
+                        if begin + U32.size + header_len > at and header_len <= MAX_HEADER_BYTES:
+                            found = begin + pos - back
+                            if self._plausible(found, at + pos - back):
+                                return found
+                at = blob.find(OP_FIELD, at + 1)
+            pos += RESYNC_WINDOW
+        return None
+
+    def _plausible(self, pos: int, field_at: int) -> bool:
+        """Whether a record whose header holds the ``op`` field at ``field_at`` begins at ``pos``:
+        its header parses, its op is one of :data:`RESYNC_OPS` (a chunk with a known compression),
+        and it is followed by another record that parses (or by the end of the file)."""
+        head = read_at(self._file, pos, U32.size)
+        if len(head) < U32.size:
+            return False
+        (header_len,) = U32.unpack(head)
+        if not pos + U32.size <= field_at < pos + U32.size + header_len or header_len > MAX_HEADER_BYTES:
+            return False
+        try:
+            fields, _, _, end = self._record(pos)
+            op = op_of(fields)
+            if op not in RESYNC_OPS or end > self._size:
+                return False
+            if op == Op.CHUNK:
+                compression = fields.get("compression", b"")
+                if compression not in (b"none", b"bz2", b"lz4"):
+                    return False
+                if field_value(fields, "size", U32) > MAX_CHUNK_BYTES:
+                    return False
+            if end == self._size:
+                return True
+            next_fields, _, _, next_end = self._record(end)
+            return op_of(next_fields) in set(Op) and next_end <= self._size
+        except Malformed:
+            return False
 
     def _add_chunk(
         self, fields: dict[str, bytes], pos: int, data_pos: int, data_len: int, complete: bool
