@@ -96,9 +96,14 @@ def require_overlap(labels: Labels | None, drive: _Span) -> None:
     if any(iv.start_ns <= end and iv.end_ns > start for iv in labels.intervals):
         return
     first, last = labels.intervals[0].start_ns, max(iv.end_ns for iv in labels.intervals)
+    why = (
+        "the drive is damaged and could be read only in part: the labels may be of the part lost"
+        if getattr(drive, "partial", False)
+        else "labels of another drive or on another clock?"
+    )
     raise LabelsError(
         f"{labels.path or '<labels>'}: no labelled interval overlaps the drive {drive.path} "
-        f"(labels {first}..{last} ns, drive {start}..{end} ns): labels of another drive or on another clock?"
+        f"(labels {first}..{last} ns, drive {start}..{end} ns): {why}"
     )
 
 

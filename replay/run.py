@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from replay.ahead import worth_running_ahead
-from replay.errors import DRIVE_ERRORS, EXIT_SOME_FAILED, DriveError, UsageError
+from replay.errors import DRIVE_ERRORS, EXIT_SOME_FAILED, DriveError, LabelsError, UsageError
 from replay.evaluation import DriveEvaluation, DriveEvaluator, report, summary_markdown
 from replay.explain import StretchExplainer
 from replay.labels import require_overlap
@@ -258,7 +258,17 @@ def replay_one(
     with open_drive(drive_path, dict(args.topic), timeline=setup.settings.timeline) as drive:
         require_gps_or_can(drive)
         truth = truth_for(args.labels, drive_path)
-        require_overlap(truth, drive)
+        try:
+            require_overlap(truth, drive)
+        except LabelsError:
+            if not drive.partial or truth is None:
+                raise
+            # A damaged drive is still replayed as far as it can be read, without ground truth.
+            drive.add_warning(
+                f"{truth.path or '<labels>'}: no labelled interval falls in the part of the drive that could "
+                "be read (it could be read only in part); the recording has no ground truth"
+            )
+            truth = None
         road_map = map_source(args.map, drive_path)
         StartUpHeap.freeze()
         # steps 1-7 are forked off here, before the recording's threads start (replay.ahead)

@@ -508,3 +508,29 @@ def test_every_fault_class_is_covered() -> None:
                    "FIFO", "no valid fix", "(0, 0)", "NaN or out of range"):
         assert needed in names, needed
     assert (RECORDINGS / "short_city.mcap").is_file()
+
+
+def test_a_damaged_drive_whose_labels_are_all_in_the_lost_part_is_replayed_without_truth(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """Cut after its first chunk, the drive's labels (all near its end) overlap nothing that could be
+    read. ``replay`` still writes the recording of what was read, without ground truth, and says
+    why (was: exit 2, nothing written); ``eval`` refuses the drive and says the drive is damaged."""
+    ws = Workspace.make(tmp_path / "ws")
+    with open_drive(ws.drive) as drive:
+        end_ns = drive.end_ns
+    ws.labels.write_text(f"start_ns,end_ns,maneuver\n{end_ns - 3 * 10**9},{end_ns - 10**9},LeftTurn\n")
+    blob = ws.drive.read_bytes()
+    ws.drive.write_bytes(blob[: len(blob) * 2 // 5])  # the first of its two chunks
+    out = ws.root / "out.rrd"
+    code, _, err = run_cli(capsys, ws.drive, "-o", out)
+    assert code == 0, err
+    warnings = warning_lines(err)
+    assert any("read only in part" in w for w in warnings), err
+    assert any(str(ws.labels) in w and "could be read only in part" in w and "no ground truth" in w
+               for w in warnings), err
+    assert out.is_file()
+    assert not read_recording(out)[ep.TRUTH_MANEUVER].rows  # no ground truth logged
+    code, _, err = run_cli(capsys, "eval", ws.drive)
+    assert code == 2
+    assert any("could be read only in part" in line for line in error_lines(err)), err

@@ -179,6 +179,7 @@ class Drive:
         self.undecodable_can = 0
         self.late_records = 0
         self.read_report = ""
+        self._added: list[str] = []  # warnings of later stages (add_warning)
         self.timeline = TimelineStats()
         opened = container.stats
         self.partial = opened.partial
@@ -198,6 +199,12 @@ class Drive:
         }
 
     # --- warnings -----------------------------------------------------------------------------
+
+    def add_warning(self, line: str) -> None:
+        """A warning of a later stage about this drive (a line without the path; said once); kept
+        when the reading of another process is adopted (:meth:`adopt_reading`)."""
+        self._added.append(line)
+        self._warn(line)
 
     def _warn(self, line: str) -> None:
         text = f"{self.path}: {line}"
@@ -328,6 +335,9 @@ class Drive:
         """Take over what another Drive of this file found reading it (:mod:`replay.ahead`)."""
         for name in self._READING:
             setattr(self, name, state[name])
+        self.warnings = list(self.warnings)
+        for line in self._added:
+            self._warn(line)
 
     # --- lifecycle ----------------------------------------------------------------------------
 

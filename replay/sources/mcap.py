@@ -348,12 +348,10 @@ class McapFile:
                     damage = str(err)
             if damage:
                 resume = self._next_record(window, pos + 1, size)
-                if resume is None:
-                    if op == 0:
-                        self.stats.cut_at = pos
-                    else:
+                if resume is None:  # nothing to read after it: the file ends (or was cut) here
+                    if op != 0 and end <= size:
                         self.stats.notes.append(f"damaged record at byte {pos:,} ({damage}): read up to it")
-                        self.stats.cut_at = pos
+                    self.stats.cut_at = pos
                     break
                 self.stats.skipped_span(pos, resume, damage)
                 if last_chunk is not None:  # its MessageIndexes may be among the damaged bytes
