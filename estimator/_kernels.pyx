@@ -21,16 +21,19 @@ cdef double UNDERFLOW_GUARD = 1e-200
 cdef double EXACT_BELOW = 1e-200
 
 
-cdef inline void matvec_small(const double* p, const double* a, double* out, const int n) noexcept nogil:
-    """out[j] = sum_i p[i] a[i, j] for a row-major n x n *a* (the same order of additions). Called
-    with a literal n (4, 5: the usual sizes; the shipped models' Straight has 5 states, so every
-    metastate's block is padded to 5), it is inlined and unrolled by the compiler."""
+cdef inline void matvec_small(const double* p, const double* a, double* out, const int n,
+                              const Py_ssize_t lda) noexcept nogil:
+    """out[j] = sum_i p[i] a[i, j] over the leading n x n block of a row-major *a* whose rows are
+    *lda* apart (the same order of additions). Called with a literal n (4, 5: the usual sizes), it
+    is inlined and unrolled by the compiler. A metastate with fewer states than the largest is
+    stored padded to *lda* states that are never entered (zero start and transition probability):
+    only its own n states are computed, the padded ones stay 0."""
     cdef int i, j
     cdef double value
     for j in range(n):
         value = 0.0
         for i in range(n):
-            value = value + p[i] * a[i * n + j]
+            value = value + p[i] * a[i * lda + j]
         out[j] = value
 
 
@@ -40,6 +43,7 @@ def forward_block(
     double[:, ::1] cum,               # (S, K) log-likelihood accumulated since each slot's start
     const double[:, :, ::1] trans,    # (K, N, N) each metastate's transition matrix
     const double[::1] startprob,      # (K*N,)
+    const int[::1] sizes,             # (K,) each metastate's own number of states (<= N)
     unsigned char[::1] fresh,         # (K,) metastates whose next frame is a first frame (cleared)
     long t,                           # frames stepped so far
     bint windowed,                    # S slots of a sliding window (else one slot since reset)
@@ -53,12 +57,14 @@ def forward_block(
     (0, 1] after the emissions are scaled by their maximum) are multiplied into ``mant`` and the
     scale shifts added to ``cum``, so a frame costs one logarithm per metastate for its outputs
     instead of one per slot; ``mant`` is folded into ``cum`` before it could underflow and at the
-    end of the block.
+    end of the block. Each metastate runs over its own ``sizes[k]`` states only: the padded ones
+    (never entered) keep probability 0 and are not computed.
     """
     cdef Py_ssize_t n_frames = logb.shape[0]
     cdef Py_ssize_t n_slots = p.shape[0]
     cdef Py_ssize_t k_count = trans.shape[0]
     cdef Py_ssize_t n = trans.shape[1]
+    cdef Py_ssize_t nk
     cdef Py_ssize_t f, s, k, i, j, base, restart, oldest, newest
     cdef double shift, total, value, amax, newest_norm
     cdef double pred[64]
@@ -66,6 +72,11 @@ def forward_block(
     cdef double joint[64]
     if n > 64:
         raise ValueError(f"at most 64 hidden states per metastate, got {n}")
+    if sizes.shape[0] != k_count:
+        raise ValueError(f"{sizes.shape[0]} state counts for {k_count} metastates")
+    for k in range(k_count):
+        if not 1 <= sizes[k] <= n:
+            raise ValueError(f"metastate {k}: {sizes[k]} states, the blocks hold {n}")
     for s in range(n_slots):
         for k in range(k_count):
             mant[s, k] = 1.0
@@ -74,36 +85,37 @@ def forward_block(
         newest = (t + 1) % n_slots
         for k in range(k_count):
             base = k * n
+            nk = sizes[k]
             shift = -INFINITY
-            for j in range(n):
+            for j in range(nk):
                 if logb[f, base + j] > shift:
                     shift = logb[f, base + j]
-            for j in range(n):
+            for j in range(nk):
                 scaled[j] = exp(logb[f, base + j] - shift)
             newest_norm = 0.0
             for s in range(n_slots):
                 if s == restart or fresh[k]:
-                    for j in range(n):
+                    for j in range(nk):
                         pred[j] = startprob[base + j]
                     cum[s, k] = 0.0
                     mant[s, k] = 1.0
-                elif n == 4:  # the usual sizes, unrolled by the compiler
-                    matvec_small(&p[s, base], &trans[k, 0, 0], pred, 4)
-                elif n == 5:
-                    matvec_small(&p[s, base], &trans[k, 0, 0], pred, 5)
+                elif nk == 4:  # the usual sizes, unrolled by the compiler
+                    matvec_small(&p[s, base], &trans[k, 0, 0], pred, 4, n)
+                elif nk == 5:
+                    matvec_small(&p[s, base], &trans[k, 0, 0], pred, 5, n)
                 else:
-                    for j in range(n):
+                    for j in range(nk):
                         value = 0.0
-                        for i in range(n):
+                        for i in range(nk):
                             value = value + p[s, base + i] * trans[k, i, j]
                         pred[j] = value
                 total = 0.0
-                for j in range(n):
+                for j in range(nk):
                     joint[j] = pred[j] * scaled[j]  # once: the same products feed the total and p
                     total = total + joint[j]
                 if total >= UNDERFLOW_GUARD:
                     value = 1.0 / total
-                    for j in range(n):
+                    for j in range(nk):
                         p[s, base + j] = joint[j] * value
                     cum[s, k] = cum[s, k] + shift
                     mant[s, k] = mant[s, k] * total
@@ -114,15 +126,15 @@ def forward_block(
                         newest_norm = log(total) + shift
                 else:  # the same step in log space: alpha = log(pred) + log b, normalised
                     amax = -INFINITY
-                    for j in range(n):
+                    for j in range(nk):
                         pred[j] = log(pred[j]) + logb[f, base + j] if pred[j] > 0.0 else -INFINITY
                         if pred[j] > amax:
                             amax = pred[j]
                     total = 0.0
-                    for j in range(n):
+                    for j in range(nk):
                         p[s, base + j] = exp(pred[j] - amax)
                         total = total + p[s, base + j]
-                    for j in range(n):
+                    for j in range(nk):
                         p[s, base + j] = p[s, base + j] / total
                     cum[s, k] = cum[s, k] + log(total) + amax
                     if s == newest:
@@ -264,9 +276,9 @@ def attribution_block(
                     slow = True
                 else:
                     if n == 4:  # the usual sizes, unrolled by the compiler
-                        matvec_small(&g[k, s, 0], &trans[k, 0, 0], pred, 4)
+                        matvec_small(&g[k, s, 0], &trans[k, 0, 0], pred, 4, 4)
                     elif n == 5:
-                        matvec_small(&g[k, s, 0], &trans[k, 0, 0], pred, 5)
+                        matvec_small(&g[k, s, 0], &trans[k, 0, 0], pred, 5, 5)
                     else:
                         for j in range(n):
                             value = 0.0

@@ -163,6 +163,8 @@ class ForwardBank:
         self._const = const.reshape(m * k * n)
         self._startprob = startprob.reshape(k * n)
         self._trans = trans
+        # each metastate's own state count: the compiled kernel runs no padded state
+        self._sizes = np.array([p.n_states for p in params], dtype=np.intc)
         # the same transitions per metastate (K, N, N), as the compiled kernel reads them
         self._trans3 = np.ascontiguousarray(
             np.stack([trans[i * n:(i + 1) * n, i * n:(i + 1) * n] for i in range(k)])
@@ -238,8 +240,8 @@ class ForwardBank:
         increment = np.empty_like(loglik)
         if compiled and accel.kernels is not None and len(logb_block):
             self._t = accel.kernels.forward_block(
-                logb_block, self._p, self._cum, self._trans3, self._startprob, self._fresh.view(np.uint8),
-                self._t, bool(self.window_frames), self._mant, loglik, increment,
+                logb_block, self._p, self._cum, self._trans3, self._startprob, self._sizes,
+                self._fresh.view(np.uint8), self._t, bool(self.window_frames), self._mant, loglik, increment,
             )
             self._any_fresh = False
             self._loglik[:] = loglik[-1]

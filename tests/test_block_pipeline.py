@@ -222,6 +222,37 @@ def test_compiled_kernels_equal_the_numpy_reference(rng: np.random.Generator, mo
         np.testing.assert_allclose(got.posterior, want.posterior, rtol=0, atol=1e-9)
 
 
+@pytest.mark.skipif(__import__("estimator.accel").accel.kernels is None, reason="kernels not built")
+@pytest.mark.parametrize("window", [None, 30])
+def test_padded_states_are_inert_in_the_compiled_forward_kernel(rng: np.random.Generator,
+                                                               window: int | None) -> None:
+    """The shipped models have one 5-state metastate (Straight) and seven of 4, stored padded to 5.
+    The kernel runs each over its own states only; run over the padded 5 as well it gives the very
+    same numbers (the padded states are never entered), with the log-space fallback included."""
+    from estimator import accel
+
+    models = setup().models
+    bank = ForwardBank(models, window_frames=window)
+    assert sorted(set(bank._sizes.tolist())) == [4, 5]
+    x = models.feature_mean + 0.6 * models.feature_std * rng.normal(size=(1500, models.n_features))
+    x[100:104] *= 40.0
+    logb = bank.emission_block(x)
+
+    def run(sizes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        p, cum, mant = np.zeros_like(bank._p), np.zeros_like(bank._cum), np.ones_like(bank._mant)
+        loglik, increment = np.empty((len(logb), bank._k)), np.empty((len(logb), bank._k))
+        fresh = np.ones(bank._k, np.uint8)
+        accel.kernels.forward_block(logb, p, cum, bank._trans3, bank._startprob, sizes, fresh, 0,
+                                    bool(window), mant, loglik, increment)
+        return loglik, increment
+
+    own = run(bank._sizes)
+    padded = run(np.full_like(bank._sizes, bank._n))
+    assert np.array_equal(own[0], padded[0]) and np.array_equal(own[1], padded[1])
+    with pytest.raises(ValueError, match="states"):
+        run(np.full_like(bank._sizes, bank._n + 1))
+
+
 @pytest.mark.skipif(__import__("estimator.accel").accel.css_kernel is None, reason="kernels not built")
 @pytest.mark.parametrize("stem", DRIVES)
 def test_compiled_css_equals_the_python_filter(stem: str) -> None:
