@@ -504,3 +504,78 @@ def test_a_mcap_cut_in_its_first_chunk_and_padded_with_garbage_keeps_what_decomp
     assert got is not None
     assert got.can.size and got.partial
     assert_subset(got, expected_stream(drive))
+
+
+@pytest.fixture(scope="module")
+def sqlite_bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A sqlite3 bag whose camera frames (20 KB) span overflow pages."""
+    import dataclasses
+
+    rng = np.random.default_rng(11)
+    rich = rich_drive(rng, seconds=6.0)
+    frame = b"\xff\xd8" + rng.integers(0, 256, 20_000, np.uint8).tobytes() + b"\xff\xd9"
+    rich.images = [dataclasses.replace(image, data=frame) for image in rich.images]
+    return write_drive(rich, tmp_path_factory.mktemp("sqlite") / "bag", "rosbag2", storage="sqlite3")
+
+
+def test_the_page_scan_of_an_intact_sqlite3_file_finds_every_row(sqlite_bag: Path) -> None:
+    """The page-by-page reader against sqlite itself on an undamaged file: the same topics, and
+    every message row with the same topic, timestamp and data (overflow pages included)."""
+    import sqlite3
+
+    from replay.sources.sqlite_pages import message_data, salvage
+
+    storage = next(sqlite_bag.glob("*.db3"))
+    found, reader = salvage(storage)
+    try:
+        db = sqlite3.connect(storage)
+        query = "SELECT id, name, type, serialization_format FROM topics"
+        topics = {i: (n, t, s) for i, n, t, s in db.execute(query)}
+        query = "SELECT id, topic_id, timestamp, data FROM messages"
+        rows = {i: (t, ts, bytes(d)) for i, t, ts, d in db.execute(query)}
+        db.close()
+        assert found.topics == topics and found.skipped == 0
+        assert sorted(found.rowid.tolist()) == sorted(rows)
+        assert any(len(d) > reader.usable for _, _, d in rows.values())  # some rows overflow a page
+        for k, rowid in enumerate(found.rowid.tolist()):
+            topic, stamp, data = rows[rowid]
+            assert (found.topic_id[k], found.timestamp[k]) == (topic, stamp)
+            assert message_data(reader, int(found.cell[k])) == data
+        assert np.all(np.diff(found.timestamp) >= 0)
+    finally:
+        reader.close()
+
+
+@pytest.mark.parametrize("fault", ["cut at 3/4", "burst in the middle", "damaged header", "zeroed pages"])
+def test_a_damaged_sqlite3_bag_is_read_page_by_page(
+    sqlite_bag: Path, tmp_path: Path, seed: int, fault: str
+) -> None:
+    """sqlite refuses a query at the first damaged page (every message lost: "database disk image
+    is malformed"); the reader then reads the rows the pages still hold, and says so."""
+    import sqlite3
+
+    rng = np.random.default_rng(seed)
+    storage = next(sqlite_bag.glob("*.db3"))
+    blob = bytearray(storage.read_bytes())
+    n = len(blob)
+    if fault == "cut at 3/4":
+        blob = blob[: 3 * n // 4]
+    elif fault == "burst in the middle":  # over a leaf page of rows (sqlite misses an overflow page)
+        leaf = next(at for at in range(n // 2 // 4096 * 4096, n, 4096) if blob[at] == 0x0D)
+        blob[leaf : leaf + 3000] = rng.integers(0, 256, 3000, np.uint8).tobytes()
+    elif fault == "damaged header":
+        blob[:40] = bytes(40)
+    else:
+        blob[n // 3 : n // 3 + 3 * 4096] = bytes(3 * 4096)
+    damaged = tmp_path / "bag"
+    shutil.copytree(sqlite_bag, damaged)
+    (damaged / storage.name).write_bytes(bytes(blob))
+    with sqlite3.connect(damaged / storage.name) as db, pytest.raises(sqlite3.DatabaseError):
+        db.execute("SELECT topic_id, timestamp, data FROM messages ORDER BY timestamp").fetchall()
+    with open_drive(sqlite_bag) as drive:
+        full = normal_form(list(drive.records()), [], False, "")
+    got = attempt(damaged).stream
+    assert got is not None
+    assert_subset(got, full)
+    assert got.partial and any("read page by page" in w for w in got.warnings), got.warnings
+    assert len(got.can) > 0.5 * len(full.can) and len(got.gps) > 0.5 * len(full.gps)

@@ -7,7 +7,8 @@ compressed on its own; ``storage``/none: plain files, MCAP chunks compressed by 
 and the message count per topic. Each MCAP file is read by :class:`~replay.sources.mcap.McapFile`
 (so a cut one is read up to the cut); a whole-file-compressed one is first decompressed as a stream
 into a temporary file (as far as it decompresses, for a cut one). sqlite3 files are read with the
-standard library, in timestamp order, a few thousand rows at a time.
+standard library, in timestamp order, a few thousand rows at a time; one that sqlite refuses (a
+damaged page, a file cut short) is read page by page (:mod:`~replay.sources.sqlite_pages`).
 
 Messages compressed one by one are decompressed per window, only for the selected topics, before
 the window is decoded in bulk like any other.
@@ -41,6 +42,7 @@ from replay.sources.blocks import (
 )
 from replay.sources.compression import CorruptData, decompress_zstd_frames, open_zstd_file, zstd_message
 from replay.sources.mcap import McapFile
+from replay.sources.sqlite_pages import Damaged, PageReader, Salvage, message_data, salvage
 
 logger = logging.getLogger(__name__)
 
@@ -238,13 +240,16 @@ def decompress_messages(messages: Messages, stats: ReadStats) -> Messages:
 
 
 class SqliteFile:
-    """One sqlite3 storage file of a rosbag2 bag, opened read-only."""
+    """One sqlite3 storage file of a rosbag2 bag, opened read-only. A file sqlite cannot read (a
+    damaged page, a file cut short) is read page by page instead (:mod:`~replay.sources.sqlite_pages`):
+    at open when sqlite refuses it, or from where a query failed."""
 
     def __init__(self, path: Path) -> None:
         self.path = path
         self.stats = ReadStats()
         self._ids: dict[str, int] = {}
         self._types: dict[str, str] = {}
+        self._salvage: tuple[Salvage, PageReader] | None = None
         try:
             self._db = sqlite3.connect(f"file:{quote(str(path))}?mode=ro&immutable=1", uri=True)
         except sqlite3.Error as err:
@@ -266,10 +271,34 @@ class SqliteFile:
             )
         except sqlite3.Error as err:
             self._db.close()
-            raise ContainerError(f"unreadable sqlite3 file: {err}") from err
+            self._read_pages(err)
+            return
         self.start_ns = int(first or 0)
         self.end_ns = int(last or 0)
         self._count = int(count or 0)
+
+    def _read_pages(self, err: sqlite3.Error) -> None:
+        """Fall back on the page scan; :class:`ContainerError` when it finds nothing to read."""
+        try:
+            found, reader = salvage(self.path)
+        except OSError as os_err:
+            raise ContainerError(f"unreadable sqlite3 file: {err} ({os_err.strerror})") from err
+        if not found.topics or not len(found.rowid):
+            reader.close()
+            raise ContainerError(f"unreadable sqlite3 file: {err} (no topic and message rows in its pages)")
+        self._salvage = found, reader
+        self.stats.corrupt(
+            "sqlite3 database",
+            f"{err}; read page by page: {len(found.rowid):,} messages found"
+            + (f", {found.skipped:,} damaged rows skipped" if found.skipped else ""),
+        )
+        for topic_id, (name, msgtype, serialization) in found.topics.items():
+            if serialization == "cdr" and name not in self._ids:
+                self._ids[name] = topic_id
+                self._types[name] = msgtype
+        self.start_ns = int(found.timestamp.min())
+        self.end_ns = int(found.timestamp.max())
+        self._count = len(found.rowid)
 
     @property
     def topics(self) -> dict[str, str]:
@@ -285,19 +314,56 @@ class SqliteFile:
         ids = {self._ids[t]: t for t in topics if t in self._ids}
         if not ids:
             return
+        if self._salvage is not None:
+            yield from self._salvaged_windows(ids, set())
+            return
         order = "timestamp, id" if self._indexed else "id"
         marks = ", ".join("?" * len(ids))
-        query = f"SELECT topic_id, timestamp, data FROM messages WHERE topic_id IN ({marks}) ORDER BY {order}"
+        query = (f"SELECT topic_id, timestamp, data, id FROM messages WHERE topic_id IN ({marks}) "
+                 f"ORDER BY {order}")
+        done: set[int] = set()
         try:
             cursor = self._db.execute(query, list(ids))
             while rows := cursor.fetchmany(SQLITE_ROWS):
                 yield _window(rows, ids, NEVER if len(rows) < SQLITE_ROWS else int(rows[-1][1]))
                 self.stats.messages += len(rows)
+                done.update(int(r[3]) for r in rows)
         except sqlite3.DatabaseError as err:
-            self.stats.corrupt("sqlite3 database", str(err))
+            try:
+                self._read_pages(err)
+            except ContainerError:
+                self.stats.corrupt("sqlite3 database", str(err))
+                return
+            yield from self._salvaged_windows(ids, done)
+
+    def _salvaged_windows(self, ids: dict[int, str], done: set[int]) -> Iterator[Window]:
+        """The messages of topics ``ids`` the page scan found (but the rows in ``done``), in
+        timestamp order; a message whose data cannot be read is counted lost."""
+        assert self._salvage is not None
+        found, reader = self._salvage
+        keep = np.isin(found.topic_id, list(ids))
+        if done:
+            keep &= ~np.isin(found.rowid, list(done))
+        index = np.flatnonzero(keep)
+        for lo in range(0, len(index), SQLITE_ROWS):
+            part = index[lo : lo + SQLITE_ROWS]
+            rows = []
+            for k in part.tolist():
+                try:
+                    rows.append((int(found.topic_id[k]), int(found.timestamp[k]),
+                                 message_data(reader, int(found.cell[k]))))
+                except Damaged:
+                    self.stats.lost_messages += 1
+            last = lo + SQLITE_ROWS >= len(index)
+            if rows:
+                yield _window(rows, ids, NEVER if last else int(found.timestamp[part[-1]]))
+                self.stats.messages += len(rows)
 
     def close(self) -> None:
-        self._db.close()
+        if self._salvage is not None:
+            self._salvage[1].close()
+        else:
+            self._db.close()
 
 
 def _window(rows: list[Any], ids: dict[int, str], floor: int) -> Window:
