@@ -1,7 +1,8 @@
 """Damage sweep: random damage to real drives, through the real CLI, and what each run recovered.
 
-Each case takes one source drive (the bundled ``short_city`` and ``short_highway`` MCAP files, and
-a ROS 1 bag and a rosbag2 directory that ``replay simulate`` writes once into ``--work``), damages
+Each case takes one source drive (the bundled ``short_city`` and ``short_highway`` MCAP files, a
+ROS 1 bag and a rosbag2 directory that ``replay simulate`` writes once into ``--work``, and that
+rosbag2 bag rewritten with sqlite3 storage), damages
 it one way, seeded (below), and runs ``replay DRIVE -o OUT --no-tiles`` in its own process. A run
 must end with exit 0 and a recording that ``rerun rrd verify`` accepts, or with exit 2 and one
 error line naming the file; a traceback, another exit code, a hang (``--timeout``) or a recording
@@ -78,34 +79,52 @@ def damage(data: bytes, kind: str, rng: random.Random) -> bytes:
 
 
 def sources(work: Path) -> list[Path]:
-    """The drives damaged: the two bundled MCAP files, a simulated ROS 1 bag and rosbag2 bag."""
+    """The drives damaged: the two bundled MCAP files, a simulated ROS 1 bag and rosbag2 bag (MCAP
+    storage), and the same rosbag2 bag rewritten with sqlite3 storage."""
     out = [ROOT / "recordings" / "short_city.mcap", ROOT / "recordings" / "short_highway.mcap"]
     for fmt, seed in (("ros1", 5), ("rosbag2", 4)):
         folder = work / f"sim-{fmt}"
         if not folder.is_dir():
-            subprocess.run(
-                [
-                    sys.executable,
-                    "-m",
-                    "replay.cli",
-                    "simulate",
-                    "--format",
-                    fmt,
-                    "--seed",
-                    str(seed),
-                    "--duration",
-                    "150",
-                    "--out-dir",
-                    str(folder),
-                ],
-                check=True,
-                capture_output=True,
-            )
-        found = sorted(
-            p for p in folder.iterdir() if p.suffix == ".bag" or (p.is_dir() and p.name != "__pycache__")
-        )
+            command = [sys.executable, "-m", "replay.cli", "simulate", "--format", fmt, "--seed", str(seed)]
+            command += ["--duration", "150", "--out-dir", str(folder)]
+            subprocess.run(command, check=True, capture_output=True)
+        found = sorted(p for p in folder.iterdir() if p.suffix == ".bag" or p.is_dir())
         out.append(found[0])
+    out.append(as_sqlite3(out[-1], work / "sim-sqlite3"))
     return out
+
+
+def as_sqlite3(bag: Path, folder: Path) -> Path:
+    """``bag`` (a rosbag2 directory) rewritten with sqlite3 storage, with its labels beside it."""
+    sys.path.insert(0, str(ROOT))
+    from replay.drive_writer import DriveWriter
+    from replay.records import CameraImage, CanBatch, GpsFix
+    from replay.sources import open_drive
+
+    target = folder / bag.name
+    if target.is_dir():
+        return target
+    folder.mkdir(parents=True, exist_ok=True)
+    labels = bag.with_name(bag.name + ".labels.csv")
+    if labels.is_file():
+        shutil.copy(labels, folder / labels.name)
+    with open_drive(bag) as drive, DriveWriter(target, "rosbag2", storage="sqlite3") as writer:
+        for record in drive.records():
+            if isinstance(record, GpsFix):
+                writer.write_gps(record)
+            elif isinstance(record, CanBatch):
+                writer.write_can_batch(
+                    record.t_ns,
+                    record.can_id,
+                    record.data,
+                    record.is_extended,
+                    record.dlc,
+                    record.is_rtr,
+                    record.is_error,
+                )
+            elif isinstance(record, CameraImage):
+                writer.write_image(record)
+    return target
 
 
 def place(source: Path, case_dir: Path, kind: str, rng: random.Random) -> Path:
