@@ -362,8 +362,7 @@ class SqliteFile:
     def close(self) -> None:
         if self._salvage is not None:
             self._salvage[1].close()
-        else:
-            self._db.close()
+        self._db.close()  # closed already when the page scan ran at open; closing again is harmless
 
 
 def _window(rows: list[Any], ids: dict[int, str], floor: int) -> Window:
