@@ -348,10 +348,14 @@ class SqliteFile:
         for lo in range(0, len(index), SQLITE_ROWS):
             part = index[lo : lo + SQLITE_ROWS]
             rows = []
-            for k in part.tolist():
-                try:
-                    rows.append((int(found.topic_id[k]), int(found.timestamp[k]),
-                                 message_data(reader, int(found.cell[k]))))
+            buf = reader.buf
+            for topic_id, stamp, cell, at, size in zip(
+                found.topic_id[part].tolist(), found.timestamp[part].tolist(), found.cell[part].tolist(),
+                found.data_at[part].tolist(), found.data_len[part].tolist(), strict=True,
+            ):
+                try:  # a row wholly in its page is one slice; one with overflow pages is followed
+                    data = bytes(buf[at : at + size]) if at >= 0 else message_data(reader, cell)
+                    rows.append((topic_id, stamp, data))
                 except Damaged:
                     self.stats.lost_messages += 1
             last = lo + SQLITE_ROWS >= len(index)

@@ -70,6 +70,9 @@ class Salvage:
     topic_id: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     timestamp: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     cell: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # file offset of the cell
+    #: file offset and length of the data blob when the row lies wholly in its page (else -1, 0)
+    data_at: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    data_len: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
     skipped: int = 0  # cells of message-shaped pages that did not parse
     lost: int = 0  # messages whose data could not be read (a broken overflow chain)
 
@@ -202,21 +205,41 @@ HEAD_BYTES = 64
 
 
 def salvage(path: Path) -> tuple[Salvage, PageReader]:
-    """Every row of ``topics`` and ``messages`` the pages of ``path`` still hold."""
+    """Every row of ``topics`` and ``messages`` the pages of ``path`` still hold. Each page is
+    copied out of the map once and its cells parsed from the copy (a cell whose record head does
+    not fit its page goes through :meth:`PageReader.payload`)."""
     reader = PageReader(path)
     found = Salvage(path, reader.page_size)
-    rows: dict[int, tuple[int, int, int]] = {}
-    for page in range(1, reader.size // reader.page_size + (1 if reader.size % reader.page_size else 0) + 1):
-        for cell in reader.leaf_cells(page):
+    rows: dict[int, tuple[int, int, int, int, int]] = {}
+    size, page_size, usable = reader.size, reader.page_size, reader.usable
+    most, least = usable - 35, (usable - 12) * 32 // 255 - 23
+    for page in range(1, size // page_size + (1 if size % page_size else 0) + 1):
+        cells = reader.leaf_cells(page)
+        if not cells:
+            continue
+        base = (page - 1) * page_size
+        data = bytes(reader.buf[base : min(base + page_size, size)])
+        for cell in cells:
             try:
-                rowid, head = reader.payload(cell, HEAD_BYTES)
+                at = cell - base
+                total, pos = varint(data, at, len(data))
+                rowid, pos = varint(data, pos, len(data))
+                local = total if total <= most else (
+                    k if (k := least + (total - least) % (usable - 4)) <= most else least)
+                if pos + local > len(data):
+                    raise Damaged("cell past the end of its page")
+                if local >= min(total, HEAD_BYTES):
+                    head = data[pos : pos + min(local, HEAD_BYTES)]
+                else:
+                    rowid, head = reader.payload(cell, HEAD_BYTES)
                 values = _head_values(head)
             except Damaged:
                 found.skipped += 1
                 continue
             if values is None:
                 continue
-            if values[0] == "topic":
+            kind, topic_id, timestamp, data_off, data_len = values
+            if kind == "topic":
                 try:
                     _, full = reader.payload(cell)
                     topic = record(full)
@@ -227,19 +250,21 @@ def salvage(path: Path) -> tuple[Salvage, PageReader]:
                 if len(texts) == 3:
                     found.topics.setdefault(rowid, (texts[0], texts[1], texts[2]))
             else:
-                _, topic_id, timestamp = values
-                rows.setdefault(rowid, (int(topic_id), int(timestamp), cell))
+                whole = total <= local and data_off + data_len <= total
+                data_at = base + pos + data_off if whole else -1
+                rows.setdefault(rowid, (topic_id, timestamp, cell, data_at, data_len))
     ids = np.fromiter(rows, np.int64, len(rows))
-    table = np.array(list(rows.values()), np.int64).reshape(-1, 3)
+    table = np.array(list(rows.values()), np.int64).reshape(-1, 5)
     order = np.lexsort((ids, table[:, 1])) if len(ids) else np.zeros(0, np.int64)
     found.rowid, found.topic_id = ids[order], table[order, 0]
     found.timestamp, found.cell = table[order, 1], table[order, 2]
+    found.data_at, found.data_len = table[order, 3], table[order, 4]
     return found, reader
 
 
-def _head_values(head: bytes) -> tuple[str, int, int] | None:
-    """("message", topic_id, timestamp) or ("topic", 0, 0) from the first bytes of a record, or
-    None for a row of another shape (the schema's)."""
+def _head_values(head: bytes) -> tuple[str, int, int, int, int] | None:
+    """("message", topic_id, timestamp, data offset in the payload, data length) or ("topic", 0, 0,
+    0, 0) from the first bytes of a record, or None for a row of another shape (the schema's)."""
     header_size, pos = varint(head, 0, len(head))
     if not 1 <= header_size <= len(head):
         return None
@@ -258,9 +283,9 @@ def _head_values(head: bytes) -> tuple[str, int, int] | None:
             value = int.from_bytes(head[pos : pos + size], "big", signed=True)
             numbers.append(serial - 8 if serial in (8, 9) else value)
             pos += size
-        return "message", numbers[0], numbers[1]
+        return "message", numbers[0], numbers[1], pos, _size_of(serials[3])
     if len(serials) >= 5 and serials[0] == 0 and all(s >= 13 and s % 2 == 1 for s in serials[1:5]):
-        return "topic", 0, 0
+        return "topic", 0, 0, 0, 0
     return None
 
 
