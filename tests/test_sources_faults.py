@@ -417,21 +417,26 @@ def test_random_bytes_in_a_chunk_are_not_read_as_records(
     assert got.can["t_ns"][-1] == full.can["t_ns"][-1]
 
 
+def _read_with_a_damaged_start(src: Path, damaged: Path, span: int, full: Stream) -> Stream:
+    """``src`` with its first ``span`` bytes overwritten, read: nothing invented, and a warning."""
+    blob = bytearray(src.read_bytes())
+    blob[:span] = bytes(range(1, 256)) * (span // 255) + bytes(range(1, span % 255 + 1))
+    damaged.write_bytes(bytes(blob))
+    got = attempt(damaged).stream
+    assert got is not None
+    assert_subset(got, full)
+    assert any("damaged start" in w for w in got.warnings), got.warnings
+    return got
+
+
 @pytest.mark.parametrize("span", [3, 8, 30, 60])
 def test_mcap_with_a_damaged_start_is_read_from_its_first_intact_record(
     sources: dict[str, Path], drive: RichDrive, tmp_path: Path, span: int
 ) -> None:
     """The magic (and the Header record) overwritten: the file still ends as an MCAP file, so it is
     read (was: "not a drive"); only records the damage reached are lost, with a warning."""
-    blob = bytearray(sources["mcap-zstd"].read_bytes())
-    blob[:span] = bytes(range(1, span + 1))
-    damaged = tmp_path / f"start{span}.mcap"
-    damaged.write_bytes(bytes(blob))
     full = expected_stream(drive)
-    got = attempt(damaged).stream
-    assert got is not None
-    assert_subset(got, full)
-    assert any("damaged start" in w for w in got.warnings), got.warnings
+    got = _read_with_a_damaged_start(sources["mcap-zstd"], tmp_path / f"start{span}.mcap", span, full)
     if span <= 30:  # magic and Header only: every message is there
         assert got.same_records(full)
     else:  # into the first chunk: that chunk is lost and said so
@@ -474,15 +479,8 @@ def test_ros1_bag_with_a_damaged_start_is_read_from_its_first_intact_record(
 ) -> None:
     """The magic (and, beyond 13 bytes, the bag header) overwritten: a ``.bag`` is still read (was:
     "not a drive"); with the bag header gone the index cannot be found, so the chunks are scanned."""
-    blob = bytearray(sources["ros1-lz4"].read_bytes())
-    blob[:span] = bytes(range(1, 256)) * (span // 255) + bytes(range(1, span % 255 + 1))
-    damaged = tmp_path / f"start{span}.bag"
-    damaged.write_bytes(bytes(blob))
     full = expected_stream(drive)
-    got = attempt(damaged).stream
-    assert got is not None
-    assert_subset(got, full)
-    assert any("damaged start" in w for w in got.warnings), got.warnings
+    got = _read_with_a_damaged_start(sources["ros1-lz4"], tmp_path / f"start{span}.bag", span, full)
     if span <= 4096:  # the bag header is padded to 4 KiB: the first chunk is intact
         assert got.same_records(full)
 

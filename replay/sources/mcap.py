@@ -191,8 +191,12 @@ class McapFile:
     def _open(self) -> None:
         size = os.fstat(self._file.fileno()).st_size
         self._size = size
+        #: the file ends as an MCAP file does (its start may be damaged; a record running past the
+        #: end is damage, not a cut)
+        tail = read_at(self._file, size - len(MAGIC), len(MAGIC)) if size >= 2 * len(MAGIC) else b""
+        self._ends_as_mcap = tail == MAGIC
         if read_at(self._file, 0, len(MAGIC)) != MAGIC:
-            if size < 2 * len(MAGIC) or read_at(self._file, size - len(MAGIC), len(MAGIC)) != MAGIC:
+            if not self._ends_as_mcap:
                 raise ContainerError("not an MCAP file (bad magic)")
             # The start is damaged, the end is an MCAP file's: read what follows the damage.
             self.stats.notes.append(
@@ -307,8 +311,6 @@ class McapFile:
         schemas: dict[int, str] = {}
         channels: dict[int, tuple[int, int, str, str]] = {}
         window = _ScanWindow(self._file, size)
-        #: the file ends as an MCAP file does: a record running past the end is damage, not a cut
-        whole = size >= 2 * len(MAGIC) and read_at(self._file, size - len(MAGIC), len(MAGIC)) == MAGIC
         pos = len(MAGIC)
         last_chunk: ChunkRef | None = None
         ended = False  # a DataEnd or Footer record was reached: every message is there
@@ -325,7 +327,7 @@ class McapFile:
             if op == 0:  # zeros: space a recorder reserved and never wrote, or a span wiped
                 damage = "zeros"
             elif end > size:
-                if op == Op.CHUNK and not whole:  # the file was cut inside this chunk
+                if op == Op.CHUNK and not self._ends_as_mcap:  # the file was cut inside this chunk
                     self._add_cut_chunk(pos, window, size)
                     self.stats.cut_at = pos
                     break

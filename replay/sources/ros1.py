@@ -177,15 +177,17 @@ class Ros1Bag:
             end = len(MAGIC)
             header = f" ({err})"
         if damaged_start:
-            # Only a .bag is opened without its magic (see replay.sources.drive): read what follows.
-            first = end if not header else self._next_record(len(MAGIC))
-            if first is None:
-                raise ContainerError("not a ROS 1 bag of format 2.0 (no magic, and no record found)")
+            # Only a .bag is opened without its magic (see replay.sources.drive): read what follows,
+            # from the bag header's end, or without one from the first record found.
+            if header:
+                first = self._next_record(len(MAGIC))
+                if first is None:
+                    raise ContainerError("not a ROS 1 bag of format 2.0 (no magic, and no record found)")
+                end = first
             self.stats.notes.append(
                 f"damaged start (no ROS 1 bag magic{', no bag header' + header if header else ''}); "
                 "read from the first intact record"
             )
-            end = first
         self._data_start = end
         reason = self._read_index(index_pos, conn_count, chunk_count) if not header else "no bag header"
         if reason:

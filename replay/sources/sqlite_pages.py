@@ -136,6 +136,16 @@ class PageReader:
                 return []
         return out
 
+    def local_size(self, total: int) -> int:
+        """How many of a table-leaf cell's ``total`` payload bytes are in its page (the rest is in
+        overflow pages), by the file format's rule."""
+        most = self.usable - 35
+        if total <= most:
+            return total
+        least = (self.usable - 12) * 32 // 255 - 23
+        k = least + (total - least) % (self.usable - 4)
+        return k if k <= most else least
+
     def payload(self, cell: int, limit: int | None = None) -> tuple[int, bytes]:
         """(rowid, payload) of the table-leaf cell at file offset ``cell``: the local part, then the
         overflow chain (at most ``limit`` bytes, when given); :class:`Damaged` if it does not parse."""
@@ -144,13 +154,7 @@ class PageReader:
         total, pos = varint(self.buf, cell, end)
         rowid, pos = varint(self.buf, pos, end)
         usable = self.usable
-        most = usable - 35
-        if total <= most:
-            local = total
-        else:
-            least = (usable - 12) * 32 // 255 - 23
-            k = least + (total - least) % (usable - 4)
-            local = k if k <= most else least
+        local = self.local_size(total)
         want = total if limit is None else min(total, limit)
         if pos + local > end:
             raise Damaged("cell past the end of its page")
@@ -171,17 +175,27 @@ class PageReader:
         return rowid, b"".join(parts)
 
 
-def record(payload: bytes) -> list[int | bytes | None]:
-    """The values of a record (integers, blobs and texts as bytes, NULL as None; floats as None)."""
-    header_size, pos = varint(payload, 0, len(payload))
-    if not 1 <= header_size <= len(payload):
-        raise Damaged("record header outside its payload")
+def _serials(buf: bytes) -> tuple[int, list[int]] | None:
+    """(header size, serial types) of the record at the start of ``buf``, or None when its header
+    does not fit in ``buf``."""
+    header_size, pos = varint(buf, 0, len(buf))
+    if not 1 <= header_size <= len(buf):
+        return None
     serials = []
     while pos < header_size:
-        serial, pos = varint(payload, pos, header_size)
-        if serial in (10, 11):
-            raise Damaged("reserved serial type")
+        serial, pos = varint(buf, pos, header_size)
         serials.append(serial)
+    return header_size, serials
+
+
+def record(payload: bytes) -> list[int | bytes | None]:
+    """The values of a record (integers, blobs and texts as bytes, NULL as None; floats as None)."""
+    parsed = _serials(payload)
+    if parsed is None:
+        raise Damaged("record header outside its payload")
+    header_size, serials = parsed
+    if 10 in serials or 11 in serials:
+        raise Damaged("reserved serial type")
     values: list[int | bytes | None] = []
     pos = header_size
     for serial in serials:
@@ -211,8 +225,7 @@ def salvage(path: Path) -> tuple[Salvage, PageReader]:
     reader = PageReader(path)
     found = Salvage(path, reader.page_size)
     rows: dict[int, tuple[int, int, int, int, int]] = {}
-    size, page_size, usable = reader.size, reader.page_size, reader.usable
-    most, least = usable - 35, (usable - 12) * 32 // 255 - 23
+    size, page_size = reader.size, reader.page_size
     for page in range(1, size // page_size + (1 if size % page_size else 0) + 1):
         cells = reader.leaf_cells(page)
         if not cells:
@@ -224,8 +237,7 @@ def salvage(path: Path) -> tuple[Salvage, PageReader]:
                 at = cell - base
                 total, pos = varint(data, at, len(data))
                 rowid, pos = varint(data, pos, len(data))
-                local = total if total <= most else (
-                    k if (k := least + (total - least) % (usable - 4)) <= most else least)
+                local = reader.local_size(total)
                 if pos + local > len(data):
                     raise Damaged("cell past the end of its page")
                 if local >= min(total, HEAD_BYTES):
@@ -265,13 +277,10 @@ def salvage(path: Path) -> tuple[Salvage, PageReader]:
 def _head_values(head: bytes) -> tuple[str, int, int, int, int] | None:
     """("message", topic_id, timestamp, data offset in the payload, data length) or ("topic", 0, 0,
     0, 0) from the first bytes of a record, or None for a row of another shape (the schema's)."""
-    header_size, pos = varint(head, 0, len(head))
-    if not 1 <= header_size <= len(head):
+    parsed = _serials(head)
+    if parsed is None:
         return None
-    serials = []
-    while pos < header_size:
-        serial, pos = varint(head, pos, header_size)
-        serials.append(serial)
+    header_size, serials = parsed
     if len(serials) == 4 and serials[0] == 0 and serials[1] in (1, 2, 3, 4, 8, 9) \
             and serials[2] in (1, 2, 3, 4, 5, 6, 8, 9) and serials[3] >= 12 and serials[3] % 2 == 0:
         pos = header_size
