@@ -127,6 +127,12 @@ def as_sqlite3(bag: Path, folder: Path) -> Path:
     return target
 
 
+def label(source: Path) -> str:
+    """A source's name in the tables: the rosbag2 bag and its sqlite3 rewrite share a file name,
+    so the folder it is in (``sim-rosbag2``, ``sim-sqlite3``) names the simulated ones."""
+    return source.name if source.parent.name == "recordings" else f"{source.parent.name}/{source.name}"
+
+
 def place(source: Path, case_dir: Path, kind: str, rng: random.Random) -> Path:
     """A damaged copy of ``source`` (and its labels) in ``case_dir``."""
     case_dir.mkdir(parents=True)
@@ -196,7 +202,7 @@ def main(argv: list[str] | None = None) -> int:
     baseline = {}
     for source in drives:  # frames of each undamaged drive
         result = run(replay, source, args.work / "baseline.rrd", args.timeout)
-        baseline[source.name] = result["frames"]
+        baseline[label(source)] = result["frames"]
     cases = []
     for i in range(args.cases):
         rng = random.Random(args.seed * 1_000_003 + i)
@@ -205,9 +211,9 @@ def main(argv: list[str] | None = None) -> int:
         shutil.rmtree(case_dir, ignore_errors=True)
         drive = place(source, case_dir, kind, rng)
         result = run(replay, drive, case_dir / "out.rrd", args.timeout)
-        share = result["frames"] / baseline[source.name] if baseline[source.name] else 0.0
+        share = result["frames"] / baseline[label(source)] if baseline[label(source)] else 0.0
         cases.append(
-            {"case": i, "source": source.name, "damage": kind, **result, "recovered": round(share, 3)}
+            {"case": i, "source": label(source), "damage": kind, **result, "recovered": round(share, 3)}
         )
         shutil.rmtree(case_dir, ignore_errors=True)
     table: dict[str, Counter[str]] = defaultdict(Counter)

@@ -577,3 +577,42 @@ def test_a_damaged_sqlite3_bag_is_read_page_by_page(
     assert_subset(got, full)
     assert got.partial and any("read page by page" in w for w in got.warnings), got.warnings
     assert len(got.can) > 0.5 * len(full.can) and len(got.gps) > 0.5 * len(full.gps)
+
+
+#: A record of an opcode in 0x10-0x7F, which the MCAP spec reserves for later minor versions.
+LATER_VERSION_RECORD = bytes([0x42]) + (12).to_bytes(8, "little") + bytes(range(12))
+DATA_END_BYTES = 1 + 8 + 4
+
+
+@pytest.mark.parametrize("where", ["data section", "summary"])
+def test_a_record_of_a_later_mcap_version_is_skipped_not_taken_for_damage(
+    sources: dict[str, Path], drive: RichDrive, tmp_path: Path, where: str
+) -> None:
+    """The spec keeps files backward compatible within a major version, new records included, so
+    a reader skips a record whose opcode it does not know. One such record (0x42) in a summary
+    used to throw the whole index away ("unknown opcode"), and in a data section it was reported
+    as a damaged span and the drive marked read only in part."""
+    from mcap.writer import IndexType
+
+    # Without chunk indexes the data section is walked (no damage: the writer chose it); with
+    # them the summary is read and the data section is not.
+    index_types = IndexType.NONE if where == "data section" else IndexType.ALL
+    src = rewrite_mcap(
+        sources["rosbags-mcap"], tmp_path / "src.mcap", compression="zstd", chunk_size=16384,
+        index_types=index_types, use_summary_offsets=False, enable_crcs=False,
+    )  # fmt: skip
+    blob = src.read_bytes()
+    summary_start = mcap_summary_start(src)
+    at = summary_start - DATA_END_BYTES if where == "data section" else summary_start
+    if where == "data section":  # the summary moves on by the record: the footer says so
+        footer = len(blob) - 8 - 20
+        moved = (summary_start + len(LATER_VERSION_RECORD)).to_bytes(8, "little")
+        blob = blob[:footer] + moved + blob[footer + 8 :]
+    later = tmp_path / "later.mcap"
+    later.write_bytes(blob[:at] + LATER_VERSION_RECORD + blob[at:])
+    full = expected_stream(drive)
+    got = attempt(later).stream
+    assert got is not None
+    assert not lost_something(got, full)
+    assert not got.partial
+    assert got.warnings == [], got.warnings

@@ -289,8 +289,11 @@ class McapFile:
             elif op == Op.STATISTICS:
                 statistics = body.take(STATISTICS_HEAD)
                 self._channel_counts = body.channel_map()
-            elif op == 0 or op > max(Op):
-                raise Malformed(f"unknown opcode {op:#x} at summary byte {pos}")
+            elif op == 0:
+                raise Malformed(f"no record (zeros) at summary byte {pos}")
+            # Any other opcode is a record this reader does not know: skipped by its length, as
+            # the spec's backward compatibility within a major version asks (0x10-0x7F: records
+            # of a later minor version; 0x80-0xFF: private ones).
             pos = body_end
         for channel_id, schema_id, topic, encoding in channels:
             self.channels[channel_id] = Channel(channel_id, topic, schemas.get(schema_id, ""), encoding)
@@ -332,7 +335,10 @@ class McapFile:
                     self.stats.cut_at = pos
                     break
                 damage = "no record (its length runs past the end of the file)"
-            elif Op.DATA_END < op < 0x80:  # 0x80-0xFF: private records, skipped
+            elif Op.DATA_END < op < 0x80 and not self._record_starts(window, end, size):
+                # 0x80-0xFF are private records, and 0x10-0x7F those of a later minor version
+                # when another record follows: both are skipped by their length. An opcode of
+                # neither kind followed by no record is damage.
                 damage = f"no record (unknown opcode {op:#x})"
             if not damage:
                 if op == Op.MESSAGE_INDEX and last_chunk is not None:
@@ -481,10 +487,16 @@ class McapFile:
                 return length == 4
         except Malformed:
             return False
-        if end + RECORD.size > size:
-            return end >= size - len(MAGIC)
-        next_op, next_length = RECORD.unpack_from(window.get(end, RECORD.size))
-        return 0 < next_op <= Op.DATA_END and end + RECORD.size + next_length <= size
+        return self._record_starts(window, end, size)
+
+    @staticmethod
+    def _record_starts(window: _ScanWindow, pos: int, size: int) -> bool:
+        """Whether a known record's header that fits in the file is at ``pos``, or the file
+        ends there (at most its closing magic after it)."""
+        if pos + RECORD.size > size:
+            return pos >= size - len(MAGIC)
+        op, length = RECORD.unpack_from(window.get(pos, RECORD.size))
+        return 0 < op <= Op.DATA_END and pos + RECORD.size + length <= size
 
     @staticmethod
     def _chunk_record(pos: int, head: bytes, length: int) -> ChunkRef:
