@@ -1,7 +1,7 @@
 """The held-out figures of issue 13 for one model file, from the cached drives of benchmarks/tune.py.
 
-Both DSS modes at every scored-sequence limit (0 = since reset, 2, 3, 5, 8 s), the default with
-every metastate always in the DSS (the map's features kept) and without a map (the drives replayed
+Both DSS modes at every scored-sequence limit (0 = since reset, 2, 3, 5, 8 s), the default without
+its arbiter (when the model file has one), the default with every metastate always in the DSS (the map's features kept) and without a map (the drives replayed
 without it: ``tune.py cache --no-map``), both modes in the other label convention
 (``standing-link``), and the default per map area and per car; printed and written as JSON::
 
@@ -51,6 +51,8 @@ def main() -> int:
         for w in (0.0, 2.0, 3.0, 5.0, 8.0):
             per_drive[mode, w] = run(f"{mode} {w:g}", held, mode, w)
     run("carry 3 every metastate", held, "carry", 3.0, every_metastate=True)  # the DSS's part of the map
+    if m.arbiter is not None:  # what the arbiter adds over the posterior's argmax
+        run("carry 3 no arbiter", held, "carry", 3.0, use_arbiter=False)
     run("carry 3 no map", load_all([args.folder], NO_MAP_CACHE), "carry", 3.0)  # its RC is Unknown
     for mode in ("reset", "carry"):
         run(f"{mode} 3 standing-link", held, mode, 3.0, convention="standing-link")

@@ -31,6 +31,7 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
+from estimator.arbiter import train_arbiter  # noqa: E402
 from estimator.dss import Dss  # noqa: E402
 from estimator.dss_config import DssConfiguration  # noqa: E402
 from estimator.features import ALL_NAMES, ALL_UNITS, FEATURE_SET_VERSION, FeatureExtractor  # noqa: E402
@@ -70,12 +71,15 @@ def area_of(name: str) -> str:
 
 
 def drives_in(folders: Iterable[Path]) -> list[Path]:
-    out = []
+    """The labelled drives of *folders* and of their ``vehicle_b`` subfolders, each once (naming a
+    ``vehicle_b`` folder besides its parent used to count the second car's drives twice)."""
+    out: dict[Path, None] = {}
     for folder in folders:
         for sub in (folder, folder / "vehicle_b"):
             if sub.is_dir():
-                out += sorted(p for p in sub.glob("*.mcap") if p.with_name(p.stem + ".labels.csv").is_file())
-    return out
+                found = sorted(p for p in sub.glob("*.mcap") if p.with_name(p.stem + ".labels.csv").is_file())
+                out.update((p.resolve(), None) for p in found)
+    return list(out)
 
 
 def cache_path(drive: Path, cache: Path = CACHE) -> Path:
@@ -154,7 +158,7 @@ def load_all(folders: Sequence[Path], cache: Path = CACHE) -> list[Cached]:
 
 
 def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig, seed: int,
-          convention: str = CONVENTIONS[0]) -> MetastateModels:
+          convention: str = CONVENTIONS[0], arbiter: bool = True) -> MetastateModels:
     cols = [ALL_NAMES.index(n) for n in names]
     units = [ALL_UNITS[i] for i in cols]
     speed = ALL_NAMES.index("speed")
@@ -163,8 +167,19 @@ def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig,
                             for d in drives))
     labels = [list(d.truth[convention]) for d in drives]
     fsm = learn_fsm(labels, segment_maneuvers(segs))
-    return train_metastates(segs, names, units, hyper, random_state=seed, drives=[d.drive for d in drives],
-                            fsm=fsm, feature_set=FEATURE_SET_VERSION)
+    models = train_metastates(segs, names, units, hyper, random_state=seed, drives=[d.drive for d in drives],
+                              fsm=fsm, feature_set=FEATURE_SET_VERSION)
+    if not arbiter:
+        return models
+    # the arbiter, as `replay train` fits it: the carry DSS of the default settings on these drives
+    config = DssConfiguration.load()
+    trained = set(models.maneuvers)
+    runs = [(d.features[:, cols], list(d.truth[convention]),
+             [tuple(m for m in config.members_for(str(rc)) if m in trained) for rc in d.rc]) for d in drives]
+    dss = Settings().dss
+    return replace(models, arbiter=train_arbiter(
+        models, runs, window_frames=dss.window_frames(10.0), evidence_scale=dss.evidence_scale,
+        switch_margin=dss.switch_margin, duration_scale=dss.duration_scale, entry_margins=dss.entry_margins))
 
 
 def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "carry", window_s: float = 3.0,
@@ -240,6 +255,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     t.add_argument("--features", default="all", help="all | set1 | comma-separated names")
     t.add_argument("--seed", type=int, default=1)
     t.add_argument("--convention", default=CONVENTIONS[0])
+    t.add_argument("--no-arbiter", action="store_true", help="the metastates and FSM only")
     e = sub.add_parser("eval")
     e.add_argument("folders", type=Path, nargs="+")
     e.add_argument("--models", type=Path, required=True)
@@ -252,6 +268,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     e.add_argument("--every-metastate", action="store_true",
                    help="RC Unknown in the DSS (every metastate always), the map features kept")
     e.add_argument("--by-area", action="store_true", help="also a row per map area")
+    e.add_argument("--no-arbiter", action="store_true", help="the posterior's argmax, not the arbiter")
     lo = sub.add_parser("loao", help="leave-one-map-area-out: train without an area, test on it")
     lo.add_argument("--train", type=Path, nargs="+", required=True)
     lo.add_argument("--test", type=Path, nargs="+", required=True)
@@ -262,6 +279,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     lo.add_argument("--restarts", type=int, default=TrainingConfig().restarts,
                     help="Baum-Welch restarts per model (default: the shipped recipe's)")
     lo.add_argument("--no-stop-phases", action="store_true", help="Stop as one windowed metastate")
+    lo.add_argument("--no-arbiter", action="store_true", help="train no arbiter")
     args = parser.parse_args(argv)
     if args.cmd == "cache":
         for drive in drives_in(args.folders):
@@ -270,14 +288,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"{drive}: {time.perf_counter() - started:.1f} s", flush=True)
     elif args.cmd == "train":
         names = feature_names(args.features)
-        models = train(load_all(args.train), names, TrainingConfig(), args.seed, args.convention)
+        models = train(load_all(args.train), names, TrainingConfig(), args.seed, args.convention,
+                       arbiter=not args.no_arbiter)
         models.save(args.o)
         print(f"wrote {args.o}")
     elif args.cmd == "eval":
         models = MetastateModels.load(args.models)
         drives = load_all(args.folders, NO_MAP_CACHE if args.no_map else CACHE)  # no map: RC Unknown
         counts = drive_counts(models, drives, args.mode, args.window, convention=args.convention,
-                              every_metastate=args.every_metastate)
+                              every_metastate=args.every_metastate, use_arbiter=not args.no_arbiter)
         rep = report(combine(counts))
         print(summary(rep))
         for area in AREAS if args.by_area else ():
@@ -296,7 +315,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             hyper = TrainingConfig(restarts=args.restarts,
                                    segments=replace(TrainingConfig().segments,
                                                     stop_phases=not args.no_stop_phases))
-            models = train(kept, names, hyper, args.seed)
+            models = train(kept, names, hyper, args.seed, arbiter=not args.no_arbiter)
             rep = evaluate(models, tested)
             results[area] = {"train_drives": len(kept), "test_drives": len(tested), **rep}
             print(f"{area}: train {len(kept)} drives, test {len(tested)} drives, {rep['frames']} frames "

@@ -316,6 +316,8 @@ class MarginSummary:
     parts: tuple[tuple[str, float], ...]  #: (name, nats), largest magnitude first
     posterior_winner: float = float("nan")
     posterior_loser: float = float("nan")
+    #: the estimate was the arbiter's choice (estimator/arbiter.py), not the posterior's argmax
+    arbitrated: bool = False
 
     def describe(self, top: int = 4) -> str:
         """One line: ``LeftLaneChange beat Straight by 14.2 nats: blinker_left_time +11.0, ...``."""
@@ -328,7 +330,9 @@ class MarginSummary:
         text = f"{self.winner} {verb} {self.loser} by {abs(self.margin):.1f} nats: {', '.join(items)}"
         if np.isfinite(self.posterior_winner) and np.isfinite(self.posterior_loser):
             text += f" (posterior {self.posterior_winner:.2f} vs {self.posterior_loser:.2f}"
-            if self.posterior_winner < self.posterior_loser:
+            if self.posterior_winner < self.posterior_loser and self.arbitrated:
+                text += ": the arbiter chose it from the posterior, the evidence and the features"
+            elif self.posterior_winner < self.posterior_loser:
                 text += ": the estimate is held until another member leads by the switch margin"
             elif self.margin < 0:
                 text += ": the DSS posterior favours it against this window's evidence"
@@ -337,7 +341,8 @@ class MarginSummary:
 
 
 def summarise(winner: str, loser: str, parts: np.ndarray, names: Sequence[str],
-              posterior_winner: float = float("nan"), posterior_loser: float = float("nan")) -> MarginSummary:
+              posterior_winner: float = float("nan"), posterior_loser: float = float("nan"), *,
+              arbitrated: bool = False) -> MarginSummary:
     """The mean over the rows of *parts* (frames, P) as a :class:`MarginSummary` (NaN rows skipped)."""
     rows = np.asarray(parts, dtype=np.float64).reshape(-1, len(names))
     rows = rows[np.all(np.isfinite(rows), axis=1)]
@@ -347,4 +352,4 @@ def summarise(winner: str, loser: str, parts: np.ndarray, names: Sequence[str],
     order = np.argsort(-np.abs(mean), kind="stable")
     return MarginSummary(winner, loser, len(rows), float(mean.sum()),
                          tuple((names[i], float(mean[i])) for i in order.tolist()),
-                         posterior_winner, posterior_loser)
+                         posterior_winner, posterior_loser, arbitrated)

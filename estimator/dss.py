@@ -13,7 +13,9 @@ Two modes (docs/ESTIMATOR.md):
   ``log P(o_t | last W-1 frames, lambda_m)``. A prune renormalises over the survivors, a graft starts
   the new member from its FSM entry probability; surviving forward recursions are not reset.
   The evidence is tempered (``evidence_scale``) and the estimate held until another member leads
-  by ``switch_margin`` nats (hysteresis, causal); both tuned on a validation corpus.
+  by ``switch_margin`` nats (hysteresis, causal); both tuned on a validation corpus. When the model
+  file has an arbiter (:mod:`estimator.arbiter`), the estimate is the arbiter's choice among the
+  members instead, from the same posterior, the members' evidence and the frame's features.
 
 Configuration changes are series of single operations (prunes first, then grafts, each in
 vocabulary order: the order of the paper's Example 1); every operation is recorded as a
@@ -34,6 +36,7 @@ from typing import Literal, NamedTuple
 import numpy as np
 
 from estimator import accel
+from estimator.arbiter import arbiter_inputs
 from estimator.errors import EstimatorError
 from estimator.forward import ForwardBank
 from estimator.fsm import MetastateFsm
@@ -107,6 +110,9 @@ class DssBlock:
     #: (n, K) length of each trained metastate's scored sequence after the row (``models.maneuvers``
     #: order, members or not): 1 where it starts afresh (what :mod:`estimator.attribution` follows)
     frames_scored: np.ndarray | None = None
+    #: (n, K) each trained metastate's windowed one-frame evidence (``models.maneuvers`` order; NaN
+    #: on a held frame): what the arbiter reads beside the posterior
+    evidence: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.estimate)
@@ -151,6 +157,9 @@ class Dss:
     entry_margins : mapping of maneuver to nats, optional
         ``carry`` mode: the margin a member must lead by to become the estimate, per maneuver, over
         ``CARRY_ENTRY_MARGINS`` (Straight 0); ``switch_margin`` for every maneuver named in neither.
+    use_arbiter : bool
+        ``carry`` mode: the estimate from ``models.arbiter`` when the model file has one (default);
+        False keeps the posterior's argmax with the margins above.
     """
 
     def __init__(
@@ -166,6 +175,7 @@ class Dss:
         evidence_scale: float = CARRY_EVIDENCE_SCALE,
         switch_margin: float = CARRY_SWITCH_MARGIN,
         entry_margins: Mapping[str, float] | None = None,
+        use_arbiter: bool = True,
     ) -> None:
         if mode not in ("reset", "carry"):
             raise EstimatorError(f"DSS mode must be 'reset' or 'carry', got {mode!r}")
@@ -189,6 +199,8 @@ class Dss:
             raise EstimatorError(f"the FSM lacks trained metastate(s) {missing}")
         self._bank = ForwardBank(models, window_frames=window_frames)
         self._all = self._bank.maneuvers
+        self.arbiter = models.arbiter if mode == "carry" and use_arbiter else None
+        self._vocab_of_bank = np.array([MANEUVERS.index(m) for m in self._all], dtype=np.intp)
         self._k = {m: i for i, m in enumerate(self._all)}
         self._buffer: deque[np.ndarray] = deque(maxlen=max(rescore_frames, 0) or None)
         self._rescore_frames = max(rescore_frames, 0)
@@ -302,7 +314,11 @@ class Dss:
             log_total = peak + math.log(total)
             self._member_log_post = log_post - log_total  # finite even where P underflows
         best = scores.index(peak)
-        if self.mode == "reset" or self._estimate not in members:
+        if self.arbiter is not None:
+            posterior_row = np.array([weights], dtype=np.float64) / total
+            self._estimate = self._arbitrate(x[None, :], posterior_row, self._bank.increment[None, :],
+                                             self._estimate)[0]
+        elif self.mode == "reset" or self._estimate not in members:
             self._estimate = members[best]
         elif peak - scores[members.index(self._estimate)] > self.entry_margins.get(
             members[best], self.switch_margin
@@ -332,6 +348,7 @@ class Dss:
         estimate: list[str] = [self._estimate] * n
         scored = np.isfinite(np.add.reduce(x, axis=1))
         frames_scored = np.empty((n, len(self._all)), dtype=np.int64)
+        evidence = np.full((n, len(self._all)), np.nan)
         # runs of frames that are all scored or all held (usually the whole block is one run)
         bounds = [0, *(np.flatnonzero(scored[1:] != scored[:-1]) + 1).tolist(), n] if n else [0]
         for t, end in itertools.pairwise(bounds):
@@ -345,20 +362,25 @@ class Dss:
                 frames_scored[t:end] = self._bank.frames_scored
             else:
                 before = self._bank.frames_scored
-                self._score_run(x[t:end], loglik[t:end], posterior[t:end], estimate, t, compiled)
+                self._score_run(x[t:end], loglik[t:end], posterior[t:end], estimate, t, compiled,
+                                evidence[t:end])
                 grown = before[None, :] + np.arange(1, end - t + 1)[:, None]
                 window = self._bank.window_frames
                 frames_scored[t:end] = np.minimum(grown, window) if window else grown
         predicted = [self._next_of[e] for e in estimate]
-        return DssBlock(members, loglik, posterior, estimate, predicted, scored, frames_scored)
+        return DssBlock(members, loglik, posterior, estimate, predicted, scored, frames_scored, evidence)
 
     def _score_run(self, x: np.ndarray, loglik: np.ndarray, posterior: np.ndarray,
-                   estimate: list[str], offset: int, compiled: bool) -> None:
-        """Score consecutive finite rows *x*; fill *loglik*, *posterior* and *estimate* from *offset*."""
+                   estimate: list[str], offset: int, compiled: bool,
+                   evidence_out: np.ndarray | None = None) -> None:
+        """Score consecutive finite rows *x*; fill *loglik*, *posterior*, *estimate* (from *offset*)
+        and *evidence_out* (every trained metastate's one-frame evidence)."""
         if self._rescore_frames:
             for row in x:
                 self._buffer.append(row.copy())
         all_ll, all_inc = self._bank.step_block(x, compiled=compiled)
+        if evidence_out is not None:
+            evidence_out[:] = all_inc
         members = self._members
         if self._members_are_all:
             member_ll, evidence = all_ll, all_inc
@@ -375,11 +397,22 @@ class Dss:
             estimate[offset:offset + len(x)] = chosen
             self._estimate = chosen[-1]
             return
+        before = self._estimate
+        self._carry_run(evidence, posterior, estimate, offset, compiled)
+        if self.arbiter is not None:
+            chosen = self._arbitrate(x, posterior, all_inc, before)
+            estimate[offset:offset + len(x)] = chosen
+            self._estimate = chosen[-1]
+
+    def _carry_run(self, evidence: np.ndarray, posterior: np.ndarray, estimate: list[str], offset: int,
+                   compiled: bool) -> None:
+        """Carry mode over a run: the posterior recursion, and the estimate by the margins."""
+        members = self._members
         margins = [self.entry_margins.get(mm, self.switch_margin) for mm in members]
         index_of = {mm: i for i, mm in enumerate(members)}
         current = self._estimate
         if compiled and accel.kernels is not None:
-            chosen_index = np.empty(len(x), dtype=np.int64)
+            chosen_index = np.empty(len(evidence), dtype=np.int64)
             log_post = np.ascontiguousarray(self._member_log_post, dtype=np.float64)
             last = accel.kernels.carry_block(
                 np.ascontiguousarray(evidence), log_post, np.ascontiguousarray(self._member_trans),
@@ -387,10 +420,10 @@ class Dss:
                 index_of.get(current, -1), posterior, chosen_index,
             )
             self._member_log_post = log_post
-            estimate[offset:offset + len(x)] = [members[i] for i in chosen_index.tolist()]
+            estimate[offset:offset + len(evidence)] = [members[i] for i in chosen_index.tolist()]
             self._estimate = members[last]
             return
-        for t in range(len(x)):
+        for t in range(len(evidence)):
             # log P(m_t | o_1..t) = log sum_m' P(m' | o_1..t-1) T[m', m] + log P(o_t | window, m)
             log_post = self._carry_prior()
             log_post += self.evidence_scale * evidence[t]
@@ -408,6 +441,22 @@ class Dss:
             posterior[t] = weights
             posterior[t] /= total
         self._estimate = current
+
+    def _arbitrate(self, x: np.ndarray, posterior: np.ndarray, evidence: np.ndarray,
+                   current: str) -> list[str]:
+        """The arbiter's estimate of each frame of a run, from the raw features (n, F), the
+        members' posterior (n, members) and every trained metastate's evidence (n, K)."""
+        arbiter = self.arbiter
+        assert arbiter is not None
+        n = len(x)
+        log_post = np.full((n, len(MANEUVERS)), -np.inf)
+        with np.errstate(divide="ignore"):  # a posterior that underflowed to 0 takes the floor
+            log_post[:, self._member_vocab] = np.log(posterior)
+        all_evidence = np.full((n, len(MANEUVERS)), -np.inf)
+        all_evidence[:, self._vocab_of_bank] = evidence
+        z = (x - self.models.feature_mean) / self.models.feature_std
+        log_proba = arbiter.log_proba(arbiter_inputs(log_post, all_evidence, z))
+        return arbiter.decide(log_proba, self._members, current)
 
     def _hold(self, x: np.ndarray) -> DssStep:
         """A frame with a non-finite feature is not scored (it would poison every recursion)."""
@@ -441,6 +490,7 @@ class Dss:
 
     def _on_members_changed(self) -> None:
         self._member_idx = self._idx()
+        self._member_vocab = np.array([MANEUVERS.index(m) for m in self._members], dtype=np.intp)
         self._members_are_all = self._members == self._all
         # T restricted to the members, rows renormalised over them (the DSS configuration's FSM)
         self._member_trans = self.fsm.frame_transition_matrix(self._members, self.duration_scale)

@@ -7,6 +7,9 @@ A model file is an ``.npz`` of plain numeric arrays plus one JSON metadata strin
 * ``<Maneuver>/startprob`` (N,), ``/transmat`` (N, N), ``/weights`` (N, M), ``/means`` (N, M, F),
   ``/covars`` (N, M, F) — hmmlearn ``GMMHMM`` parameters (diagonal covariances) in normalised units;
 * ``fsm/next_prob`` (K, K), ``fsm/mean_duration_frames`` (K,) — the learned metastate FSM (optional);
+* ``arbiter/coef`` (C, D), ``/intercept`` (C,), ``/input_mean`` (D,), ``/input_std`` (D,) — the carry
+  DSS's arbiter (optional, :mod:`estimator.arbiter`; its classes, margin and input names are in the
+  metadata's ``arbiter``); a file without one runs the posterior's argmax as before;
 * ``metadata`` — a 1-element unicode array holding JSON: format version, maneuvers, feature names
   and units, hyperparameters, training provenance.
 
@@ -27,6 +30,7 @@ from typing import Any
 
 import numpy as np
 
+from estimator.arbiter import Arbiter
 from estimator.errors import EstimatorError, ModelFileError
 from estimator.fsm import MetastateFsm
 from estimator.vocabulary import MANEUVERS, STRAIGHT
@@ -106,6 +110,8 @@ class MetastateModels:
     hyperparameters: Mapping[str, Any] = field(default_factory=dict)
     provenance: Mapping[str, Any] = field(default_factory=dict)
     fsm: MetastateFsm | None = None
+    #: the carry DSS's estimate from the metastates' outputs (None: the posterior's argmax)
+    arbiter: Arbiter | None = None
 
     FORMAT_VERSION = FORMAT_VERSION
 
@@ -175,6 +181,8 @@ class MetastateModels:
             found.extend(f"{maneuver}: {problem}" for problem in p.problems(f))
         if self.fsm is not None and set(self.fsm.maneuvers) != set(self.params):
             found.append(f"FSM maneuvers {self.fsm.maneuvers} differ from the models {tuple(self.params)}")
+        if self.arbiter is not None and not found:
+            found.extend(f"arbiter: {problem}" for problem in self.arbiter.problems(f))
         return found
 
     # -- the file -----------------------------------------------------------------------------
@@ -191,6 +199,8 @@ class MetastateModels:
         if self.fsm is not None:
             arrays["fsm/next_prob"] = self.fsm.next_prob
             arrays["fsm/mean_duration_frames"] = self.fsm.mean_duration_frames
+        if self.arbiter is not None:
+            arrays.update(self.arbiter.to_arrays())
         metadata = {
             "format_version": FORMAT_VERSION,
             "covariance_type": COVARIANCE_TYPE,
@@ -201,6 +211,8 @@ class MetastateModels:
             "hyperparameters": dict(self.hyperparameters),
             "provenance": dict(self.provenance),
         }
+        if self.arbiter is not None:
+            metadata["arbiter"] = self.arbiter.metadata(self.feature_names)
         arrays["metadata"] = np.array([json.dumps(metadata, sort_keys=True)])
         tmp = path.with_name(path.name + ".tmp")
         with open(tmp, "wb") as fh:
@@ -261,6 +273,9 @@ def _models_from_arrays(path: Path, arrays: dict[str, np.ndarray]) -> MetastateM
     expected |= {f"{m}/{p}" for m in maneuvers for p in _PARAM_NAMES}
     if fsm_maneuvers is not None:
         expected |= {"fsm/next_prob", "fsm/mean_duration_frames"}
+    arbiter_meta = meta.get("arbiter")
+    if arbiter_meta is not None:
+        expected |= {"arbiter/coef", "arbiter/intercept", "arbiter/input_mean", "arbiter/input_std"}
     missing, extra = sorted(expected - arrays.keys()), sorted(arrays.keys() - expected)
     if missing or extra:
         raise fail(f"missing arrays {missing}" if missing else f"unexpected arrays {extra}")
@@ -278,13 +293,19 @@ def _models_from_arrays(path: Path, arrays: dict[str, np.ndarray]) -> MetastateM
                                np.asarray(arrays["fsm/mean_duration_frames"], np.float64))
         except (EstimatorError, ValueError, TypeError) as err:
             raise fail(f"invalid FSM ({err})") from err
+    arbiter = None
+    if arbiter_meta is not None:
+        try:
+            arbiter = Arbiter.from_file(arrays, arbiter_meta)
+        except (EstimatorError, KeyError, ValueError, TypeError) as err:
+            raise fail(f"invalid arbiter ({err})") from err
     try:
         return MetastateModels(
             params=params, feature_names=tuple(names), feature_units=tuple(units),
             feature_mean=np.asarray(arrays["feature_mean"], np.float64),
             feature_std=np.asarray(arrays["feature_std"], np.float64),
             hyperparameters=meta.get("hyperparameters") or {},
-            provenance=meta.get("provenance") or {}, fsm=fsm,
+            provenance=meta.get("provenance") or {}, fsm=fsm, arbiter=arbiter,
         )
     except EstimatorError as err:
         raise fail(str(err).removeprefix("inconsistent metastate models: ")) from err

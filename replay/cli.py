@@ -243,6 +243,9 @@ def build_train_parser() -> argparse.ArgumentParser:
                         help="train on the features of the CAN and the Kalman state only (feature set 1): "
                         "models for drives without a map (models trained with map features lose most "
                         "of their accuracy without one)")
+    parser.add_argument("--no-arbiter", action="store_true",
+                        help="train no arbiter: the carry DSS's estimate is then its posterior's argmax "
+                        "(estimator/arbiter.py; by default it is fitted on the same drives after the HMMs)")
     from estimator.training import TrainingConfig
 
     config = TrainingConfig()

@@ -85,6 +85,7 @@ class StretchExplainer:
         self._posterior: list[np.ndarray] = []  # (m, K)
         self.maneuvers: tuple[str, ...] = ()
         self.part_names: tuple[str, ...] = ()
+        self.arbitrated = False  # the estimates are the arbiter's (estimator/arbiter.py)
 
     def add(self, block: ResultBlock) -> None:
         if block.explain is None or block.truth is None:
@@ -93,6 +94,7 @@ class StretchExplainer:
         if not wrong.any():
             return
         self.maneuvers, self.part_names = block.dss.maneuvers, block.explain.part_names
+        self.arbitrated = block.dss.arbitrated
         self._frames.append(block.observations.index[wrong])
         self._parts.append(block.explain.parts[wrong])
         self._loglik.append(block.dss.loglik[wrong])
@@ -126,7 +128,7 @@ class StretchExplainer:
         margin = parts[compared, winner] - parts[compared, loser]
         summary = summarise(self.maneuvers[winner], self.maneuvers[loser], margin, self.part_names,
                             float(np.nanmean(posterior[compared, winner])),
-                            float(np.nanmean(posterior[compared, loser])))
+                            float(np.nanmean(posterior[compared, loser])), arbitrated=self.arbitrated)
         return summary, prefix + summary.describe()
 
     def attach(self, evaluation: DriveEvaluation) -> DriveEvaluation:

@@ -100,6 +100,8 @@ class DssFrames:
     scored: np.ndarray  # (n,) bool: False where a non-finite feature held the frame unscored
     #: (n, K) length of each metastate's scored sequence (1 where it starts afresh)
     frames_scored: np.ndarray | None = None
+    #: the estimate is the arbiter's choice (estimator/arbiter.py), not the posterior's argmax
+    arbitrated: bool = False
 
     def step(self, i: int) -> DssStep:
         members = self.members[i]
@@ -346,6 +348,7 @@ class DssStage:
             evidence_scale=dss.evidence_scale,
             switch_margin=dss.switch_margin,
             entry_margins=dss.entry_margins,
+            use_arbiter=dss.arbiter,
         )
         self._external = start
         self._maneuvers = models.maneuvers
@@ -391,7 +394,7 @@ class DssStage:
                 frames_scored[start:end] = run.frames_scored
             start = end
         return DssFrames(self._maneuvers, members, estimate, predicted, loglik, posterior, scored,
-                         frames_scored)
+                         frames_scored, arbitrated=self.dss.arbiter is not None)
 
     def _reconfigure(self, external: dict[str, str], t_ns: int, frame: int) -> list[DssEvent]:
         """Graft and prune towards the DSS configuration of these external states."""

@@ -81,6 +81,9 @@ class DssSettings:
     #: carry: per-maneuver margins to become the estimate, overriding ``switch_margin`` (tuned:
     #: Straight 0, estimator.dss.CARRY_ENTRY_MARGINS; a maneuver named here replaces its default).
     entry_margins: Mapping[str, float] = field(default_factory=lambda: dict(CARRY_ENTRY_MARGINS))
+    #: carry: the estimate from the model file's arbiter when it has one (estimator/arbiter.py);
+    #: false: the posterior's argmax with the margins above.
+    arbiter: bool = True
 
     def window_frames(self, rate_hz: float) -> int | None:
         """The window in frames at *rate_hz*; None = since the last reset."""

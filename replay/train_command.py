@@ -23,6 +23,8 @@ from typing import Any
 
 import numpy as np
 
+from estimator.arbiter import train_arbiter
+from estimator.dss_config import DssConfiguration
 from estimator.errors import TrainingError
 from estimator.features import FEATURE_SET_1, FEATURE_SET_VERSION
 from estimator.fsm import learn_fsm
@@ -37,6 +39,7 @@ from estimator.training import (
     segment_maneuvers,
     train_metastates,
 )
+from estimator.vocabulary import RC_UNKNOWN
 from geo.osm_map import RoadMap
 from replay.can import DEFAULT_DBC, DEFAULT_SIGNALS, CanDecoder
 from replay.errors import DRIVE_ERRORS, EXIT_SOME_FAILED, DriveError
@@ -63,6 +66,8 @@ class LabelledDrive:
     labels: tuple[str, ...]
     feature_names: tuple[str, ...]
     feature_units: tuple[str, ...]
+    #: each frame's external states (rc, ecs, tcs): the DSS members the arbiter is trained under
+    external: tuple[tuple[str, str, str], ...] = ()
 
 
 def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, settings: Settings, *,
@@ -71,6 +76,7 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
     """Every frame's features (the replay's steps 1-6) and its label."""
     times: list[np.ndarray] = []
     rows: list[np.ndarray] = []
+    external: list[tuple[str, str, str]] = []
     check_drive(drive_path)
     with open_drive(drive_path, topics, timeline=settings.timeline) as drive:
         require_overlap(truth, drive)
@@ -78,19 +84,22 @@ def labelled_drive(drive_path: Path, truth: Labels, decoder: CanDecoder, setting
         for block in front.blocks(drive):
             times.append(block.aligned.observations.t_ns)
             rows.append(block.features)
+            external.extend(zip(block.external.rc, block.external.ecs, block.external.tcs, strict=True))
     if not rows:
         raise DriveError(f"{drive_path}: no observation frames could be formed")
     extractor = front.features.extractor
     t_ns = np.concatenate(times)
     return LabelledDrive(drive_path, np.vstack(rows), tuple(truth.truth_at(t_ns)),
-                         tuple(extractor.names), tuple(extractor.units))
+                         tuple(extractor.names), tuple(extractor.units), tuple(external))
 
 
 def without_map_features(drive: LabelledDrive) -> LabelledDrive:
-    """The drive's features of set 1 only (CAN and Kalman state; no map-relative feature)."""
+    """The drive's features of set 1 only (CAN and Kalman state; no map-relative feature), and RC
+    Unknown at every frame: models for drives without a map run with every metastate in the DSS."""
     cols = [drive.feature_names.index(n) for n in FEATURE_SET_1]
     return dataclasses.replace(drive, features=drive.features[:, cols], feature_names=FEATURE_SET_1,
-                               feature_units=tuple(drive.feature_units[i] for i in cols))
+                               feature_units=tuple(drive.feature_units[i] for i in cols),
+                               external=tuple((RC_UNKNOWN, ecs, tcs) for _, ecs, tcs in drive.external))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -146,6 +155,24 @@ def fits_on(engine: Engine, jobs: Sequence[FitJob]) -> list[FitResult]:
                                 f"{result.reason}")
         results[index] = result
     return [results[i] for i in range(len(jobs))]
+
+
+def with_arbiter(models: MetastateModels, drives: Sequence[LabelledDrive], settings: Settings, *,
+                 quiet: bool = False) -> MetastateModels:
+    """*models* with the carry DSS's arbiter fitted on the training drives (estimator/arbiter.py):
+    the DSS of these settings and the shipped DSS configuration, as the replay runs it."""
+    config = DssConfiguration.load()
+    trained = set(models.maneuvers)
+    runs = [(d.features, d.labels,
+             [tuple(m for m in config.members_for(*states) if m in trained) for states in d.external])
+            for d in drives]
+    dss = settings.dss
+    arbiter = train_arbiter(models, runs, window_frames=dss.window_frames(settings.align.rate_hz),
+                            evidence_scale=dss.evidence_scale, switch_margin=dss.switch_margin,
+                            duration_scale=dss.duration_scale, entry_margins=dss.entry_margins)
+    if not quiet:
+        print(f"arbiter: {sum(len(d.labels) for d in drives)} frames, {len(arbiter.classes)} maneuvers")
+    return dataclasses.replace(models, arbiter=arbiter)
 
 
 def train_command(args: argparse.Namespace) -> int:
@@ -205,6 +232,8 @@ def _train_on(engine: Engine, args: argparse.Namespace, refs: list[DriveRef], sh
         drives=[str(d.path) for d in drives], fsm=fsm, feature_set=FEATURE_SET_VERSION,
         map_fits=lambda jobs: fits_on(engine, jobs),
     )
+    if not getattr(args, "no_arbiter", False):
+        models = with_arbiter(models, drives, settings, quiet=args.quiet)
     inputs = [InputFile.of("dbc", args.dbc or DEFAULT_DBC),
               InputFile.of("signals", args.signals or DEFAULT_SIGNALS)]
     provenance = {
