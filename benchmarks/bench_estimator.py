@@ -72,14 +72,14 @@ def sample_drive(models: MetastateModels, frames: int, seed: int) -> np.ndarray:
 
 
 def online_rate(models: MetastateModels, x: np.ndarray, mode: str, window: int | None, repeats: int,
-                block: int | None = None, compiled: bool = True) -> float:
+                block: int | None = None, compiled: bool = True, use_arbiter: bool = True) -> float:
     """Frames/s, best of *repeats* runs (the machine is shared: the best run is the least disturbed).
 
     *block* None: ``Dss.step`` frame by frame; else ``Dss.step_block`` on blocks of that size.
     """
     best = np.inf
     for _ in range(repeats):
-        dss = Dss(models, mode=mode, window_frames=window)  # type: ignore[arg-type]
+        dss = Dss(models, mode=mode, window_frames=window, use_arbiter=use_arbiter)  # type: ignore[arg-type]
         start = time.process_time()  # this process's CPU: other jobs on the machine do not count
         if block is None:
             for row in x:
@@ -136,6 +136,9 @@ def main() -> None:
             if accel.kernels is not None:
                 compiled = online_rate(models, x, mode, window, args.repeats, args.block)
                 line += f", compiled {compiled:9.0f} ({compiled / rates[(mode, window)]:.1f}x)"
+                if mode == "carry" and models.arbiter is not None:  # the arbiter's cost, same run
+                    plain = online_rate(models, x, mode, window, args.repeats, args.block, use_arbiter=False)
+                    line += f"; without the arbiter {plain:9.0f} (the arbiter: {compiled / plain:.2f}x)"
             print(line)
     total, mean = literal_seconds(models, x, args.literal_samples)
     online = len(x) / rates[("reset", None)]

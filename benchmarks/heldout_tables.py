@@ -1,9 +1,10 @@
 """The held-out figures of issue 13 for one model file, from the cached drives of benchmarks/tune.py.
 
 Both DSS modes at every scored-sequence limit (0 = since reset, 2, 3, 5, 8 s), the default without
-its arbiter (when the model file has one), the default with every metastate always in the DSS (the map's features kept) and without a map (the drives replayed
-without it: ``tune.py cache --no-map``), both modes in the other label convention
-(``standing-link``), and the default per map area and per car; printed and written as JSON::
+its arbiter (when the model file has one), the default with every metastate always in the DSS (the
+map's features kept) and without a map (the drives replayed without it: ``tune.py cache
+--no-map``), both modes in the other label convention (``standing-link``), and the default per map
+area and per car; printed and written as JSON::
 
     python benchmarks/tune.py cache corpus/heldout && python benchmarks/tune.py cache --no-map corpus/heldout
     python benchmarks/heldout_tables.py estimator/data/models.npz heldout.json [--folder corpus/heldout]

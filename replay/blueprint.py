@@ -48,8 +48,10 @@ def _axis(focus_ns: tuple[int, int] | None) -> rrb.TimeAxis | None:
 
 
 def likelihood_panels(maneuvers: Sequence[str], have_truth: bool, *, root: str = "", suffix: str = "",
-                      focus_ns: tuple[int, int] | None = None) -> list[rrb.Container | rrb.View]:
-    """Why the estimate won: posterior and margin with its parts first; the raw traces after them.
+                      focus_ns: tuple[int, int] | None = None,
+                      arbiter: bool = False) -> list[rrb.Container | rrb.View]:
+    """Why the estimate won: posterior (and the arbiter's probabilities, when the estimate follows
+    an arbiter) and margin with its parts first; the raw traces after them.
 
     *root* prefixes every path (a compare recording's ``/compare/<name>``), *suffix* every name;
     *focus_ns* zooms the plots to that (start, end) time.
@@ -65,8 +67,15 @@ def likelihood_panels(maneuvers: Sequence[str], have_truth: bool, *, root: str =
         name="Margin over the runner-up (nats) and each feature's part" + suffix,
         plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.LeftTop), axis_x=axis,
     )
+    why: list[rrb.View] = [posterior]
+    if arbiter:
+        why.append(rrb.TimeSeriesView(
+            origin=root + ep.DSS_ARBITER_ROOT, contents=[root + ep.arbiter_path(m) for m in maneuvers],
+            name="Arbiter: what the estimate follows" + suffix,
+            plot_legend=rrb.PlotLegend(corner=rrb.Corner2D.LeftTop), axis_x=axis,
+        ))
     panels: list[rrb.Container | rrb.View] = [
-        rrb.Vertical(posterior, margin, name="Why" + suffix, row_shares=[1, 1])]
+        rrb.Vertical(*why, margin, name="Why" + suffix, row_shares=[1] * (len(why) + 1))]
     if have_truth:
         panels.append(rrb.TimeSeriesView(
             origin=root + "/truth", contents=[root + ep.TRUTH_MARGIN, root + ep.TRUTH_EXPLAIN_ROOT + "/**"],
@@ -99,13 +108,14 @@ def state_views(have_truth: bool, focus_ns: tuple[int, int] | None = None) -> rr
 
 def default_blueprint(maneuvers: Sequence[str], cameras: Sequence[str], have_truth: bool, *,
                       tiles: bool = True, focus_ns: tuple[int, int] | None = None,
-                      span_ns: tuple[int, int] | None = None) -> rrb.Blueprint:
+                      span_ns: tuple[int, int] | None = None, arbiter: bool = False) -> rrb.Blueprint:
     """Build the default blueprint for a drive with *cameras* (names) and, if *have_truth*, labels.
 
     Send it with the recording: ``stream.send_blueprint(default_blueprint(...))``. *focus_ns*
     (start, end): the time panel selects that span and the plots show only it (what a report's
     "open the recording at this stretch" blueprint file holds). *span_ns*: the drive's time span,
     which the state lanes show whole (a state timeline view shows a few seconds by default).
+    *arbiter*: the estimate follows the model file's arbiter (its probabilities get a plot).
     """
     camera_views = [rrb.Spatial2DView(origin=ep.camera_path(name), name=f"Camera {name}") for name in cameras]
     left_bottom: rrb.Container | rrb.View
@@ -132,7 +142,8 @@ def default_blueprint(maneuvers: Sequence[str], cameras: Sequence[str], have_tru
     return rrb.Blueprint(
         rrb.Vertical(
             rrb.Horizontal(map_view(tiles),
-                           rrb.Tabs(*likelihood_panels(maneuvers, have_truth, focus_ns=focus_ns or span_ns),
+                           rrb.Tabs(*likelihood_panels(maneuvers, have_truth, focus_ns=focus_ns or span_ns,
+                                                       arbiter=arbiter),
                                     *signals, active_tab=0),
                            column_shares=[1, 1]),
             rrb.Horizontal(left_bottom, state_views(have_truth, focus_ns or span_ns), column_shares=[2, 3]),

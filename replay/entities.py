@@ -41,6 +41,9 @@ DSS_MEMBERS: Final = "/dss/members"
 DSS_EVENTS: Final = "/dss/events"
 #: Scalars: posterior probability of each DSS member, normalised over the members at that frame.
 DSS_POSTERIOR_ROOT: Final = "/dss/posterior"
+#: Scalars: the arbiter's probability of each DSS member, normalised over the members (beyond the
+#: contract: what the estimate follows when the model file has an arbiter).
+DSS_ARBITER_ROOT: Final = "/dss/arbiter"
 #: Scalars: log-likelihood margin of the estimate over the best other member.
 DSS_MARGIN: Final = "/dss/margin"
 #: Scalars: each feature's part of that margin (docs/ESTIMATOR.md, "Attribution").
@@ -107,6 +110,12 @@ def loglik_path(maneuver: str) -> str:
 
 
 @functools.lru_cache(maxsize=1024)
+def arbiter_path(maneuver: str) -> str:
+    """``/dss/arbiter/<Maneuver>``: the arbiter's probability of a member (estimator/arbiter.py),
+    normalised over the members, while it is in the DSS (recordings of models with an arbiter)."""
+    return f"{DSS_ARBITER_ROOT}/{_part(maneuver)}"
+
+
 def posterior_path(maneuver: str) -> str:
     """``/dss/posterior/<Maneuver>``: a member's posterior probability while it is in the DSS."""
     return f"{DSS_POSTERIOR_ROOT}/{_part(maneuver)}"

@@ -102,6 +102,9 @@ class DssFrames:
     frames_scored: np.ndarray | None = None
     #: the estimate is the arbiter's choice (estimator/arbiter.py), not the posterior's argmax
     arbitrated: bool = False
+    #: (n, K) the arbiter's probability of each member, normalised over the members (NaN for
+    #: non-members; None without an arbiter)
+    arbiter: np.ndarray | None = None
 
     def step(self, i: int) -> DssStep:
         members = self.members[i]
@@ -368,6 +371,7 @@ class DssStage:
         column = {m: i for i, m in enumerate(self._maneuvers)}
         loglik = np.full((n, k), np.nan)
         posterior = np.full((n, k), np.nan)
+        arbiter = np.full((n, k), np.nan) if self.dss.arbiter is not None else None
         members: list[tuple[str, ...]] = []
         estimate: list[str] = []
         predicted: list[str | None] = []
@@ -386,6 +390,8 @@ class DssStage:
             cols = np.array([column[m] for m in run.members], dtype=np.intp)
             loglik[start:end, cols] = run.loglik
             posterior[start:end, cols] = run.posterior
+            if arbiter is not None and run.arbiter is not None:
+                arbiter[start:end, cols] = run.arbiter
             members.extend([run.members] * (end - start))
             estimate.extend(run.estimate)
             predicted.extend(run.predicted_next)
@@ -394,7 +400,7 @@ class DssStage:
                 frames_scored[start:end] = run.frames_scored
             start = end
         return DssFrames(self._maneuvers, members, estimate, predicted, loglik, posterior, scored,
-                         frames_scored, arbitrated=self.dss.arbiter is not None)
+                         frames_scored, arbitrated=arbiter is not None, arbiter=arbiter)
 
     def _reconfigure(self, external: dict[str, str], t_ns: int, frame: int) -> list[DssEvent]:
         """Graft and prune towards the DSS configuration of these external states."""

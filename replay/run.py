@@ -170,8 +170,10 @@ def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_trut
                     else f"replay-{drive.path.name}")
     stream = rr.RecordingStream("replay", recording_id=recording_id)
     cameras = [camera_name(topic) for topic in drive.streams.get("camera", [])]
+    dss = setup.settings.dss
+    arbitrated = setup.models.arbiter is not None and dss.arbiter and dss.mode == "carry"
     blueprint = default_blueprint(setup.models.maneuvers, cameras, have_truth, tiles=tiles,
-                                  span_ns=(drive.start_ns, drive.end_ns))
+                                  span_ns=(drive.start_ns, drive.end_ns), arbiter=arbitrated)
     sinks: list[rr.FileSink | rr.GrpcSink | rr.GrpcServerSink] = [rr.FileSink(str(path))]
     if spawn:
         rr.spawn(connect=False)

@@ -13,7 +13,9 @@ schema)::
     rc, ecs, tcs, rc_way_id, rc_intersection_id,      the external states and the RC's basis
       rc_intersection_distance_m,
     members, estimate, predicted, truth,              the DSS: members (list), eq. 1's estimate, ...
-    loglik_<Maneuver>, posterior_<Maneuver>, margin,  NaN where the maneuver is not a member
+    loglik_<Maneuver>, posterior_<Maneuver>,          NaN where the maneuver is not a member
+      arbiter_<Maneuver>, margin                      (arbiter_*: the arbiter's probabilities,
+                                                      NaN for models without one)
     scored, feature_<name>                            False: a non-finite feature held the frame
 
 :class:`TeeSink` sends the blocks to several sinks (a recording and the tables in one pass).
@@ -136,6 +138,7 @@ class TableSink:
             pa.field("predicted", pa.string()), pa.field("truth", pa.string()),
             *(pa.field(f"loglik_{m}", pa.float64()) for m in self.maneuvers),
             *(pa.field(f"posterior_{m}", pa.float64()) for m in self.maneuvers),
+            *(pa.field(f"arbiter_{m}", pa.float64()) for m in self.maneuvers),
             pa.field("margin", pa.float64()), pa.field("scored", pa.bool_()),
             *(pa.field(f"feature_{snake(f)}", pa.float64()) for f in self.feature_names),
         ]
@@ -186,6 +189,9 @@ class TableSink:
             columns[f"loglik_{m}"] = dss.loglik[:, k]
         for k, m in enumerate(self.maneuvers):
             columns[f"posterior_{m}"] = dss.posterior[:, k]
+        arbiter = dss.arbiter if dss.arbiter is not None else np.full_like(dss.posterior, np.nan)
+        for k, m in enumerate(self.maneuvers):
+            columns[f"arbiter_{m}"] = arbiter[:, k]
         columns["margin"] = winner_margin(dss.loglik, dss.estimate, self.maneuvers)
         columns["scored"] = dss.scored
         for j, f in enumerate(self.feature_names):

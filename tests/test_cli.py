@@ -19,6 +19,7 @@ import textwrap
 from collections.abc import Iterator
 from pathlib import Path
 
+import numpy as np
 import pytest
 from kinematics import lane_change, left_turn, right_turn, stop, straight
 from rrd_helpers import (
@@ -256,6 +257,34 @@ def test_train_without_map_features_writes_models_of_feature_set_1(
     assert no_map.feature_names == FEATURE_SET_1 and len(no_map.feature_units) == len(FEATURE_SET_1)
     with_map = MetastateModels.load(models)  # the same drive, every feature
     assert no_map.maneuvers == with_map.maneuvers and len(with_map.feature_names) > len(FEATURE_SET_1)
+    # the twin's arbiter reads the twin's features (set 1) and was fitted with every metastate
+    assert no_map.arbiter is not None and not no_map.arbiter.problems(len(FEATURE_SET_1))
+
+
+def test_train_fits_the_arbiter_unless_told_not_to(
+    capsys: pytest.CaptureFixture[str], corpus: Path, models: Path, drive: Path, tmp_path: Path
+) -> None:
+    """``replay train`` fits the carry DSS's arbiter after the HMMs (estimator/arbiter.py);
+    ``--no-arbiter`` writes the same HMMs without one, and a replay then takes the posterior's
+    argmax; ``--set dss.arbiter=false`` does the same with a model file that has one."""
+    trained = MetastateModels.load(models)
+    assert trained.arbiter is not None
+    assert set(trained.arbiter.classes) <= set(trained.maneuvers) and "Straight" in trained.arbiter.classes
+    out = tmp_path / "plain.npz"
+    code, _out, err = run_cli(capsys, "train", corpus / "train.mcap", "-o", out, "-q", "--no-arbiter")
+    assert code == 0, err
+    plain = MetastateModels.load(out)
+    assert plain.arbiter is None
+    for m in trained.maneuvers:
+        np.testing.assert_array_equal(plain.params[m].means, trained.params[m].means)
+    scores = {}
+    for name, options in (("arbiter", ["--models", models]), ("plain", ["--models", out]),
+                          ("ignored", ["--models", models, "--set", "dss.arbiter=false"])):
+        code, printed, err = run_cli(capsys, drive, *options, "-o", tmp_path / f"{name}.rrd")
+        assert code == 0, err
+        scores[name] = [line for line in printed.splitlines() if line.startswith("frame accuracy")]
+        assert len(scores[name]) == 1, printed
+    assert scores["plain"] == scores["ignored"]
 
 
 # --- success ------------------------------------------------------------------------------------

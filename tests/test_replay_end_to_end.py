@@ -206,6 +206,21 @@ def test_loglik_series_for_every_member_of_every_dss(replayed: Replayed) -> None
 
 
 @pytest.mark.slow
+def test_the_arbiter_probabilities_are_there_while_a_member_and_sum_to_one(replayed: Replayed) -> None:
+    """Both models have an arbiter (replay train fits one): ``/dss/arbiter/<Maneuver>`` is logged
+    exactly while the maneuver is a member, and the members' values sum to 1 at every frame."""
+    members = members_per_frame(replayed)
+    total = [0.0] * len(members)
+    for maneuver in sorted(set().union(*members)):
+        rows = replayed.entities[ep.arbiter_path(maneuver)].rows
+        valued = {r["frame"]: r["Scalars:scalars"][0] for r in rows if r["Scalars:scalars"]}
+        assert set(valued) == {f for f, m in enumerate(members) if maneuver in m}, maneuver
+        for frame, value in valued.items():
+            total[frame] += value
+    assert all(abs(t - 1.0) < 1e-6 for t in total)
+
+
+@pytest.mark.slow
 def test_members_follow_the_dss_configuration(replayed: Replayed) -> None:
     """Each frame's DSS is the configuration's set for that frame's RC, ECS and TCS."""
     config = DssConfiguration.load()

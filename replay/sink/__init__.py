@@ -157,6 +157,7 @@ class RerunSink:
         self._flush_every = flush_every_frames
         self._pending_frames = 0
         self.frames = 0
+        self._arbiter_styled = False
         stream.set_log_time_enabled(False)
         stream.set_log_tick_enabled(False)
         self._log_styles()
@@ -187,6 +188,11 @@ class RerunSink:
     def add(self, block: ResultBlock) -> None:
         if self.frames == 0 and len(block):  # the drive's start: its first frame, not a declared time
             self.stream.send_recording_start_time_nanos(int(block.observations.t_ns[0]))
+        if block.dss.arbiter is not None and not self._arbiter_styled:  # models with an arbiter
+            self._arbiter_styled = True
+            for maneuver in self.maneuvers:
+                style = rr.SeriesLines(colors=[maneuver_color(maneuver)], names=[maneuver])
+                self.stream.log(ep.arbiter_path(maneuver), style, static=True)
         for view in self.views:
             view.add(block)
         self.frames += len(block)

@@ -337,16 +337,20 @@ class PosteriorView:
     def __init__(self, maneuvers: Sequence[str]) -> None:
         self.maneuvers = tuple(maneuvers)
         self.posterior = GappedSeries([ep.posterior_path(m) for m in maneuvers])
+        self.arbiter = GappedSeries([ep.arbiter_path(m) for m in maneuvers])
         self.margin = ScalarSeries([ep.DSS_MARGIN])
 
     def add(self, block: ResultBlock) -> None:
         frames, times = _frames_times(block)
         self.posterior.add(frames, times, block.dss.posterior)
+        if block.dss.arbiter is not None:
+            self.arbiter.add(frames, times, block.dss.arbiter)
         margin = winner_margin(block.dss.loglik, block.dss.estimate, self.maneuvers)
         self.margin.add(frames, times, margin[:, None])
 
     def flush(self, stream: rr.RecordingStream) -> None:
         self.posterior.flush(stream)
+        self.arbiter.flush(stream)
         self.margin.flush(stream)
 
 
