@@ -124,6 +124,16 @@ class Arbiter:
         out[:, [_INDEX[m] for m in self.classes]] = scores
         return out
 
+    def contributions(self, inputs: np.ndarray, winner: str, loser: str) -> tuple[np.ndarray, float] | None:
+        """Each input's part of the log-odds of *winner* over *loser* at each frame, (n, D), and the
+        intercepts' part: they sum to ``log_proba[winner] - log_proba[loser]`` exactly (a linear
+        rule decomposes without approximation). None when either was never trained."""
+        if winner not in self.classes or loser not in self.classes:
+            return None
+        a, b = self.classes.index(winner), self.classes.index(loser)
+        z = (np.asarray(inputs, dtype=np.float64) - self.input_mean) / self.input_std
+        return z * (self.coef[a] - self.coef[b]), float(self.intercept[a] - self.intercept[b])
+
     def decide(self, log_proba: np.ndarray, members: Sequence[str], current: str) -> list[str]:
         """The estimate of each frame: the member with the highest log-probability, held until
         another member leads it by ``margin`` (Straight is entered at once); *current* is the

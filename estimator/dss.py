@@ -116,6 +116,9 @@ class DssBlock:
     #: (n, M) the arbiter's probability of each member, normalised over the members (None without
     #: an arbiter; a held frame repeats the previous row)
     arbiter: np.ndarray | None = None
+    #: (n, D) the arbiter's inputs (estimator.arbiter.arbiter_inputs; NaN on a held frame): what
+    #: an explanation decomposes its choice over
+    arbiter_inputs: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.estimate)
@@ -329,8 +332,8 @@ class Dss:
         best = scores.index(peak)
         if self.arbiter is not None:
             posterior_row = np.array([weights], dtype=np.float64) / total
-            chosen, _ = self._arbitrate(x[None, :], posterior_row, self._bank.increment[None, :],
-                                        self._estimate)
+            chosen, _, _ = self._arbitrate(x[None, :], posterior_row, self._bank.increment[None, :],
+                                           self._estimate)
             self._estimate = chosen[0]
         elif self.mode == "reset" or self._estimate not in members:
             self._estimate = members[best]
@@ -364,6 +367,8 @@ class Dss:
         frames_scored = np.empty((n, len(self._all)), dtype=np.int64)
         evidence = np.full((n, len(self._all)), np.nan)
         arbiter = np.full((n, m), np.nan) if self.arbiter is not None else None
+        inputs = (np.full((n, self.arbiter.input_mean.shape[0]), np.nan) if self.arbiter is not None
+                  else None)
         # runs of frames that are all scored or all held (usually the whole block is one run)
         bounds = [0, *(np.flatnonzero(scored[1:] != scored[:-1]) + 1).tolist(), n] if n else [0]
         for t, end in itertools.pairwise(bounds):
@@ -378,7 +383,8 @@ class Dss:
             else:
                 before = self._bank.frames_scored
                 self._score_run(x[t:end], loglik[t:end], posterior[t:end], estimate, t, compiled,
-                                evidence[t:end], arbiter[t:end] if arbiter is not None else None)
+                                evidence[t:end], arbiter[t:end] if arbiter is not None else None,
+                                inputs[t:end] if inputs is not None else None)
                 grown = before[None, :] + np.arange(1, end - t + 1)[:, None]
                 window = self._bank.window_frames
                 frames_scored[t:end] = np.minimum(grown, window) if window else grown
@@ -386,14 +392,15 @@ class Dss:
         if arbiter is not None and not scored.all():  # a held frame repeats the previous row
             arbiter = _hold_rows(arbiter)
         return DssBlock(members, loglik, posterior, estimate, predicted, scored, frames_scored, evidence,
-                        arbiter)
+                        arbiter, inputs)
 
     def _score_run(self, x: np.ndarray, loglik: np.ndarray, posterior: np.ndarray,
                    estimate: list[str], offset: int, compiled: bool,
-                   evidence_out: np.ndarray | None = None, arbiter_out: np.ndarray | None = None) -> None:
+                   evidence_out: np.ndarray | None = None, arbiter_out: np.ndarray | None = None,
+                   inputs_out: np.ndarray | None = None) -> None:
         """Score consecutive finite rows *x*; fill *loglik*, *posterior*, *estimate* (from *offset*),
-        *evidence_out* (every trained metastate's one-frame evidence) and *arbiter_out* (the
-        arbiter's member probabilities)."""
+        *evidence_out* (every trained metastate's one-frame evidence), *arbiter_out* (the
+        arbiter's member probabilities) and *inputs_out* (its inputs)."""
         if self._rescore_frames:
             for row in x:
                 self._buffer.append(row.copy())
@@ -419,11 +426,13 @@ class Dss:
         before = self._estimate
         self._carry_run(evidence, posterior, estimate, offset, compiled)
         if self.arbiter is not None:
-            chosen, proba = self._arbitrate(x, posterior, all_inc, before)
+            chosen, proba, inputs = self._arbitrate(x, posterior, all_inc, before)
             estimate[offset:offset + len(x)] = chosen
             self._estimate = chosen[-1]
             if arbiter_out is not None:
                 arbiter_out[:] = proba
+            if inputs_out is not None:
+                inputs_out[:] = inputs
 
     def _carry_run(self, evidence: np.ndarray, posterior: np.ndarray, estimate: list[str], offset: int,
                    compiled: bool) -> None:
@@ -464,10 +473,10 @@ class Dss:
         self._estimate = current
 
     def _arbitrate(self, x: np.ndarray, posterior: np.ndarray, evidence: np.ndarray,
-                   current: str) -> tuple[list[str], np.ndarray]:
+                   current: str) -> tuple[list[str], np.ndarray, np.ndarray]:
         """The arbiter's estimate of each frame of a run, from the raw features (n, F), the
-        members' posterior (n, members) and every trained metastate's evidence (n, K); and its
-        probability of each member, normalised over the members (n, members)."""
+        members' posterior (n, members) and every trained metastate's evidence (n, K); its
+        probability of each member, normalised over the members (n, members); its inputs (n, D)."""
         arbiter = self.arbiter
         assert arbiter is not None
         n = len(x)
@@ -477,13 +486,14 @@ class Dss:
         all_evidence = np.full((n, len(MANEUVERS)), -np.inf)
         all_evidence[:, self._vocab_of_bank] = evidence
         z = (x - self.models.feature_mean) / self.models.feature_std
-        log_proba = arbiter.log_proba(arbiter_inputs(log_post, all_evidence, z))
+        inputs = arbiter_inputs(log_post, all_evidence, z)
+        log_proba = arbiter.log_proba(inputs)
         members = log_proba[:, self._member_vocab]
         with np.errstate(invalid="ignore"):  # a member the arbiter never saw trained: probability 0
             proba = np.exp(members - members.max(axis=1, keepdims=True))
         proba = np.nan_to_num(proba, nan=0.0)
         proba /= np.maximum(proba.sum(axis=1, keepdims=True), 1e-300)
-        return arbiter.decide(log_proba, self._members, current), proba
+        return arbiter.decide(log_proba, self._members, current), proba, inputs
 
     def _hold(self, x: np.ndarray) -> DssStep:
         """A frame with a non-finite feature is not scored (it would poison every recursion)."""

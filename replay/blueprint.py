@@ -170,9 +170,11 @@ def _time_panel(focus_ns: tuple[int, int] | None = None) -> rrb.TimePanel:
 
 def compare_blueprint(names: Sequence[str], maneuvers: Sequence[str], cameras: Sequence[str],
                       have_truth: bool, *, tiles: bool = True,
-                      span_ns: tuple[int, int] | None = None) -> rrb.Blueprint:
+                      span_ns: tuple[int, int] | None = None,
+                      arbiters: Sequence[bool] = (False, False)) -> rrb.Blueprint:
     """The layout of a compare recording: both estimates, where they differ and the truth on top;
-    each side's why (posterior, margin and its parts) in a tab of its own."""
+    each side's why (posterior, the arbiter's probabilities where *arbiters* says that side's
+    estimate follows one, margin and its parts) in a tab of its own."""
     axis = _axis(span_ns)
     roots = [f"{ep.COMPARE_ROOT}/{name}" for name in names]
     top = [root + ep.DSS_ESTIMATE for root in roots] + [ep.COMPARE_DIFFERS]
@@ -190,8 +192,9 @@ def compare_blueprint(names: Sequence[str], maneuvers: Sequence[str], cameras: S
             for name, root in zip(names, roots, strict=True)))
     else:
         maps = map_view(tiles=False)
-    panels = [likelihood_panels(maneuvers, have_truth, root=root, suffix=f": {name}", focus_ns=span_ns)
-              for root, name in zip(roots, names, strict=True)]
+    panels = [likelihood_panels(maneuvers, have_truth, root=root, suffix=f": {name}", focus_ns=span_ns,
+                                arbiter=arbiter)
+              for root, name, arbiter in zip(roots, names, arbiters, strict=True)]
     why = rrb.Tabs(*(panel for pair in zip(*panels, strict=True) for panel in pair), active_tab=0)
     camera: list[rrb.View] = [rrb.Spatial2DView(origin=ep.camera_path(c), name=f"Camera {c}")
                               for c in cameras]

@@ -549,15 +549,17 @@ def compare_command(args: argparse.Namespace) -> int:
         with atomic_write(out, verify=verify_rrd, what="recording", pipe=True) as partial:
             stream = rr.RecordingStream("replay", recording_id=compare_recording_id(drive_path, setups))
             cameras = [camera_name(t) for t in drive_a.streams.get("camera", [])]
+            arbiters = [s.arbitrated for s in setups]
             blueprint = compare_blueprint(names, setups[0].models.maneuvers, cameras, truth is not None,
-                                          tiles=tiles, span_ns=(drive_a.start_ns, drive_a.end_ns))
+                                          tiles=tiles, span_ns=(drive_a.start_ns, drive_a.end_ns),
+                                          arbiters=arbiters)
             stream.set_sinks(rr.FileSink(str(partial)), default_blueprint=blueprint)
             stream.send_recording_name(f"{drive_path.stem}: {names[0]} vs {names[1]}")
             stream.send_recording_start_time_nanos(drive_a.start_ns)
             sink = CompareSink(stream, names, setups, [p.features.names for p in pipelines], drive=drive_path,
                                tiles=tiles)
             evaluators = [DriveEvaluator(truth.intervals) if truth is not None else None for _ in sides]
-            explainers = [StretchExplainer() for _ in sides]
+            explainers = [StretchExplainer(s.models.arbiter, s.models.feature_names) for s in setups]
             frames = 0
             for block_a, block_b in _zip_blocks(pipelines):
                 sink.add(block_a, block_b)

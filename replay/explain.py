@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from estimator.arbiter import Arbiter, input_names
 from estimator.attribution import MarginSummary, runner_up, summarise
 
 if TYPE_CHECKING:
@@ -76,9 +77,16 @@ class StretchExplainer:
     summarise each mismatch stretch of the drive's evaluation (:meth:`attach`).
 
     Memory: the parts of every metastate at mismatch frames only.
+
+    With the model file's *arbiter* (and its models' *feature_names*), a stretch whose estimates
+    the arbiter chose also gets the arbiter's reasons: each input's part of its log-odds of the
+    estimate over the compared maneuver (:meth:`estimator.arbiter.Arbiter.contributions`).
     """
 
-    def __init__(self) -> None:
+    def __init__(self, arbiter: Arbiter | None = None, feature_names: Sequence[str] = ()) -> None:
+        self.arbiter = arbiter
+        self.input_names = input_names(feature_names) if arbiter is not None else ()
+        self._inputs: list[np.ndarray] = []  # (m, D) the arbiter's inputs at mismatch frames
         self._frames: list[np.ndarray] = []
         self._parts: list[np.ndarray] = []  # (m, K, P)
         self._loglik: list[np.ndarray] = []  # (m, K) DSS log-likelihood, NaN for non-members
@@ -99,6 +107,8 @@ class StretchExplainer:
         self._parts.append(block.explain.parts[wrong])
         self._loglik.append(block.dss.loglik[wrong])
         self._posterior.append(block.dss.posterior[wrong])
+        if self.arbiter is not None and block.dss.arbiter_inputs is not None:
+            self._inputs.append(block.dss.arbiter_inputs[wrong])
 
     def summary(self, segment: MismatchSegment) -> tuple[MarginSummary | None, str]:
         """The stretch's :class:`MarginSummary` (None when nothing can be compared) and its line."""
@@ -129,7 +139,29 @@ class StretchExplainer:
         summary = summarise(self.maneuvers[winner], self.maneuvers[loser], margin, self.part_names,
                             float(np.nanmean(posterior[compared, winner])),
                             float(np.nanmean(posterior[compared, loser])), arbitrated=self.arbitrated)
-        return summary, prefix + summary.describe()
+        return summary, prefix + summary.describe() + self._arbiter_reasons(inside, summary)
+
+    def _arbiter_reasons(self, inside: np.ndarray, summary: MarginSummary, top: int = 4) -> str:
+        """``; the arbiter's log-odds of A over B +2.3: feature/... +1.9, ...`` (mean over the
+        stretch's frames), or "" when the arbiter did not choose these estimates."""
+        if self.arbiter is None or not self.arbitrated or not self._inputs:
+            return ""
+        inputs = np.concatenate(self._inputs)
+        if len(inputs) != len(inside):
+            return ""
+        rows = inputs[inside]
+        rows = rows[np.all(np.isfinite(rows), axis=1)]
+        parts = self.arbiter.contributions(rows, summary.winner, summary.loser) if len(rows) else None
+        if parts is None:
+            return ""
+        per_input, intercept = parts[0].mean(axis=0), parts[1]
+        order = np.argsort(-np.abs(per_input), kind="stable")[:top]
+        items = [f"{self.input_names[i]} {per_input[i]:+.1f}" for i in order.tolist()]
+        rest = float(per_input.sum() - per_input[order].sum())
+        total = float(per_input.sum()) + intercept
+        return (f"; the arbiter's log-odds of {summary.winner} over {summary.loser} {total:+.1f}: "
+                f"{', '.join(items)}, {len(per_input) - len(order)} other inputs {rest:+.1f}, "
+                f"base rate {intercept:+.1f}")
 
     def attach(self, evaluation: DriveEvaluation) -> DriveEvaluation:
         """*evaluation* with each mismatch stretch's attribution and explanation filled in."""

@@ -105,6 +105,8 @@ class DssFrames:
     #: (n, K) the arbiter's probability of each member, normalised over the members (NaN for
     #: non-members; None without an arbiter)
     arbiter: np.ndarray | None = None
+    #: (n, D) the arbiter's inputs (NaN on a held frame; None without an arbiter)
+    arbiter_inputs: np.ndarray | None = None
 
     def step(self, i: int) -> DssStep:
         members = self.members[i]
@@ -372,6 +374,8 @@ class DssStage:
         loglik = np.full((n, k), np.nan)
         posterior = np.full((n, k), np.nan)
         arbiter = np.full((n, k), np.nan) if self.dss.arbiter is not None else None
+        inputs = (np.full((n, self.dss.arbiter.input_mean.shape[0]), np.nan) if self.dss.arbiter is not None
+                  else None)
         members: list[tuple[str, ...]] = []
         estimate: list[str] = []
         predicted: list[str | None] = []
@@ -392,6 +396,8 @@ class DssStage:
             posterior[start:end, cols] = run.posterior
             if arbiter is not None and run.arbiter is not None:
                 arbiter[start:end, cols] = run.arbiter
+            if inputs is not None and run.arbiter_inputs is not None:
+                inputs[start:end] = run.arbiter_inputs
             members.extend([run.members] * (end - start))
             estimate.extend(run.estimate)
             predicted.extend(run.predicted_next)
@@ -400,7 +406,8 @@ class DssStage:
                 frames_scored[start:end] = run.frames_scored
             start = end
         return DssFrames(self._maneuvers, members, estimate, predicted, loglik, posterior, scored,
-                         frames_scored, arbitrated=arbiter is not None, arbiter=arbiter)
+                         frames_scored, arbitrated=arbiter is not None, arbiter=arbiter,
+                         arbiter_inputs=inputs)
 
     def _reconfigure(self, external: dict[str, str], t_ns: int, frame: int) -> list[DssEvent]:
         """Graft and prune towards the DSS configuration of these external states."""

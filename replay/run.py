@@ -105,7 +105,9 @@ def run_drive(pipeline: DrivePipeline, sink: Sink, *, quiet: bool = True) -> Dri
     total_s = max((drive.end_ns - drive.start_ns) / 1e9, 0.0)
     progress = Progress(total_s, enabled=not quiet)
     evaluator = DriveEvaluator(pipeline.truth.intervals) if pipeline.truth is not None else None
-    explainer = StretchExplainer() if evaluator is not None and pipeline.explain is not None else None
+    models = pipeline.setup.models
+    explainer = (StretchExplainer(models.arbiter, models.feature_names)
+                 if evaluator is not None and pipeline.explain is not None else None)
     frames = 0
     last_t, last_frame = drive.start_ns, 0
     first_t = drive.start_ns
@@ -170,10 +172,8 @@ def open_recording(path: Path, drive: Drive, setup: EstimatorSetup, *, have_trut
                     else f"replay-{drive.path.name}")
     stream = rr.RecordingStream("replay", recording_id=recording_id)
     cameras = [camera_name(topic) for topic in drive.streams.get("camera", [])]
-    dss = setup.settings.dss
-    arbitrated = setup.models.arbiter is not None and dss.arbiter and dss.mode == "carry"
     blueprint = default_blueprint(setup.models.maneuvers, cameras, have_truth, tiles=tiles,
-                                  span_ns=(drive.start_ns, drive.end_ns), arbiter=arbitrated)
+                                  span_ns=(drive.start_ns, drive.end_ns), arbiter=setup.arbitrated)
     sinks: list[rr.FileSink | rr.GrpcSink | rr.GrpcServerSink] = [rr.FileSink(str(path))]
     if spawn:
         rr.spawn(connect=False)

@@ -67,6 +67,13 @@ class EstimatorSetup:
     def window_frames(self) -> int | None:
         return self.settings.dss.window_frames(self.settings.align.rate_hz)
 
+    @property
+    def arbitrated(self) -> bool:
+        """The estimate follows the model file's arbiter (estimator/arbiter.py): it has one, the
+        DSS runs in carry mode and ``dss.arbiter`` is on."""
+        dss = self.settings.dss
+        return self.models.arbiter is not None and dss.arbiter and dss.mode == "carry"
+
     def for_drive(self, road_map: object) -> EstimatorSetup:
         """The setup of one drive: with no map at all (*road_map* None) and shipped models for
         that case, those; else this one. Models trained with map features lose most of their

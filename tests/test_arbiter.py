@@ -191,3 +191,18 @@ def test_train_arbiter_on_labelled_frames_gives_a_usable_arbiter(shipped: Metast
     used = dataclasses.replace(models, arbiter=arbiter)
     estimates = Dss(used, mode="carry", window_frames=30, initial_members=members[0]).step_block(x).estimate
     assert set(estimates) <= {"Straight", "Stop"}
+
+
+def test_contributions_are_the_exact_parts_of_the_log_odds(shipped: MetastateModels) -> None:
+    arbiter = _random_arbiter(shipped, 8)
+    rng = np.random.default_rng(9)
+    x = rng.normal(0, 1, (50, len(input_names(shipped.feature_names))))
+    parts = arbiter.contributions(x, "Straight", "RightLaneChange")
+    assert parts is not None
+    per_input, intercept = parts
+    lp = arbiter.log_proba(x)
+    np.testing.assert_allclose(per_input.sum(axis=1) + intercept,
+                               lp[:, 0] - lp[:, MANEUVERS.index("RightLaneChange")], atol=1e-9)
+    narrow = dataclasses.replace(arbiter, classes=("Straight", "Stop"), coef=arbiter.coef[:2],
+                                 intercept=arbiter.intercept[:2])
+    assert narrow.contributions(x, "Straight", "RightLaneChange") is None  # never trained

@@ -133,3 +133,44 @@ def test_the_recording_holds_the_parts_and_the_why_of_each_mismatch(tmp_path: Pa
     texts = [row["TextLog:text"][0] for row in entities[ep.EVAL_MISMATCH].rows if row.get("TextLog:text")]
     assert texts and all(". Why: " in text for text in texts)
     assert entities[ep.TRUTH_MARGIN].rows, "the margin over the truth where the estimate is wrong"
+
+
+@pytest.mark.slow
+def test_the_arbiters_reasons_are_its_log_odds_on_the_demo_drive() -> None:
+    """The shipped models' estimates are the arbiter's (estimator/arbiter.py): each mismatch's
+    explanation also gives the arbiter's log-odds of the estimate over the compared maneuver, and
+    that figure is the mean over the stretch of the log-odds computed from the arbiter's own
+    probabilities (the parts printed are its exact decomposition)."""
+    import re
+
+    from estimator.vocabulary import MANEUVERS
+
+    if not DEMO.is_file():
+        pytest.skip("needs the bundled demo drive")
+    pipeline = _pipeline(DEMO)
+    arbiter = pipeline.setup.models.arbiter
+    assert arbiter is not None, "the shipped models have an arbiter"
+    log_proba: dict[int, np.ndarray] = {}
+    for block in pipeline.blocks():
+        assert block.dss.arbitrated and block.dss.arbiter_inputs is not None
+        for frame, row in zip(block.observations.index.tolist(), arbiter.log_proba(block.dss.arbiter_inputs),
+                              strict=True):
+            log_proba[frame] = row
+    pipeline.drive.close()
+    pipeline = _pipeline(DEMO)
+    run = run_drive(pipeline, NullSink())
+    pipeline.drive.close()
+    assert run.evaluation is not None
+    checked = 0
+    for segment in run.evaluation.segments:
+        summary = segment.attribution
+        if summary is None or summary.winner not in arbiter.classes or summary.loser not in arbiter.classes:
+            continue
+        found = re.search(r"the arbiter's log-odds of (\w+) over (\w+) ([+-]\d+\.\d)", segment.explanation)
+        assert found, segment.explanation
+        assert found.group(1, 2) == (summary.winner, summary.loser)
+        w, lo = MANEUVERS.index(summary.winner), MANEUVERS.index(summary.loser)
+        odds = [log_proba[f][w] - log_proba[f][lo] for f in range(segment.start_frame, segment.end_frame)]
+        assert float(found.group(3)) == pytest.approx(np.mean(odds), abs=0.051)
+        checked += 1
+    assert checked >= 5
