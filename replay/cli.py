@@ -246,6 +246,9 @@ def build_train_parser() -> argparse.ArgumentParser:
     parser.add_argument("--no-arbiter", action="store_true",
                         help="train no arbiter: the carry DSS's estimate is then its posterior's argmax "
                         "(estimator/arbiter.py; by default it is fitted on the same drives after the HMMs)")
+    parser.add_argument("--dss-config", type=Path, action="append",
+                        help="DSS configuration TOML the arbiter is fitted under, as the replay will run "
+                        "(default: the shipped estimator/data/dss.toml)")
     from estimator.training import TrainingConfig
 
     config = TrainingConfig()

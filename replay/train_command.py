@@ -157,11 +157,10 @@ def fits_on(engine: Engine, jobs: Sequence[FitJob]) -> list[FitResult]:
     return [results[i] for i in range(len(jobs))]
 
 
-def with_arbiter(models: MetastateModels, drives: Sequence[LabelledDrive], settings: Settings, *,
-                 quiet: bool = False) -> MetastateModels:
+def with_arbiter(models: MetastateModels, drives: Sequence[LabelledDrive], settings: Settings,
+                 config: DssConfiguration, *, quiet: bool = False) -> MetastateModels:
     """*models* with the carry DSS's arbiter fitted on the training drives (estimator/arbiter.py):
-    the DSS of these settings and the shipped DSS configuration, as the replay runs it."""
-    config = DssConfiguration.load()
+    the DSS of these settings and this DSS configuration, as the replay runs it."""
     trained = set(models.maneuvers)
     runs = [(d.features, d.labels,
              [tuple(m for m in config.members_for(*states) if m in trained) for states in d.external])
@@ -181,6 +180,7 @@ def train_command(args: argparse.Namespace) -> int:
     # replay.outputs: -o is refused before any work when it is an input (a drive, labels, map ...)
     guard_run(args, [Path(r.uri) for r in refs if not r.remote]).check(args.output, "model file")
     settings = settings_from_args(args)
+    DssConfiguration.load(getattr(args, "dss_config", None))  # a bad file fails before any work
     decoder = CanDecoder.from_files(args.dbc, args.signals)
     hyper = TrainingConfig()
     overrides = {"n_states": args.states, "n_mix": args.mix, "min_examples": args.min_examples}
@@ -233,7 +233,8 @@ def _train_on(engine: Engine, args: argparse.Namespace, refs: list[DriveRef], sh
         map_fits=lambda jobs: fits_on(engine, jobs),
     )
     if not getattr(args, "no_arbiter", False):
-        models = with_arbiter(models, drives, settings, quiet=args.quiet)
+        config = DssConfiguration.load(getattr(args, "dss_config", None))
+        models = with_arbiter(models, drives, settings, config, quiet=args.quiet)
     inputs = [InputFile.of("dbc", args.dbc or DEFAULT_DBC),
               InputFile.of("signals", args.signals or DEFAULT_SIGNALS)]
     provenance = {

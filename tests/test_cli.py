@@ -287,6 +287,29 @@ def test_train_fits_the_arbiter_unless_told_not_to(
     assert scores["plain"] == scores["ignored"]
 
 
+def test_train_fits_the_arbiter_under_the_dss_configuration_given(
+    capsys: pytest.CaptureFixture[str], corpus: Path, models: Path, tmp_path: Path
+) -> None:
+    """``replay train --dss-config``: the arbiter is fitted under the members the replay will
+    run with (here no lane changes anywhere), not the shipped configuration's; a bad file is a
+    one-line error naming it before any drive is read."""
+    config = tmp_path / "no_lane_changes.toml"
+    config.write_text("".join(f'[[override]]\nrc = "{rc}"\nremove = ["LeftLaneChange", "RightLaneChange"]\n'
+                              for rc in ("Intersection", "Road", "Highway", "OnRamp", "OffRamp", "Unknown")))
+    out = tmp_path / "custom.npz"
+    code, _out, err = run_cli(capsys, "train", corpus / "train.mcap", "-o", out, "-q", "--dss-config", config)
+    assert code == 0, err
+    custom, default = MetastateModels.load(out).arbiter, MetastateModels.load(models).arbiter
+    assert custom is not None and default is not None
+    assert not np.allclose(custom.coef, default.coef)
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[rc.Road\n")
+    code, _out, err = run_cli(capsys, "train", corpus / "train.mcap", "-o", tmp_path / "never.npz",
+                              "--dss-config", bad)
+    assert code == 2 and str(bad) in err and len(err.strip().splitlines()) == 1, err
+    assert not (tmp_path / "never.npz").exists()
+
+
 # --- success ------------------------------------------------------------------------------------
 
 
