@@ -204,6 +204,36 @@ def carry_block(
     return current
 
 
+def arbiter_decide(
+    const double[:, ::1] scores,      # (n, M) the arbiter's log-probability of each member
+    long current,                     # the estimate's member index before the first frame, -1: none
+    long straight,                    # Straight's member index (entered without a margin), -1: none
+    double margin,                    # the lead any other member needs to become the estimate
+    long[::1] estimate,               # (n,) out: the estimate's member index per frame
+):
+    """The arbiter's hysteresis decision frame after frame (estimator.arbiter.Arbiter.decide);
+    returns the last estimate."""
+    cdef Py_ssize_t n_frames = scores.shape[0]
+    cdef Py_ssize_t m = scores.shape[1]
+    cdef Py_ssize_t f, b, best
+    cdef double peak, need
+    for f in range(n_frames):
+        best = 0
+        peak = scores[f, 0]
+        for b in range(1, m):
+            if scores[f, b] > peak:
+                peak = scores[f, b]
+                best = b
+        if current < 0:
+            current = best
+        elif best != current:
+            need = 0.0 if best == straight else margin
+            if peak - scores[f, current] > need:
+                current = best
+        estimate[f] = current
+    return current
+
+
 def attribution_block(
     const double[:, :, ::1] log_b,        # (R, K, N) each scored row's log b_j(o)
     const double[:, :, :, ::1] expected,  # (R, K, N, F) E_j(f) = sum_m r_j(m) log N_f

@@ -33,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from estimator import accel
 from estimator.errors import EstimatorError
 from estimator.vocabulary import MANEUVERS, STRAIGHT
 
@@ -134,16 +135,23 @@ class Arbiter:
         z = (np.asarray(inputs, dtype=np.float64) - self.input_mean) / self.input_std
         return z * (self.coef[a] - self.coef[b]), float(self.intercept[a] - self.intercept[b])
 
-    def decide(self, log_proba: np.ndarray, members: Sequence[str], current: str) -> list[str]:
+    def decide(self, log_proba: np.ndarray, members: Sequence[str], current: str, *,
+               compiled: bool = True) -> list[str]:
         """The estimate of each frame: the member with the highest log-probability, held until
         another member leads it by ``margin`` (Straight is entered at once); *current* is the
-        estimate before the first frame."""
+        estimate before the first frame. In the compiled kernel when it is built (``compiled``),
+        else here in Python: the same choices."""
         cols = [_INDEX[m] for m in members]
-        scores = log_proba[:, cols].tolist()
         index = {m: i for i, m in enumerate(members)}
         at = index.get(current, -1)
         straight = index.get(STRAIGHT, -1)
         margin = self.margin
+        if compiled and accel.kernels is not None:
+            chosen_index = np.empty(len(log_proba), dtype=np.int64)
+            accel.kernels.arbiter_decide(np.ascontiguousarray(log_proba[:, cols]), at, straight, margin,
+                                         chosen_index)
+            return [members[i] for i in chosen_index.tolist()]
+        scores = log_proba[:, cols].tolist()
         chosen: list[str] = []
         for row in scores:
             peak = max(row)

@@ -426,7 +426,7 @@ class Dss:
         before = self._estimate
         self._carry_run(evidence, posterior, estimate, offset, compiled)
         if self.arbiter is not None:
-            chosen, proba, inputs = self._arbitrate(x, posterior, all_inc, before)
+            chosen, proba, inputs = self._arbitrate(x, posterior, all_inc, before, compiled)
             estimate[offset:offset + len(x)] = chosen
             self._estimate = chosen[-1]
             if arbiter_out is not None:
@@ -473,7 +473,7 @@ class Dss:
         self._estimate = current
 
     def _arbitrate(self, x: np.ndarray, posterior: np.ndarray, evidence: np.ndarray,
-                   current: str) -> tuple[list[str], np.ndarray, np.ndarray]:
+                   current: str, compiled: bool = True) -> tuple[list[str], np.ndarray, np.ndarray]:
         """The arbiter's estimate of each frame of a run, from the raw features (n, F), the
         members' posterior (n, members) and every trained metastate's evidence (n, K); its
         probability of each member, normalised over the members (n, members); its inputs (n, D)."""
@@ -493,7 +493,7 @@ class Dss:
             proba = np.exp(members - members.max(axis=1, keepdims=True))
         proba = np.nan_to_num(proba, nan=0.0)
         proba /= np.maximum(proba.sum(axis=1, keepdims=True), 1e-300)
-        return arbiter.decide(log_proba, self._members, current), proba, inputs
+        return arbiter.decide(log_proba, self._members, current, compiled=compiled), proba, inputs
 
     def _hold(self, x: np.ndarray) -> DssStep:
         """A frame with a non-finite feature is not scored (it would poison every recursion)."""

@@ -206,3 +206,22 @@ def test_contributions_are_the_exact_parts_of_the_log_odds(shipped: MetastateMod
     narrow = dataclasses.replace(arbiter, classes=("Straight", "Stop"), coef=arbiter.coef[:2],
                                  intercept=arbiter.intercept[:2])
     assert narrow.contributions(x, "Straight", "RightLaneChange") is None  # never trained
+
+
+def test_the_compiled_decision_makes_the_same_choices_as_python(shipped: MetastateModels) -> None:
+    """estimator/_kernels.pyx ``arbiter_decide`` against ``Arbiter.decide`` in Python: random
+    log-probabilities with never-trained members (-inf), ties, every start."""
+    from estimator import accel
+
+    if accel.kernels is None:
+        pytest.skip("the compiled kernels are not built")
+    rng = np.random.default_rng(10)
+    arbiter = _random_arbiter(shipped, 11, margin=0.7)
+    members = ("Straight", "Stop", "LeftTurn", "RightLaneChange")
+    for trial in range(30):
+        lp = np.round(rng.normal(0, 1.5, (200, 8)), 1)  # rounded: ties happen
+        lp[rng.random((200, 8)) < 0.05] = -np.inf
+        lp[:, 0] = np.where(np.isinf(lp[:, 0]), -3.0, lp[:, 0])  # Straight always finite
+        for current in (*members, "EnterHighway"):
+            assert arbiter.decide(lp, members, current, compiled=True) == arbiter.decide(
+                lp, members, current, compiled=False), (trial, current)
