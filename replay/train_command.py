@@ -23,7 +23,7 @@ from typing import Any
 
 import numpy as np
 
-from estimator.arbiter import train_arbiter
+from estimator.arbiter import CLASS_WEIGHT_POWER, REGULARISATION_C, train_arbiter
 from estimator.dss_config import DssConfiguration
 from estimator.errors import TrainingError
 from estimator.features import FEATURE_SET_1, FEATURE_SET_VERSION
@@ -169,9 +169,16 @@ def with_arbiter(models: MetastateModels, drives: Sequence[LabelledDrive], setti
     arbiter = train_arbiter(models, runs, window_frames=dss.window_frames(settings.align.rate_hz),
                             evidence_scale=dss.evidence_scale, switch_margin=dss.switch_margin,
                             duration_scale=dss.duration_scale, entry_margins=dss.entry_margins)
+    frames = sum(len(d.labels) for d in drives)
     if not quiet:
-        print(f"arbiter: {sum(len(d.labels) for d in drives)} frames, {len(arbiter.classes)} maneuvers")
-    return dataclasses.replace(models, arbiter=arbiter)
+        print(f"arbiter: {frames} frames, {len(arbiter.classes)} maneuvers")
+    # how it was fitted, beside the HMMs' provenance: enough to fit it again the same way
+    provenance = {**models.provenance, "arbiter": {
+        "frames": frames, "classes": list(arbiter.classes), "margin": arbiter.margin,
+        "regularisation_c": REGULARISATION_C, "class_weight_power": CLASS_WEIGHT_POWER,
+        "window_frames": dss.window_frames(settings.align.rate_hz),
+        "dss_config": [str(p) for p in config.paths]}}
+    return dataclasses.replace(models, arbiter=arbiter, provenance=provenance)
 
 
 def train_command(args: argparse.Namespace) -> int:

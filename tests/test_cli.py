@@ -269,6 +269,9 @@ def test_train_fits_the_arbiter_unless_told_not_to(
     argmax; ``--set dss.arbiter=false`` does the same with a model file that has one."""
     trained = MetastateModels.load(models)
     assert trained.arbiter is not None
+    fitted = trained.provenance["arbiter"]  # how it was fitted, in the model file
+    assert fitted["classes"] == list(trained.arbiter.classes) and fitted["window_frames"] == 30
+    assert fitted["frames"] > 0 and fitted["dss_config"][0].endswith("dss.toml")
     assert set(trained.arbiter.classes) <= set(trained.maneuvers) and "Straight" in trained.arbiter.classes
     out = tmp_path / "plain.npz"
     code, _out, err = run_cli(capsys, "train", corpus / "train.mcap", "-o", out, "-q", "--no-arbiter")
