@@ -31,7 +31,6 @@ import numpy as np
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from estimator.arbiter import train_arbiter  # noqa: E402
 from estimator.dss import Dss  # noqa: E402
 from estimator.dss_config import DssConfiguration  # noqa: E402
 from estimator.features import ALL_NAMES, ALL_UNITS, FEATURE_SET_VERSION, FeatureExtractor  # noqa: E402
@@ -52,6 +51,7 @@ from replay.pipeline import ContinuousFront  # noqa: E402
 from replay.settings import Settings  # noqa: E402
 from replay.setup import map_source, vehicle_decoder  # noqa: E402
 from replay.sources import open_drive  # noqa: E402
+from replay.train_command import LabelledDrive, with_arbiter  # noqa: E402
 from sim.corpus import AREAS  # noqa: E402  (the map areas of the corpora the harness reads)
 
 #: One cache per feature-set version: features of another version are another cache, not stale rows.
@@ -171,15 +171,12 @@ def train(drives: Sequence[Cached], names: Sequence[str], hyper: TrainingConfig,
                               fsm=fsm, feature_set=FEATURE_SET_VERSION)
     if not arbiter:
         return models
-    # the arbiter, as `replay train` fits it: the carry DSS of the default settings on these drives
-    config = DssConfiguration.load()
-    trained = set(models.maneuvers)
-    runs = [(d.features[:, cols], list(d.truth[convention]),
-             [tuple(m for m in config.members_for(str(rc)) if m in trained) for rc in d.rc]) for d in drives]
-    dss = Settings().dss
-    return replace(models, arbiter=train_arbiter(
-        models, runs, window_frames=dss.window_frames(10.0), evidence_scale=dss.evidence_scale,
-        switch_margin=dss.switch_margin, duration_scale=dss.duration_scale, entry_margins=dss.entry_margins))
+    # the arbiter, fitted by `replay train`'s own step: the default settings, the shipped DSS
+    # configuration (the cached RC of each frame; ECS and TCS the defaults the harness runs)
+    labelled = [LabelledDrive(Path(d.drive), d.features[:, cols], tuple(d.truth[convention]), tuple(names),
+                              tuple(units), tuple((str(rc), "Dry", "FreeFlow") for rc in d.rc))
+                for d in drives]
+    return with_arbiter(models, labelled, Settings(), DssConfiguration.load(), quiet=True)
 
 
 def evaluate(models: MetastateModels, drives: Sequence[Cached], mode: str = "carry", window_s: float = 3.0,

@@ -113,11 +113,18 @@ class Arbiter:
             found.append(f"margin {self.margin!r} is not >= 0")
         return found
 
+    @property
+    def n_inputs(self) -> int:
+        return int(self.input_mean.shape[0])
+
     # -- scoring ------------------------------------------------------------------------------
+    def _standardised(self, inputs: np.ndarray) -> np.ndarray:
+        return (np.asarray(inputs, dtype=np.float64) - self.input_mean) / self.input_std
+
     def log_proba(self, inputs: np.ndarray) -> np.ndarray:
         """(n, 8) log-probability of every maneuver (vocabulary order; -inf for a class never
         seen in training)."""
-        scores = ((np.asarray(inputs, dtype=np.float64) - self.input_mean) / self.input_std) @ self.coef.T
+        scores = self._standardised(inputs) @ self.coef.T
         scores += self.intercept
         top = scores.max(axis=1, keepdims=True)
         scores -= top + np.log(np.exp(scores - top).sum(axis=1, keepdims=True))
@@ -132,8 +139,8 @@ class Arbiter:
         if winner not in self.classes or loser not in self.classes:
             return None
         a, b = self.classes.index(winner), self.classes.index(loser)
-        z = (np.asarray(inputs, dtype=np.float64) - self.input_mean) / self.input_std
-        return z * (self.coef[a] - self.coef[b]), float(self.intercept[a] - self.intercept[b])
+        return (self._standardised(inputs) * (self.coef[a] - self.coef[b]),
+                float(self.intercept[a] - self.intercept[b]))
 
     def decide(self, log_proba: np.ndarray, members: Sequence[str], current: str, *,
                compiled: bool = True) -> list[str]:
@@ -222,8 +229,6 @@ def training_inputs(models: Any, features: np.ndarray, members: Sequence[tuple[s
         raise EstimatorError(f"{len(x)} frames of features but {len(members)} frames of DSS members")
     dss = Dss(models, models.fsm, mode="carry", window_frames=window_frames, initial_members=members[0],
               use_arbiter=False, **dss_options)
-    bank_columns = [_INDEX[m] for m in models.maneuvers]
-    z = models.normalise(x)
     parts: list[np.ndarray] = []
     start = 0
     while start < len(x):
@@ -234,13 +239,8 @@ def training_inputs(models: Any, features: np.ndarray, members: Sequence[tuple[s
         while end < len(x) and members[end] == target:
             end += 1
         block = dss.step_block(x[start:end])
-        log_post = np.full((end - start, len(MANEUVERS)), -np.inf)
-        with np.errstate(divide="ignore"):
-            log_post[:, [_INDEX[m] for m in block.members]] = np.log(block.posterior)
-        evidence = np.full_like(log_post, -np.inf)
         assert block.evidence is not None
-        evidence[:, bank_columns] = block.evidence
-        parts.append(arbiter_inputs(log_post, evidence, z[start:end]))
+        parts.append(dss.arbiter_inputs(x[start:end], block.posterior, block.evidence))
         start = end
     return np.vstack(parts)
 

@@ -134,16 +134,6 @@ class DssBlock:
         )
 
 
-def _hold_rows(rows: np.ndarray) -> np.ndarray:
-    """*rows* with every all-NaN row replaced by the last row before it that is not (NaN at the
-    start)."""
-    filled = rows.copy()
-    for t in range(1, len(filled)):
-        if np.all(np.isnan(filled[t])):
-            filled[t] = filled[t - 1]
-    return filled
-
-
 def _log_normalise(log_p: np.ndarray) -> np.ndarray:
     peak = np.max(log_p)
     return log_p - (peak + np.log(np.sum(np.exp(log_p - peak))))
@@ -367,8 +357,7 @@ class Dss:
         frames_scored = np.empty((n, len(self._all)), dtype=np.int64)
         evidence = np.full((n, len(self._all)), np.nan)
         arbiter = np.full((n, m), np.nan) if self.arbiter is not None else None
-        inputs = (np.full((n, self.arbiter.input_mean.shape[0]), np.nan) if self.arbiter is not None
-                  else None)
+        inputs = np.full((n, self.arbiter.n_inputs), np.nan) if self.arbiter is not None else None
         # runs of frames that are all scored or all held (usually the whole block is one run)
         bounds = [0, *(np.flatnonzero(scored[1:] != scored[:-1]) + 1).tolist(), n] if n else [0]
         for t, end in itertools.pairwise(bounds):
@@ -380,6 +369,8 @@ class Dss:
                 posterior[t:end] = held_post
                 estimate[t:end] = [self._estimate] * (end - t)
                 frames_scored[t:end] = self._bank.frames_scored
+                if arbiter is not None and t > 0:  # the arbiter's row before the held frames
+                    arbiter[t:end] = arbiter[t - 1]
             else:
                 before = self._bank.frames_scored
                 self._score_run(x[t:end], loglik[t:end], posterior[t:end], estimate, t, compiled,
@@ -389,8 +380,6 @@ class Dss:
                 window = self._bank.window_frames
                 frames_scored[t:end] = np.minimum(grown, window) if window else grown
         predicted = [self._next_of[e] for e in estimate]
-        if arbiter is not None and not scored.all():  # a held frame repeats the previous row
-            arbiter = _hold_rows(arbiter)
         return DssBlock(members, loglik, posterior, estimate, predicted, scored, frames_scored, evidence,
                         arbiter, inputs)
 
@@ -479,14 +468,7 @@ class Dss:
         probability of each member, normalised over the members (n, members); its inputs (n, D)."""
         arbiter = self.arbiter
         assert arbiter is not None
-        n = len(x)
-        log_post = np.full((n, len(MANEUVERS)), -np.inf)
-        with np.errstate(divide="ignore"):  # a posterior that underflowed to 0 takes the floor
-            log_post[:, self._member_vocab] = np.log(posterior)
-        all_evidence = np.full((n, len(MANEUVERS)), -np.inf)
-        all_evidence[:, self._vocab_of_bank] = evidence
-        z = (x - self.models.feature_mean) / self.models.feature_std
-        inputs = arbiter_inputs(log_post, all_evidence, z)
+        inputs = self.arbiter_inputs(x, posterior, evidence)
         log_proba = arbiter.log_proba(inputs)
         members = log_proba[:, self._member_vocab]
         with np.errstate(invalid="ignore"):  # a member the arbiter never saw trained: probability 0
@@ -494,6 +476,18 @@ class Dss:
         proba = np.nan_to_num(proba, nan=0.0)
         proba /= np.maximum(proba.sum(axis=1, keepdims=True), 1e-300)
         return arbiter.decide(log_proba, self._members, current, compiled=compiled), proba, inputs
+
+    def arbiter_inputs(self, x: np.ndarray, posterior: np.ndarray, evidence: np.ndarray) -> np.ndarray:
+        """The arbiter's (n, D) inputs (:func:`estimator.arbiter.arbiter_inputs`) of a run of
+        frames scored with the current members: their raw features (n, F), the members' posterior
+        (n, members) and every trained metastate's one-frame evidence (n, K)."""
+        n = len(x)
+        log_post = np.full((n, len(MANEUVERS)), -np.inf)
+        with np.errstate(divide="ignore"):  # a posterior that underflowed to 0 takes the floor
+            log_post[:, self._member_vocab] = np.log(posterior)
+        all_evidence = np.full((n, len(MANEUVERS)), -np.inf)
+        all_evidence[:, self._vocab_of_bank] = evidence
+        return arbiter_inputs(log_post, all_evidence, self.models.normalise(x))
 
     def _hold(self, x: np.ndarray) -> DssStep:
         """A frame with a non-finite feature is not scored (it would poison every recursion)."""

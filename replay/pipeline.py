@@ -100,13 +100,16 @@ class DssFrames:
     scored: np.ndarray  # (n,) bool: False where a non-finite feature held the frame unscored
     #: (n, K) length of each metastate's scored sequence (1 where it starts afresh)
     frames_scored: np.ndarray | None = None
-    #: the estimate is the arbiter's choice (estimator/arbiter.py), not the posterior's argmax
-    arbitrated: bool = False
     #: (n, K) the arbiter's probability of each member, normalised over the members (NaN for
     #: non-members; None without an arbiter)
     arbiter: np.ndarray | None = None
     #: (n, D) the arbiter's inputs (NaN on a held frame; None without an arbiter)
     arbiter_inputs: np.ndarray | None = None
+
+    @property
+    def arbitrated(self) -> bool:
+        """The estimate is the arbiter's choice (estimator/arbiter.py), not the posterior's argmax."""
+        return self.arbiter is not None
 
     def step(self, i: int) -> DssStep:
         members = self.members[i]
@@ -349,11 +352,8 @@ class DssStage:
                 if m in models.maneuvers
             ),
             rescore_frames=dss.rescore_frames,
-            duration_scale=dss.duration_scale,
-            evidence_scale=dss.evidence_scale,
-            switch_margin=dss.switch_margin,
-            entry_margins=dss.entry_margins,
             use_arbiter=dss.arbiter,
+            **dss.carry_options(),
         )
         self._external = start
         self._maneuvers = models.maneuvers
@@ -374,8 +374,7 @@ class DssStage:
         loglik = np.full((n, k), np.nan)
         posterior = np.full((n, k), np.nan)
         arbiter = np.full((n, k), np.nan) if self.dss.arbiter is not None else None
-        inputs = (np.full((n, self.dss.arbiter.input_mean.shape[0]), np.nan) if self.dss.arbiter is not None
-                  else None)
+        inputs = np.full((n, self.dss.arbiter.n_inputs), np.nan) if self.dss.arbiter is not None else None
         members: list[tuple[str, ...]] = []
         estimate: list[str] = []
         predicted: list[str | None] = []
@@ -406,8 +405,7 @@ class DssStage:
                 frames_scored[start:end] = run.frames_scored
             start = end
         return DssFrames(self._maneuvers, members, estimate, predicted, loglik, posterior, scored,
-                         frames_scored, arbitrated=arbiter is not None, arbiter=arbiter,
-                         arbiter_inputs=inputs)
+                         frames_scored, arbiter=arbiter, arbiter_inputs=inputs)
 
     def _reconfigure(self, external: dict[str, str], t_ns: int, frame: int) -> list[DssEvent]:
         """Graft and prune towards the DSS configuration of these external states."""

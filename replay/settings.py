@@ -85,6 +85,11 @@ class DssSettings:
     #: false: the posterior's argmax with the margins above.
     arbiter: bool = True
 
+    def carry_options(self) -> dict[str, Any]:
+        """The carry-mode tuning as ``estimator.dss.Dss`` keyword arguments."""
+        return {"duration_scale": self.duration_scale, "evidence_scale": self.evidence_scale,
+                "switch_margin": self.switch_margin, "entry_margins": self.entry_margins}
+
     def window_frames(self, rate_hz: float) -> int | None:
         """The window in frames at *rate_hz*; None = since the last reset."""
         if self.window_s <= 0:

@@ -167,8 +167,7 @@ def with_arbiter(models: MetastateModels, drives: Sequence[LabelledDrive], setti
             for d in drives]
     dss = settings.dss
     arbiter = train_arbiter(models, runs, window_frames=dss.window_frames(settings.align.rate_hz),
-                            evidence_scale=dss.evidence_scale, switch_margin=dss.switch_margin,
-                            duration_scale=dss.duration_scale, entry_margins=dss.entry_margins)
+                            **dss.carry_options())
     frames = sum(len(d.labels) for d in drives)
     if not quiet:
         print(f"arbiter: {frames} frames, {len(arbiter.classes)} maneuvers")
